@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: Apache-2.0
+cmake_minimum_required(VERSION 3.25)
+project(ghpf VERSION 0.1.0 DESCRIPTION "Motion planning with gamma-harmonic potential fields"
+        LANGUAGES CXX)
+
+option(GHPF_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(GHPF_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(GHPF_BUILD_APPS "Build the ghpf command-line tool" ON)
+option(GHPF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GHPF_OPENMP "Use OpenMP in the solver" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings and sanitizers live on an interface target that every ghpf target links privately,
+# so consumers of the library never inherit them.
+add_library(ghpf_build_flags INTERFACE)
+target_compile_features(ghpf_build_flags INTERFACE cxx_std_20)
+target_compile_options(ghpf_build_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(GHPF_SANITIZE)
+  target_compile_options(ghpf_build_flags INTERFACE -fsanitize=address,undefined
+                                                    -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(ghpf_build_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+if(GHPF_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(GHPF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GHPF_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

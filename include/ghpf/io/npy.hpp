@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: Apache-2.0
+// NumPy .npy arrays (format 1.0/2.0/3.0, little-endian float32/float64, C order) and the JSON
+// sidecar that places a grid in the world.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "ghpf/grid.hpp"
+
+namespace ghpf::io {
+
+struct NpyArray {
+  std::vector<std::size_t> shape;
+  std::vector<double> data;  ///< C order, converted to double
+};
+
+/// Reads float32/float64 (also uint8/uint16/int16 as their values). Error(kFormat) for a bad magic,
+/// header, dtype, Fortran order or a size that does not match the shape; sizes are checked before
+/// allocating.
+NpyArray read_npy(const std::filesystem::path& path);
+
+/// Writes float64 C-order data of the given shape atomically.
+void write_npy(const std::filesystem::path& path, const std::vector<double>& data,
+               const std::vector<std::size_t>& shape);
+
+/// Sidecar path of an .npy file: "<file>.json" (V.npy -> V.npy.json).
+std::filesystem::path sidecar_path(const std::filesystem::path& npy);
+
+/// Writes the sidecar: schema "ghpf.grid/1", resolution, origin, shape, layout, quantity, units.
+void write_grid_sidecar(const std::filesystem::path& npy, const GridGeometry& geometry,
+                        const std::vector<std::size_t>& shape, const std::string& quantity,
+                        const std::string& units);
+
+/// A (ny, nx) array as P; resolution/origin from the sidecar if present, else 1 m and (0, 0).
+/// Row j = 0 is the south edge (no flip).
+FitnessMap read_npy_fitness(const std::filesystem::path& path);
+
+}  // namespace ghpf::io

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: Apache-2.0
+// Writing paths as nav_msgs/Path-shaped JSON or CSV.
+#pragma once
+
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "ghpf/grid.hpp"
+
+namespace ghpf::io {
+
+/// {"schema": "ghpf.path/1", "header": {"frame_id": ...}, "poses": [{"header": {...}, "pose":
+/// {"position": {x, y, z}, "orientation": {x, y, z, w}}}]}; orientation is the heading of the
+/// path (yaw about z) at each pose. Written atomically.
+void write_path_json(const std::filesystem::path& path, std::span<const Vec2> points,
+                     const std::string& frame_id = "map");
+
+/// "x,y" header then one line per point, metres. Written atomically.
+void write_path_csv(const std::filesystem::path& path, std::span<const Vec2> points);
+
+/// By extension: .json or .csv; Error(kUsage) otherwise.
+void write_path(const std::filesystem::path& path, std::span<const Vec2> points,
+                const std::string& frame_id = "map");
+
+}  // namespace ghpf::io

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: Apache-2.0
+// Refusing grids that cannot fit before anything is allocated.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace ghpf {
+
+/// Bytes of working memory a 2D plan needs per cell (map, potential, faces, solver hierarchy,
+/// policy): a deliberate overestimate used to refuse maps before allocating.
+inline constexpr std::uint64_t kPlanBytesPerCell = 160;
+
+/// Physical memory of this machine in bytes (0 if unknown).
+std::uint64_t physical_memory_bytes();
+
+/// Largest number of cells ghpf accepts for a 2D plan on this machine.
+std::uint64_t max_plan_cells();
+
+/// Throws Error(kTooLarge) if an nx x ny grid (read from `what`, e.g. a file name) cannot be
+/// planned in memory, and Error(kFormat) if a dimension is zero or negative.
+void check_grid_size(std::int64_t nx, std::int64_t ny, std::string_view what);
+
+}  // namespace ghpf

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: Apache-2.0
+// The gamma-harmonic potential: div(P grad V) = 0, V(start) = 1, V(goal) = 0 (eq. 10).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ghpf/grid.hpp"
+#include "ghpf/solver.hpp"
+#include "ghpf/stencil.hpp"
+
+namespace ghpf {
+
+/// Role of a cell in the solve.
+enum class CellState : std::uint8_t {
+  kForbidden = 0,  ///< P = 0 (after the floor): carries no current (Prop. 1)
+  kExcluded = 1,   ///< P > 0 but not connected to start and goal through P > 0: left out
+  kActive = 2,     ///< an unknown of the solve
+  kSource = 3,     ///< the start cell, V = 1
+  kSink = 4,       ///< the goal cell, V = 0
+};
+
+inline bool is_admissible(CellState s) {
+  return s == CellState::kActive || s == CellState::kSource || s == CellState::kSink;
+}
+
+struct PotentialOptions {
+  /// P is replaced by max(P, floor) before solving: a field inside forbidden regions (Fig. 9).
+  /// 0 (default) keeps P = 0 cells forbidden and Prop. 1 exact.
+  double floor = 0.0;
+  std::string solver = "mg";  ///< see make_solver
+  SolverParams solver_params{};
+};
+
+/// Face conductances of the GHPF operator: harmonic mean of the two cells' P (0 if either is 0),
+/// so no current crosses into a P = 0 cell (Prop. 1 in the discrete setting).
+struct FaceConductances {
+  std::vector<double> east;   ///< face (i, j)-(i+1, j); 0 on the last column
+  std::vector<double> north;  ///< face (i, j)-(i, j+1); 0 on the last row
+};
+FaceConductances face_conductances(const FitnessMap& p);
+
+/// The solved field with everything needed to trace and score it.
+struct Potential {
+  Field<double> v;                ///< V per cell; 1 in forbidden and excluded cells
+  Field<CellState> state;         ///< role of each cell
+  FaceConductances faces;         ///< of the P actually solved (floor applied)
+  CellIndex start{};
+  CellIndex goal{};
+  std::size_t forbidden_cells = 0;
+  std::size_t excluded_cells = 0;
+  std::size_t unknowns = 0;
+  SolveReport report;
+};
+
+/// Assembles and solves eq. (10) with zero flux through the map edge. Validates P (Error
+/// kInvalidMap), start and goal (kInvalidProblem: outside, forbidden, equal) and connectivity
+/// (kNoPath). `warm_start`, if it matches the grid, is the initial guess.
+Potential solve_potential(const FitnessMap& p, CellIndex start, CellIndex goal,
+                          const PotentialOptions& options = {}, const SolveControl& control = {},
+                          const Field<double>* warm_start = nullptr);
+
+/// The linear system solve_potential assembles, with its right-hand side (for tests and tools).
+struct AssembledSystem {
+  StencilSystem system;
+  std::vector<double> rhs;
+};
+AssembledSystem assemble_system(const FaceConductances& faces, const Field<CellState>& state);
+
+/// Dirichlet energy of eq. (35) in discrete form: sum over faces of g_f (V_a - V_b)^2 between
+/// admissible cells. The solution of eq. (10) minimises it over fields with the same V(start),
+/// V(goal).
+double dirichlet_energy(const FaceConductances& faces, const Field<CellState>& state,
+                        const Field<double>& v);
+
+}  // namespace ghpf

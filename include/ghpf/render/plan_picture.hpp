@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: Apache-2.0
+// A picture of a plan: P as grey shading, V as colour and contours, policy arrows, path, ends.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "ghpf/grid.hpp"
+#include "ghpf/io/image.hpp"
+#include "ghpf/potential.hpp"
+
+namespace ghpf::render {
+
+struct PictureOptions {
+  int max_side_px = 1024;      ///< longest side of the picture; small maps are scaled up to it
+  bool potential_colour = true;  ///< tint admissible cells by V
+  int contour_count = 16;      ///< iso-V lines; 0 = none
+  bool arrows = true;          ///< policy arrows on a regular grid
+  int arrow_spacing_px = 28;
+};
+
+struct PlanScene {
+  const FitnessMap* fitness = nullptr;     ///< required
+  const Potential* potential = nullptr;    ///< optional: colour, contours, arrows
+  const Field<Vec2>* policy = nullptr;     ///< optional: arrows (u at cell centres, world units)
+  std::vector<std::vector<Vec2>> paths;    ///< world metres; the first is drawn most prominently
+  std::vector<Vec2> starts;                ///< world metres
+  std::vector<Vec2> goals;                 ///< world metres
+};
+
+/// Renders the scene north-up (row 0 of the image is the north edge).
+io::RgbImage draw_plan(const PlanScene& scene, const PictureOptions& options = {});
+
+}  // namespace ghpf::render

@@ -1,0 +1,23 @@
+# SPDX-License-Identifier: Apache-2.0
+# ghpf::core: grid, operator, solvers, policy, tracing, metrics. No third-party dependency.
+add_library(ghpf_core
+  error.cpp
+  grid.cpp
+  limits.cpp
+  validate.cpp
+)
+add_library(ghpf::core ALIAS ghpf_core)
+target_include_directories(ghpf_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(ghpf_core PUBLIC cxx_std_20)
+target_link_libraries(ghpf_core PRIVATE ghpf_build_flags)
+if(GHPF_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(ghpf_core PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+endif()
+
+add_subdirectory(io)
+add_subdirectory(render)

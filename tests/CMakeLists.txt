@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: Apache-2.0
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the tests find data: small files shipped in tests/data, and the public data beside the
+# checkout (../shared/data) that CI also has.
+set(GHPF_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+get_filename_component(GHPF_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+
+# ghpf_add_test(NAME src.cpp... LIBS lib...): one GoogleTest executable, tests discovered by ctest.
+function(ghpf_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main ghpf_build_flags)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_compile_definitions(${name} PRIVATE
+    GHPF_TEST_DATA_DIR="${GHPF_TEST_DATA_DIR}"
+    GHPF_SHARED_DATA_DIR="${GHPF_SHARED_DATA_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(render)
+if(GHPF_BUILD_APPS)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# From a fresh Debian 12 machine to a built ghpf in one command (README.md):
+#   bash scripts/bootstrap.sh demo   install missing packages, build Release, plan on the demo map
+#   bash scripts/bootstrap.sh test   install missing packages, build and ctest a Release tree, then
+#                                    an ASan+UBSan tree (GHPF_SANITIZE=ON, RelWithDebInfo)
+#   bash scripts/bootstrap.sh deps   only install the missing packages
+# Exits non-zero if any step fails. GHPF_JOBS (default 2) sets build and ctest parallelism.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+readonly PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+)
+readonly JOBS=${GHPF_JOBS:-2}
+readonly RELEASE_DIR=build/release
+readonly SANITIZE_DIR=build/sanitize
+
+# The default demo (maps/README.md): across the Jacksboro fault DEM, slope-graded P, 90 m cells.
+readonly DEMO_MAP=maps/jacksboro/jacksboro.yaml
+readonly DEMO_START=4500,23500
+readonly DEMO_GOAL=27700,2600
+
+say() { printf 'bootstrap: %s\n' "$*" >&2; }
+die() { say "error: $*"; exit 1; }
+
+install_packages() {
+  if ! command -v dpkg-query >/dev/null 2>&1; then
+    say "no dpkg-query (not Debian?): not installing; needs ${PACKAGES[*]}"
+    return 0
+  fi
+  local missing=() p
+  for p in "${PACKAGES[@]}"; do
+    if [[ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)" != "install ok installed" ]]; then
+      missing+=("$p")
+    fi
+  done
+  if [[ ${#missing[@]} -eq 0 ]]; then
+    say "all ${#PACKAGES[@]} Debian packages present"
+    return 0
+  fi
+  local as_root=()
+  if [[ $(id -u) -ne 0 ]]; then
+    command -v sudo >/dev/null 2>&1 || die "missing packages (${missing[*]}) and not root, no sudo"
+    as_root=(sudo)
+  fi
+  say "installing ${missing[*]}"
+  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive \
+    apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+# configure DIR CMAKE_ARGS...: a Ninja tree; one left by another generator is ours to replace.
+configure() {
+  local dir=$1
+  shift
+  if [[ -f "$dir/CMakeCache.txt" ]] && ! grep -qx 'CMAKE_GENERATOR:INTERNAL=Ninja' "$dir/CMakeCache.txt"; then
+    say "$dir was configured with another generator: removing it"
+    rm -rf -- "$dir"
+  fi
+  cmake -S . -B "$dir" -G Ninja "$@"
+}
+
+# run_ctest DIR: ctest with failures shown; its summary line is kept for the final report.
+run_ctest() {
+  local dir=$1
+  ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" 2>&1 | tee "$dir/ctest.log"
+}
+
+summary_of() { grep -E 'tests passed|No tests were found' "$1/ctest.log" | tail -n 1 || true; }
+
+cmd_demo() {
+  install_packages
+  configure "$RELEASE_DIR" -DCMAKE_BUILD_TYPE=Release
+  # Only the CLI if the tree has that target (faster); otherwise everything.
+  if ninja -C "$RELEASE_DIR" -t query ghpf >/dev/null 2>&1; then
+    cmake --build "$RELEASE_DIR" -j "$JOBS" --target ghpf
+  else
+    cmake --build "$RELEASE_DIR" -j "$JOBS"
+  fi
+  local exe=$RELEASE_DIR/apps/ghpf
+  [[ -x "$exe" ]] || die "$exe was not built"
+  mkdir -p out
+  say "planning on $DEMO_MAP from $DEMO_START to $DEMO_GOAL"
+  "$exe" plan --map "$DEMO_MAP" --start "$DEMO_START" --goal "$DEMO_GOAL" \
+    --png out/demo.png --path out/demo_path.json
+  say "wrote out/demo.png and out/demo_path.json"
+}
+
+cmd_test() {
+  install_packages
+  if [[ ! -d ../shared/data ]]; then
+    say "note: ../shared/data is missing; tests that read the public data may skip or fail"
+  fi
+  local release_rc=0 sanitize_rc=0
+
+  configure "$RELEASE_DIR" -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$RELEASE_DIR" -j "$JOBS"
+  run_ctest "$RELEASE_DIR" || release_rc=$?
+
+  # Benchmarks are built (and smoke-tested, if they register tests) in the Release tree only.
+  configure "$SANITIZE_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGHPF_SANITIZE=ON \
+    -DGHPF_BUILD_BENCH=OFF
+  cmake --build "$SANITIZE_DIR" -j "$JOBS"
+  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0} \
+    UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
+    run_ctest "$SANITIZE_DIR" || sanitize_rc=$?
+
+  say "release  (ctest rc $release_rc): $(summary_of "$RELEASE_DIR")"
+  say "sanitize (ctest rc $sanitize_rc): $(summary_of "$SANITIZE_DIR")"
+  if [[ $release_rc -ne 0 || $sanitize_rc -ne 0 ]]; then
+    die "tests failed"
+  fi
+}
+
+usage() { sed -n '3,8p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+
+case "${1:-}" in
+  demo) cmd_demo ;;
+  test) cmd_test ;;
+  deps) install_packages ;;
+  -h | --help) usage ;;
+  *) usage >&2; exit 2 ;;
+esac

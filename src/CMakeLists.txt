@@ -5,6 +5,17 @@ add_library(ghpf_core
   grid.cpp
   limits.cpp
   validate.cpp
+  stencil.cpp
+  pcg.cpp
+  cg_solver.cpp
+  mg_solver.cpp
+  solver_registry.cpp
+  potential.cpp
+  policy.cpp
+  descent_tree.cpp
+  path.cpp
+  metrics.cpp
+  planner.cpp
 )
 add_library(ghpf::core ALIAS ghpf_core)
 target_include_directories(ghpf_core PUBLIC

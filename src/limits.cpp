@@ -27,17 +27,17 @@ std::uint64_t max_plan_cells() {
 
 void check_grid_size(std::int64_t nx, std::int64_t ny, std::string_view what) {
   if (nx <= 0 || ny <= 0) {
-    throw Error(ErrorCode::kFormat, std::string(what) + ": grid size " + std::to_string(nx) + " x " +
-                                        std::to_string(ny) + " is empty or negative");
+    throw Error(ErrorCode::kFormat, std::string(what) + ": grid size " + std::to_string(nx) +
+                                        " x " + std::to_string(ny) + " is empty or negative");
   }
   constexpr std::int64_t kMaxSide = std::int64_t{1} << 30;
   const std::uint64_t limit = max_plan_cells();
   if (nx > kMaxSide || ny > kMaxSide ||
       static_cast<std::uint64_t>(nx) * static_cast<std::uint64_t>(ny) > limit) {
-    throw Error(ErrorCode::kTooLarge,
-                std::string(what) + ": grid " + std::to_string(nx) + " x " + std::to_string(ny) +
-                    " exceeds the " + std::to_string(limit) + " cells that fit in memory (" +
-                    std::to_string(kPlanBytesPerCell) + " bytes per cell)");
+    throw Error(ErrorCode::kTooLarge, std::string(what) + ": grid " + std::to_string(nx) + " x " +
+                                          std::to_string(ny) + " exceeds the " +
+                                          std::to_string(limit) + " cells that fit in memory (" +
+                                          std::to_string(kPlanBytesPerCell) + " bytes per cell)");
   }
 }
 

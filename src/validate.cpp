@@ -14,7 +14,8 @@ void validate_fitness(const FitnessMap& p, std::string_view source) {
     throw Error(ErrorCode::kFormat, std::string(source) + ": empty map or size mismatch");
   }
   if (!(g.resolution > 0.0) || !std::isfinite(g.resolution)) {
-    throw Error(ErrorCode::kInvalidMap, std::string(source) + ": resolution must be a positive number");
+    throw Error(ErrorCode::kInvalidMap,
+                std::string(source) + ": resolution must be a positive number");
   }
   if (!std::isfinite(g.origin.x) || !std::isfinite(g.origin.y)) {
     throw Error(ErrorCode::kInvalidMap, std::string(source) + ": origin must be finite");
@@ -22,10 +23,14 @@ void validate_fitness(const FitnessMap& p, std::string_view source) {
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double v = p.storage()[k];
     const char* problem = nullptr;
-    if (std::isnan(v)) problem = "is NaN";
-    else if (std::isinf(v)) problem = "is infinite";
-    else if (v < 0.0) problem = "is negative";
-    else if (v > 1.0) problem = "is greater than 1";
+    if (std::isnan(v))
+      problem = "is NaN";
+    else if (std::isinf(v))
+      problem = "is infinite";
+    else if (v < 0.0)
+      problem = "is negative";
+    else if (v > 1.0)
+      problem = "is greater than 1";
     if (problem != nullptr) {
       const CellIndex c = g.cell_of_index(k);
       std::ostringstream msg;

@@ -36,6 +36,8 @@ class Error : public std::runtime_error {
 std::string_view error_code_name(ErrorCode code) noexcept;
 
 /// The process exit code for an error code.
-constexpr int exit_code(ErrorCode code) noexcept { return static_cast<int>(code); }
+constexpr int exit_code(ErrorCode code) noexcept {
+  return static_cast<int>(code);
+}
 
 }  // namespace ghpf

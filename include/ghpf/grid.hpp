@@ -21,8 +21,12 @@ struct Vec2 {
   friend Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
   friend bool operator==(Vec2 a, Vec2 b) = default;
 };
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
-inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double norm(Vec2 a) {
+  return std::hypot(a.x, a.y);
+}
+inline double dot(Vec2 a, Vec2 b) {
+  return a.x * b.x + a.y * b.y;
+}
 
 /// Cell index: i is the column (east), j the row counted from the south edge (j = 0 south).
 struct CellIndex {
@@ -39,7 +43,9 @@ struct GridGeometry {
   double resolution = 1.0;  ///< metres per cell side
   Vec2 origin{};            ///< world position of the lower-left corner of cell (0, 0), metres
 
-  std::size_t cell_count() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
+  std::size_t cell_count() const {
+    return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+  }
   /// Linear index of (i, j): row-major with row 0 the south edge, a[j][i].
   std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);

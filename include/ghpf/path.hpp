@@ -11,10 +11,10 @@
 namespace ghpf {
 
 struct TraceOptions {
-  double step_cells = 0.25;     ///< RK4 arc-length step, in cells
+  double step_cells = 0.25;          ///< RK4 arc-length step, in cells
   double min_step_cells = 1.0 / 64;  ///< a step is halved down to this before falling back
-  double stall_cells = 6.0;     ///< arc length (cells) without reaching a lower-V cell = stall
-  double goal_radius_cells = 1.0;  ///< stop when this close to the goal point
+  double stall_cells = 6.0;          ///< arc length (cells) without reaching a lower-V cell = stall
+  double goal_radius_cells = 1.0;    ///< stop when this close to the goal point
 };
 
 /// A traced path in world metres, first point the start, last point the goal.

@@ -14,6 +14,7 @@ namespace ghpf {
 /// between opposite faces and across neighbouring face rows (a staggered, MAC-grid layout).
 class PolicyField {
  public:
+  /// Keeps a reference to `potential`, which must outlive the policy.
   explicit PolicyField(const Potential& potential);
 
   /// u at a point in continuous grid coordinates, in units of 1/cell. Zero outside admissible

@@ -44,9 +44,9 @@ FaceConductances face_conductances(const FitnessMap& p);
 
 /// The solved field with everything needed to trace and score it.
 struct Potential {
-  Field<double> v;                ///< V per cell; 1 in forbidden and excluded cells
-  Field<CellState> state;         ///< role of each cell
-  FaceConductances faces;         ///< of the P actually solved (floor applied)
+  Field<double> v;         ///< V per cell; 1 in forbidden and excluded cells
+  Field<CellState> state;  ///< role of each cell
+  FaceConductances faces;  ///< of the P actually solved (floor applied)
   CellIndex start{};
   CellIndex goal{};
   std::size_t forbidden_cells = 0;

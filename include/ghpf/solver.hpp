@@ -16,9 +16,9 @@ namespace ghpf {
 
 /// Stopping rule: ||b - A x|| <= max(rel_tol * ||b||, abs_tol), or max_iterations.
 struct SolverParams {
-  double rel_tol = 1e-10;     ///< relative residual, default 1e-10 (docs/solver.md)
-  double abs_tol = 0.0;       ///< absolute residual floor
-  int max_iterations = 0;     ///< 0 = the solver's own default
+  double rel_tol = 1e-10;  ///< relative residual, default 1e-10 (docs/solver.md)
+  double abs_tol = 0.0;    ///< absolute residual floor
+  int max_iterations = 0;  ///< 0 = the solver's own default
 };
 
 /// Progress (iteration, relative residual) and cancellation. The library never prints.

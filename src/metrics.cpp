@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "ghpf/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace ghpf {
+
+namespace {
+
+// P of the cell holding grid point g; 0 outside the map.
+double fitness_at(const FitnessMap& p, Vec2 g) {
+  const GridGeometry& geo = p.geometry();
+  if (!(g.x >= 0.0 && g.y >= 0.0 && g.x <= geo.nx && g.y <= geo.ny)) return 0.0;
+  const int i = std::min(static_cast<int>(g.x), geo.nx - 1);
+  const int j = std::min(static_cast<int>(g.y), geo.ny - 1);
+  return p(i, j);
+}
+
+// Adds the exact integral of 1/P ds along one segment (grid coordinates in, metres out): P is
+// constant per cell, so the segment is cut where it crosses a cell boundary.
+void integrate_segment(const FitnessMap& p, Vec2 a, Vec2 b, double resolution, PathMetrics& m) {
+  std::vector<double> cuts{0.0, 1.0};
+  const Vec2 d = b - a;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double from = axis == 0 ? a.x : a.y;
+    const double delta = axis == 0 ? d.x : d.y;
+    if (delta == 0.0) continue;
+    const double lo = std::min(from, from + delta);
+    const double hi = std::max(from, from + delta);
+    for (double line = std::ceil(lo); line < hi; line += 1.0) {
+      const double t = (line - from) / delta;
+      if (t > 0.0 && t < 1.0) cuts.push_back(t);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  const double seg_len = norm(d) * resolution;
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double piece = (cuts[k + 1] - cuts[k]) * seg_len;
+    if (piece <= 0.0) continue;
+    const Vec2 mid = a + (0.5 * (cuts[k] + cuts[k + 1])) * d;
+    const double pv = fitness_at(p, mid);
+    m.min_fitness = std::min(m.min_fitness, pv);
+    m.risk += pv > 0.0 ? piece / pv : std::numeric_limits<double>::infinity();
+  }
+  m.length += seg_len;
+}
+
+}  // namespace
+
+PathMetrics evaluate_path(const FitnessMap& p, std::span<const Vec2> path) {
+  PathMetrics m;
+  m.points = path.size();
+  const GridGeometry& g = p.geometry();
+  if (path.size() == 1) m.min_fitness = fitness_at(p, g.world_to_grid(path[0]));
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    integrate_segment(p, g.world_to_grid(path[k]), g.world_to_grid(path[k + 1]), g.resolution, m);
+  }
+  // Turning between consecutive non-degenerate segments; curvature = angle / mean length.
+  Vec2 prev{};
+  double prev_len = 0.0;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Vec2 d = path[k + 1] - path[k];
+    const double len = norm(d);
+    if (len <= 0.0) continue;
+    if (prev_len > 0.0) {
+      const double cross = prev.x * d.y - prev.y * d.x;
+      const double angle = std::abs(std::atan2(cross, dot(prev, d)));
+      m.total_turning += angle;
+      m.max_curvature = std::max(m.max_curvature, angle / (0.5 * (len + prev_len)));
+    }
+    prev = d;
+    prev_len = len;
+  }
+  return m;
+}
+
+}  // namespace ghpf

@@ -1,1 +1,28 @@
 # SPDX-License-Identifier: Apache-2.0
+# ghpf::io: map, image, array and path files. Third-party libraries stay private.
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+
+add_library(ghpf_io
+  atomic_file.cpp
+  grid_sidecar.cpp
+  image.cpp
+  image_pgm.cpp
+  image_png.cpp
+  io_error.cpp
+  map_loader.cpp
+  movingai_map.cpp
+  movingai_scen.cpp
+  nav2_occupancy.cpp
+  nav2_yaml.cpp
+  npy_header.cpp
+  npy_read.cpp
+  npy_write.cpp
+  path_io.cpp
+  text_parse.cpp
+)
+add_library(ghpf::io ALIAS ghpf_io)
+target_link_libraries(ghpf_io
+  PUBLIC ghpf_core
+  PRIVATE ghpf_build_flags yaml-cpp PNG::PNG nlohmann_json::nlohmann_json)

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: Apache-2.0
+// Reading .npy arrays: the header first, the size check against the file, then the data.
+#include <bit>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "ghpf/io/npy.hpp"
+#include "ghpf/limits.hpp"
+#include "grid_sidecar.hpp"
+#include "io_error.hpp"
+#include "npy_header.hpp"
+
+namespace ghpf::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+// numpy itself refuses headers over 10,000 bytes unless told otherwise; 1 MiB is generous and
+// keeps a corrupt length field from making us allocate gigabytes.
+constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;
+
+class NpyFile {
+ public:
+  explicit NpyFile(const fs::path& path) : path_(path), in_(path, std::ios::binary) {
+    if (!in_) {
+      const int err = errno;
+      std::error_code ec;
+      if (fs::is_directory(path, ec))
+        detail::fail(ErrorCode::kIo, path, "cannot read: is a directory");
+      detail::fail(ErrorCode::kIo, path, std::string("cannot open: ") + std::strerror(err));
+    }
+    read_header();
+  }
+
+  const detail::NpyHeader& header() const { return header_; }
+
+  std::vector<double> read_values() {
+    const std::size_t count = header_.element_count;
+    std::vector<unsigned char> raw(count * header_.item_size);
+    in_.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
+    if (static_cast<std::size_t>(in_.gcount()) != raw.size()) {
+      detail::fail(ErrorCode::kIo, path_, "read failed (I/O error)");
+    }
+    std::vector<double> values(count);
+    for (std::size_t k = 0; k < count; ++k) values[k] = decode(raw.data() + k * header_.item_size);
+    return values;
+  }
+
+ private:
+  void read_exactly(char* out, std::size_t n, const char* what) {
+    in_.read(out, static_cast<std::streamsize>(n));
+    if (static_cast<std::size_t>(in_.gcount()) != n) {
+      detail::fail(ErrorCode::kFormat, path_, std::string("truncated .npy file: ") + what);
+    }
+  }
+
+  void read_header() {
+    char magic[8];
+    read_exactly(magic, 8, "no complete magic and version");
+    if (std::memcmp(magic, "\x93NUMPY", 6) != 0) {
+      detail::fail(ErrorCode::kFormat, path_, "not a .npy file (bad magic)");
+    }
+    const int major = static_cast<unsigned char>(magic[6]);
+    const int minor = static_cast<unsigned char>(magic[7]);
+    if (major < 1 || major > 3 || minor != 0) {
+      detail::fail(ErrorCode::kFormat, path_,
+                   "unsupported .npy format version " + std::to_string(major) + "." +
+                       std::to_string(minor) + " (1.0, 2.0 and 3.0 are supported)");
+    }
+    // Version 1.0 has a 2-byte header length, 2.0 and 3.0 (UTF-8 header) a 4-byte one.
+    const std::size_t len_bytes = major == 1 ? 2 : 4;
+    unsigned char len_field[4] = {};
+    read_exactly(reinterpret_cast<char*>(len_field), len_bytes, "no complete header length");
+    std::uint32_t header_len = 0;
+    for (std::size_t b = 0; b < len_bytes; ++b)
+      header_len |= std::uint32_t{len_field[b]} << (8 * b);
+    if (header_len > kMaxHeaderBytes) {
+      detail::fail(ErrorCode::kFormat, path_,
+                   ".npy header length " + std::to_string(header_len) + " is implausibly large");
+    }
+    std::string dict(header_len, '\0');
+    read_exactly(dict.data(), header_len, "the header is cut short");
+    header_ = detail::parse_npy_dict(dict, path_);
+    data_offset_ = 8 + len_bytes + header_len;
+    check_data_size();
+  }
+
+  // The data must be exactly what the shape says: shorter is truncated, longer is a wrong shape.
+  void check_data_size() {
+    std::error_code ec;
+    const std::uintmax_t file_size = fs::file_size(path_, ec);
+    if (ec) detail::fail(ErrorCode::kIo, path_, "cannot stat: " + ec.message());
+    const std::uintmax_t have = file_size - data_offset_;
+    const std::uintmax_t want =
+        static_cast<std::uintmax_t>(header_.element_count) * header_.item_size;
+    if (have != want) {
+      detail::fail(
+          ErrorCode::kFormat, path_,
+          std::string(have < want ? "truncated .npy data" : ".npy data longer than its shape") +
+              ": shape " + shape_text() + " needs " + std::to_string(want) +
+              " bytes, the file has " + std::to_string(have));
+    }
+  }
+
+  std::string shape_text() const {
+    std::string s = "(";
+    for (std::size_t k = 0; k < header_.shape.size(); ++k) {
+      s += (k ? ", " : "") + std::to_string(header_.shape[k]);
+    }
+    return s + ")";
+  }
+
+  // Little-endian bytes to a value, whatever the host's byte order.
+  double decode(const unsigned char* p) const {
+    std::uint64_t bits = 0;
+    for (std::size_t b = 0; b < header_.item_size; ++b) bits |= std::uint64_t{p[b]} << (8 * b);
+    switch (header_.type) {
+      case detail::NpyType::kFloat32:
+        return static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(bits)));
+      case detail::NpyType::kFloat64:
+        return std::bit_cast<double>(bits);
+      case detail::NpyType::kUint8:
+        return static_cast<double>(bits);
+      case detail::NpyType::kUint16:
+        return static_cast<double>(bits);
+      case detail::NpyType::kInt16:
+        return static_cast<double>(static_cast<std::int16_t>(static_cast<std::uint16_t>(bits)));
+    }
+    return 0.0;
+  }
+
+  const fs::path& path_;
+  std::ifstream in_;
+  detail::NpyHeader header_;
+  std::size_t data_offset_ = 0;
+};
+
+}  // namespace
+
+NpyArray read_npy(const fs::path& path) {
+  NpyFile file(path);
+  NpyArray array;
+  array.shape = file.header().shape;
+  array.data = file.read_values();
+  return array;
+}
+
+FitnessMap read_npy_fitness(const fs::path& path) {
+  NpyFile file(path);
+  const auto& shape = file.header().shape;
+  if (shape.size() != 2) {
+    detail::fail(ErrorCode::kFormat, path,
+                 "a fitness map must be a 2-D (ny, nx) array, this one has " +
+                     std::to_string(shape.size()) + " dimensions");
+  }
+  const auto ny = static_cast<std::int64_t>(shape[0]);
+  const auto nx = static_cast<std::int64_t>(shape[1]);
+  check_grid_size(nx, ny, path.string());
+
+  GridGeometry geometry;
+  geometry.nx = static_cast<int>(nx);
+  geometry.ny = static_cast<int>(ny);
+  if (const auto placement = detail::read_grid_sidecar(path, shape)) {
+    geometry.resolution = placement->resolution;
+    geometry.origin = placement->origin;
+  }
+  // Row j = 0 of the array is the south edge already: a[j][i] is cell (i, j), no flip.
+  return FitnessMap(geometry, file.read_values());
+}
+
+}  // namespace ghpf::io

@@ -29,6 +29,7 @@ class Tracer {
     }
     out_.points.push_back(start_world);
     best_ = v_of(*c0);
+    if (*c0 == potential_.start) leave_source();
     // Each continuous phase ends by reaching the goal or by a stall; a stall is followed by a
     // descent-tree walk that ends strictly below every V seen so far, so phases cannot repeat
     // and the loop ends. The step cap is a second guard: past it, only the tree is followed.
@@ -74,18 +75,47 @@ class Tracer {
     return (c && *c == potential_.goal) || norm(pos_ - goal_) <= options_.goal_radius_cells;
   }
 
-  // Every cell that the segment's bounding box touches is admissible: conservative, so a step
-  // never clips the corner of a forbidden cell.
+  // Every cell the segment passes through is admissible (a grid walk in the manner of
+  // Amanatides & Woo). Passing exactly through a cell corner needs both side cells, so a step
+  // never slips between two diagonal forbidden cells.
   bool segment_clear(Vec2 a, Vec2 b) const {
     const std::optional<CellIndex> ca = cell_of(a);
     const std::optional<CellIndex> cb = cell_of(b);
     if (!ca || !cb) return false;
-    for (int j = std::min(ca->j, cb->j); j <= std::max(ca->j, cb->j); ++j) {
-      for (int i = std::min(ca->i, cb->i); i <= std::max(ca->i, cb->i); ++i) {
-        if (!admissible(i, j)) return false;
+    int i = ca->i;
+    int j = ca->j;
+    if (!admissible(i, j)) return false;
+    const Vec2 d = b - a;
+    const int si = d.x > 0 ? 1 : (d.x < 0 ? -1 : 0);
+    const int sj = d.y > 0 ? 1 : (d.y < 0 ? -1 : 0);
+    constexpr double kNever = 2.0;
+    auto first_crossing = [](double from, double delta, int cell, int step) {
+      if (step == 0) return kNever;
+      const double line = step > 0 ? cell + 1.0 : static_cast<double>(cell);
+      return (line - from) / delta;
+    };
+    double tx = first_crossing(a.x, d.x, i, si);
+    double ty = first_crossing(a.y, d.y, j, sj);
+    const double dtx = si != 0 ? 1.0 / std::abs(d.x) : kNever;
+    const double dty = sj != 0 ? 1.0 / std::abs(d.y) : kNever;
+    while (i != cb->i || j != cb->j) {
+      if (std::min(tx, ty) > 1.0) break;  // rounding at the end cell
+      if (tx == ty) {
+        if (!admissible(i + si, j) || !admissible(i, j + sj)) return false;
+        i += si;
+        j += sj;
+        tx += dtx;
+        ty += dty;
+      } else if (tx < ty) {
+        i += si;
+        tx += dtx;
+      } else {
+        j += sj;
+        ty += dty;
       }
+      if (!admissible(i, j)) return false;
     }
-    return true;
+    return admissible(cb->i, cb->j);
   }
 
   std::optional<Vec2> direction(Vec2 p) const {
@@ -93,6 +123,21 @@ class Tracer {
     const double m = norm(u);
     if (!(m > kFlat)) return std::nullopt;
     return (1.0 / m) * u;
+  }
+
+  // The start cell is the source, and streamlines fan out of it: inside it u points radially
+  // away from its centre, so an off-centre start point would pick its streamline by where it
+  // happens to sit. Leave instead on the streamline of the source itself: from the centre along
+  // u there (the net, regular part of the field), straight to where that ray exits the cell.
+  void leave_source() {
+    const Vec2 centre{potential_.start.i + 0.5, potential_.start.j + 0.5};
+    const std::optional<Vec2> d = direction(centre);
+    if (!d) return;  // a symmetric source: the stall fallback picks the way out
+    const double tx = d->x != 0.0 ? 0.5 / std::abs(d->x) : 1e300;
+    const double ty = d->y != 0.0 ? 0.5 / std::abs(d->y) : 1e300;
+    const Vec2 exit = centre + (std::min(tx, ty) * (1.0 + 1e-9)) * *d;
+    if (norm(exit - pos_) == 0.0 || !segment_clear(pos_, exit)) return;
+    accept(exit);
   }
 
   // One RK4 step of dx/ds = u/|u| (arc length, eq. 7 normalised), halving the step until the
@@ -109,10 +154,35 @@ class Tracer {
       if (!k4) continue;
       const Vec2 q = pos_ + (h / 6.0) * (*k1 + 2.0 * *k2 + 2.0 * *k3 + *k4);
       if (!segment_clear(pos_, q)) continue;
-      pos_ = q;
-      out_.points.push_back(g_.grid_to_world(q));
-      ++out_.rk4_steps;
+      accept(q);
       return h;
+    }
+    return slide();
+  }
+
+  void accept(Vec2 q) {
+    pos_ = q;
+    out_.points.push_back(g_.grid_to_world(q));
+    ++out_.rk4_steps;
+  }
+
+  // At a convex obstacle corner the interpolated u can point straight at the corner, where the
+  // true flow splits. Slide along the axis that carries more of u instead, if that is clear.
+  std::optional<double> slide() {
+    const Vec2 u = policy_.at_grid(pos_);
+    if (!(norm(u) > kFlat)) return std::nullopt;
+    const Vec2 along_x{u.x > 0 ? 1.0 : -1.0, 0.0};
+    const Vec2 along_y{0.0, u.y > 0 ? 1.0 : -1.0};
+    const bool x_first = std::abs(u.x) >= std::abs(u.y);
+    for (const Vec2 axis : {x_first ? along_x : along_y, x_first ? along_y : along_x}) {
+      if ((axis.x != 0.0 ? u.x : u.y) == 0.0) continue;
+      for (double h = options_.step_cells; h >= options_.min_step_cells; h *= 0.5) {
+        const Vec2 q = pos_ + h * axis;
+        if (!segment_clear(pos_, q)) continue;
+        accept(q);
+        ++out_.slide_steps;
+        return h;
+      }
     }
     return std::nullopt;
   }

@@ -22,6 +22,7 @@ struct TracedPath {
   std::vector<Vec2> points;
   bool reached_goal = false;
   int rk4_steps = 0;       ///< continuous steps on the interpolated policy
+  int slide_steps = 0;     ///< of those, steps along one axis past an obstacle corner
   int fallback_steps = 0;  ///< cell-to-cell steps of the descent fallback
 };
 

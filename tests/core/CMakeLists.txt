@@ -1,1 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
+ghpf_add_test(core_tests
+  test_grid.cpp
+  test_validate.cpp
+  test_solvers.cpp
+  test_potential_analytic.cpp
+  test_potential_properties.cpp
+  test_path.cpp
+  test_metrics.cpp
+  test_planner.cpp
+  LIBS ghpf::core)

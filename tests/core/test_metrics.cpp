@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: Apache-2.0
+// The evaluator against hand-computed paths.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "ghpf/metrics.hpp"
+#include "problems.hpp"
+
+namespace ghpf {
+namespace {
+
+TEST(Metrics, StraightLineAcrossBands) {
+  FitnessMap p = testing::uniform_map(4, 1, 1.0, 2.0);  // cells 2 m wide
+  p(0, 0) = 1.0;
+  p(1, 0) = 0.5;
+  p(2, 0) = 0.25;
+  p(3, 0) = 1.0;
+  // From x = 1 (middle of cell 0) to x = 7 (middle of cell 3): 1 m at P=1, 2 m at 0.5,
+  // 2 m at 0.25, 1 m at 1.
+  const std::vector<Vec2> path{{1.0, 1.0}, {7.0, 1.0}};
+  const PathMetrics m = evaluate_path(p, path);
+  EXPECT_DOUBLE_EQ(m.length, 6.0);
+  EXPECT_DOUBLE_EQ(m.risk, 1.0 + 4.0 + 8.0 + 1.0);
+  EXPECT_DOUBLE_EQ(m.min_fitness, 0.25);
+  EXPECT_DOUBLE_EQ(m.total_turning, 0.0);
+}
+
+TEST(Metrics, DiagonalSplitsAtEveryBoundary) {
+  FitnessMap p = testing::uniform_map(3, 3);
+  p(1, 1) = 0.5;
+  const std::vector<Vec2> path{{0.0, 0.0}, {3.0, 3.0}};
+  const PathMetrics m = evaluate_path(p, path);
+  const double cell = std::sqrt(2.0);
+  EXPECT_NEAR(m.length, 3 * cell, 1e-12);
+  EXPECT_NEAR(m.risk, cell + 2 * cell + cell, 1e-12);
+}
+
+TEST(Metrics, TurningAndCurvatureOfAnL) {
+  const FitnessMap p = testing::uniform_map(10, 10);
+  const std::vector<Vec2> path{{1, 1}, {5, 1}, {5, 3}};
+  const PathMetrics m = evaluate_path(p, path);
+  EXPECT_NEAR(m.total_turning, std::numbers::pi / 2, 1e-12);
+  EXPECT_NEAR(m.max_curvature, (std::numbers::pi / 2) / 3.0, 1e-12);  // mean of 4 m and 2 m
+  EXPECT_DOUBLE_EQ(m.length, 6.0);
+}
+
+TEST(Metrics, ForbiddenOrOutsideIsInfiniteRisk) {
+  FitnessMap p = testing::uniform_map(5, 5);
+  p(2, 2) = 0.0;
+  const std::vector<Vec2> through{{0.5, 2.5}, {4.5, 2.5}};
+  EXPECT_TRUE(std::isinf(evaluate_path(p, through).risk));
+  EXPECT_EQ(evaluate_path(p, through).min_fitness, 0.0);
+  const std::vector<Vec2> outside{{4.5, 4.5}, {6.0, 4.5}};
+  EXPECT_TRUE(std::isinf(evaluate_path(p, outside).risk));
+  const std::vector<Vec2> around{{0.5, 0.5}, {4.5, 0.5}};
+  EXPECT_DOUBLE_EQ(evaluate_path(p, around).risk, 4.0);
+}
+
+TEST(Metrics, DegenerateSegmentsAreIgnored) {
+  const FitnessMap p = testing::uniform_map(5, 5);
+  const std::vector<Vec2> path{{1, 1}, {1, 1}, {2, 1}, {2, 1}, {3, 1}};
+  const PathMetrics m = evaluate_path(p, path);
+  EXPECT_DOUBLE_EQ(m.length, 2.0);
+  EXPECT_DOUBLE_EQ(m.total_turning, 0.0);
+  EXPECT_EQ(m.points, 5u);
+}
+
+}  // namespace
+}  // namespace ghpf

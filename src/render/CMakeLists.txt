@@ -1,1 +1,20 @@
 # SPDX-License-Identifier: Apache-2.0
+# ghpf::render: pictures of plans (P, V, policy, paths) as RGB images. Rasterises on its own;
+# ghpf_io is linked only for the RgbImage type.
+add_library(ghpf_render
+  arrow.cpp
+  arrow_layer.cpp
+  canvas.cpp
+  colormap.cpp
+  contour_layer.cpp
+  disc.cpp
+  line.cpp
+  map_samples.cpp
+  mask.cpp
+  overlay_layer.cpp
+  picture_frame.cpp
+  plan_picture.cpp
+  shading_layer.cpp
+)
+add_library(ghpf::render ALIAS ghpf_render)
+target_link_libraries(ghpf_render PUBLIC ghpf_core ghpf_io PRIVATE ghpf_build_flags)

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "arrow_layer.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "arrow.hpp"
+#include "palette.hpp"
+
+namespace ghpf::render::detail {
+
+namespace {
+
+bool arrow_allowed(const FitnessMap& fitness, const Potential* potential, int i, int j) {
+  if (potential != nullptr) return is_admissible(potential->state(i, j));
+  return fitness(i, j) > 0.0;
+}
+
+}  // namespace
+
+void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fitness,
+                 const Potential* potential, const Field<Vec2>& policy, int spacing_px) {
+  const int stride = std::max(1, static_cast<int>(std::ceil(spacing_px / frame.scale() - 1e-9)));
+  const double length = 0.62 * spacing_px;
+  const double head = std::max(3.0, 0.38 * length);
+  const double shaft = std::clamp(0.05 * spacing_px, 1.0, 2.5);
+  const GridGeometry& g = frame.geometry();
+  // Rows counted from the north edge so the top-left arrow sits half a stride from the corner,
+  // as the eye reads the picture.
+  for (int row = stride / 2; row < g.ny; row += stride) {
+    const int j = g.ny - 1 - row;
+    for (int i = stride / 2; i < g.nx; i += stride) {
+      if (!arrow_allowed(fitness, potential, i, j)) continue;
+      const Vec2 u = policy(i, j);
+      const double n = norm(u);
+      if (!std::isfinite(n) || n == 0.0) continue;
+      // World y is north, picture y is down: flip the y component.
+      const Vec2 dir{u.x / n, -u.y / n};
+      const Vec2 centre = frame.grid_to_pixel({i + 0.5, j + 0.5});
+      const Vec2 tail = centre - (0.5 * length) * dir;
+      const Vec2 tip = centre + (0.5 * length) * dir;
+      // The halo is the same arrow grown by about a pixel all round.
+      paint(canvas, arrow_mask(canvas, tail - dir, tip + 1.5 * dir, shaft + 2.0, head + 3.0),
+            kArrowHalo, kArrowHaloOpacity);
+      paint(canvas, arrow_mask(canvas, tail, tip, shaft, head), kArrow, kArrowOpacity);
+    }
+  }
+}
+
+}  // namespace ghpf::render::detail

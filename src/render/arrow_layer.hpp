@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: Apache-2.0
+// Policy arrows on a regular grid.
+#pragma once
+
+#include "canvas.hpp"
+#include "ghpf/grid.hpp"
+#include "ghpf/potential.hpp"
+#include "picture_frame.hpp"
+
+namespace ghpf::render::detail {
+
+/// Draws the direction of u at the centres of every k-th cell in both directions, with k the
+/// smallest stride that puts arrows at least spacing_px apart, all of one length. Cells with
+/// u = 0 or non-finite, forbidden or excluded cells (P = 0 cells without a potential) get none.
+void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fitness,
+                 const Potential* potential, const Field<Vec2>& policy, int spacing_px);
+
+}  // namespace ghpf::render::detail

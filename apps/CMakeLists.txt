@@ -1,1 +1,21 @@
 # SPDX-License-Identifier: Apache-2.0
+# The ghpf command-line tool: one file per subcommand, main.cpp dispatches (docs/cli.md).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+
+add_executable(ghpf
+  main.cpp
+  cli_error.cpp
+  cli_values.cpp
+  interrupt.cpp
+  plan_command.cpp
+  plan_report.cpp
+  progress.cpp
+)
+set_target_properties(ghpf PROPERTIES OUTPUT_NAME ghpf)
+# The version shown by `ghpf --version` comes from project(VERSION ...), never from a header.
+target_compile_definitions(ghpf PRIVATE GHPF_VERSION="${PROJECT_VERSION}")
+target_link_libraries(ghpf PRIVATE
+  ghpf::core ghpf::io ghpf::render
+  CLI11::CLI11 nlohmann_json::nlohmann_json
+  ghpf_build_flags)

@@ -1,1 +1,210 @@
 # SPDX-License-Identifier: Apache-2.0
+# End-to-end tests of the ghpf binary: one ctest case per row of the exit-code table in
+# docs/cli.md, plus the outputs of a successful plan. Each case runs expect.cmake.
+
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(gen ${CMAKE_CURRENT_BINARY_DIR}/gen)
+file(MAKE_DIRECTORY ${gen})
+
+# ---- broken and oversized inputs, written at configure time (no binary files in git) ------------
+file(WRITE ${gen}/garbage.yaml "image: [unclosed\n  resolution: : :\n")
+file(WRITE ${gen}/no_resolution.yaml "image: ${data}/wall_gap.pgm\norigin: [0, 0, 0]\n")
+file(WRITE ${gen}/missing_image.yaml
+     "image: not_there.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
+     "occupied_thresh: 0.65\nfree_thresh: 0.25\n")
+file(WRITE ${gen}/truncated.pgm "P5\n20 12\n255\nonly a few bytes")
+file(WRITE ${gen}/garbage.pgm "P5\n20 twelve\n255\n")
+string(ASCII 137 80 78 71 13 10 26 10 png_signature)
+file(WRITE ${gen}/garbage.png "${png_signature}this is not a chunk stream")
+file(WRITE ${gen}/garbage.map "type octile\nheight 3\nwidth 4\nmap\n....\n..\n")
+file(WRITE ${gen}/garbage.npy "this is not a NumPy file\n")
+file(WRITE ${gen}/garbage.scen "version 1\n0\twall_gap.map\ttwenty\n")
+# A header claiming 200000 x 200000 cells (4e10): must be refused before allocating.
+file(WRITE ${gen}/huge.pgm "P5\n200000 200000\n255\n")
+# An open 600 x 600 field: a CG solve to 1e-14 takes seconds, long enough to be interrupted.
+string(REPEAT "." 600 row)
+string(REPEAT "${row}\n" 600 rows)
+file(WRITE ${gen}/open_600.map "type octile\nheight 600\nwidth 600\nmap\n${rows}")
+
+# ghpf_cli_test(NAME EXIT code ARGS args... [STDERR regex] [STDOUT regex] [CREATES files...]
+#   [ABSENT files...] [JSON_KEYS keys...] [FILE_JSON file key...] [MAGIC file hex...]
+#   [FILE_REGEX file regex...] [WRAP command...] [ALLOW_STDERR] [ALLOW_STDOUT])
+# Output file names are relative to a fresh folder that is also the working directory.
+# Every failing case also checks that stderr is exactly one `ghpf: error:` line and (without
+# --json) stdout is empty; every passing case that stderr is empty unless ALLOW_STDERR.
+function(ghpf_cli_test name)
+  cmake_parse_arguments(T "ALLOW_STDERR;ALLOW_STDOUT" "EXIT;STDERR;STDOUT"
+                        "ARGS;CREATES;ABSENT;JSON_KEYS;FILE_JSON;MAGIC;FILE_REGEX;WRAP" ${ARGN})
+  set(defs -DGHPF=$<TARGET_FILE:ghpf> -DEXIT=${T_EXIT}
+           -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${name})
+  foreach(var ARGS CREATES ABSENT JSON_KEYS FILE_JSON MAGIC FILE_REGEX WRAP)
+    list(JOIN T_${var} "|" joined)
+    list(APPEND defs "-D${var}=${joined}")
+  endforeach()
+  if(NOT T_EXIT EQUAL 0)
+    list(APPEND defs -DONE_LINE_STDERR=ON)
+    if(NOT DEFINED T_STDERR)
+      set(T_STDERR ".")
+    endif()
+    set(T_STDERR "^ghpf: error: .*${T_STDERR}")
+    if(NOT T_ALLOW_STDOUT)
+      list(APPEND defs -DEMPTY_STDOUT=ON)
+    endif()
+  elseif(NOT T_ALLOW_STDERR)
+    list(APPEND defs -DEMPTY_STDERR=ON)
+  endif()
+  if(DEFINED T_STDERR)
+    list(APPEND defs "-DSTDERR_REGEX=${T_STDERR}")
+  endif()
+  if(DEFINED T_STDOUT)
+    list(APPEND defs "-DSTDOUT_REGEX=${T_STDOUT}")
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 20 LABELS cli)
+endfunction()
+
+# A problem that has a path: west room to east room through the gap (docs/cli.md examples).
+set(yaml ${data}/wall_gap.yaml)
+set(ok_ends --start -0.75,-0.35 --goal 0.75,-0.35)
+
+# ---- 0: success -------------------------------------------------------------------------------
+ghpf_cli_test(version EXIT 0 ARGS --version STDOUT "^ghpf ${PROJECT_VERSION}\n$")
+ghpf_cli_test(help EXIT 0 ARGS --help STDOUT "plan")
+ghpf_cli_test(plan_help EXIT 0 ARGS plan --help STDOUT "--start-cell.*--scen.*--potential")
+ghpf_cli_test(summary EXIT 0 ARGS plan --map ${yaml} ${ok_ends}
+  STDOUT "^ghpf: path [0-9.]+ m, risk [0-9.]+ m, min P [0-9.]+, [0-9]+ iterations \\(mg\\), residual [-+.e0-9]+, [0-9]+ cells excluded, solve [0-9.]+ s, trace [0-9.]+ s, total [0-9.]+ s\n$")
+ghpf_cli_test(path_json EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --path path.json --frame-id odom
+  CREATES path.json
+  FILE_JSON path.json schema path.json poses.0.pose.position.x path.json header.frame_id
+  FILE_REGEX path.json "odom")
+ghpf_cli_test(path_csv EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --path path.csv
+  CREATES path.csv FILE_REGEX path.csv "^x,y$" path.csv "^-?[0-9.]+,-?[0-9.]+$")
+ghpf_cli_test(fields EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --potential V.npy --policy U.npy
+  CREATES V.npy V.npy.json U.npy U.npy.json
+  MAGIC V.npy 934e554d5059 U.npy 934e554d5059
+  FILE_REGEX V.npy "'shape': \\(12, 20\\)" U.npy "'shape': \\(12, 20, 2\\)"
+             V.npy.json "potential V" U.npy.json "1/m"
+  FILE_JSON V.npy.json schema U.npy.json resolution)
+ghpf_cli_test(png EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --png plan.png --png-size 200 --contours 4
+  CREATES plan.png MAGIC plan.png 89504e470d0a1a0a)
+ghpf_cli_test(png_no_arrows EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --png plan.png --no-arrows --png-size 200
+  --contours 0 CREATES plan.png MAGIC plan.png 89504e470d0a1a0a)
+ghpf_cli_test(json EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --json --path p.json CREATES p.json
+  STDOUT "^{[^\n]*}\n$"
+  JSON_KEYS length_m risk min_fitness total_turning_rad max_curvature_per_m points reached_goal
+            iterations solver relative_residual converged unknowns excluded_cells forbidden_cells
+            fallback_steps times.solve_s times.trace_s times.total_s times.load_s map.nx map.ny
+            map.resolution map.origin start.x start.y start.cell goal.cell outputs.path)
+ghpf_cli_test(image_cells EXIT 0
+  ARGS plan --map ${data}/wall_gap.pgm --resolution 0.5 --origin 10,20 --start-cell 2,2
+       --goal-cell 17,2 --json
+  STDOUT "\"resolution\":0.5" JSON_KEYS length_m)
+ghpf_cli_test(movingai_scen EXIT 0
+  ARGS plan --map ${data}/wall_gap.map --scen ${data}/wall_gap.scen --scen-index 1 --json
+  STDOUT "\"start\":{[^}]*\"cell\":\\[1,10\\]" JSON_KEYS length_m)
+ghpf_cli_test(npy_map EXIT 0 ARGS plan --map ${data}/open_4x6.npy --start-cell 0,0 --goal-cell 5,3)
+ghpf_cli_test(solver_cg EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --solver cg --tol 1e-8
+  STDOUT "iterations \\(cg\\)")
+ghpf_cli_test(floor EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --floor 0.01)
+ghpf_cli_test(quiet EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --quiet STDOUT "^$")
+ghpf_cli_test(progress_json_lines EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --progress
+  ALLOW_STDERR STDERR "{\"event\":\"solved\"")
+
+# ---- 2: usage ---------------------------------------------------------------------------------
+ghpf_cli_test(usage_no_subcommand EXIT 2 ARGS STDERR "subcommand")
+ghpf_cli_test(usage_missing_map EXIT 2 ARGS plan --start-cell 1,1 --goal-cell 2,2 STDERR "--map")
+ghpf_cli_test(usage_start_and_start_cell EXIT 2
+  ARGS plan --map ${yaml} --start 0,0 --start-cell 1,1 --goal-cell 2,2 STDERR "excludes")
+ghpf_cli_test(usage_no_goal EXIT 2 ARGS plan --map ${yaml} --start-cell 1,1 STDERR "--goal")
+ghpf_cli_test(usage_bad_number EXIT 2 ARGS plan --map ${yaml} --start 1,x --goal 0,0
+  STDERR "--start: expected X,Y in metres, got '1,x'")
+ghpf_cli_test(usage_bad_cell EXIT 2 ARGS plan --map ${yaml} --start-cell 1.5,2 --goal-cell 3,3
+  STDERR "--start-cell: expected I,J")
+ghpf_cli_test(usage_unknown_solver EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --solver amg
+  STDERR "--solver")
+ghpf_cli_test(usage_bad_tolerance EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --tol -1 STDERR "--tol")
+ghpf_cli_test(usage_unknown_option EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --frobnicate)
+ghpf_cli_test(usage_bad_path_extension EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --path x.txt
+  STDERR "--path: 'x.txt' must end in .json or .csv" ABSENT x.txt)
+ghpf_cli_test(usage_bad_png_extension EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --png x.jpg
+  STDERR "--png" ABSENT x.jpg)
+ghpf_cli_test(usage_same_output EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --potential a.npy
+  --policy a.npy STDERR "both write" ABSENT a.npy)
+ghpf_cli_test(usage_needs_png EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --no-arrows STDERR "--png")
+ghpf_cli_test(usage_scen_index EXIT 2
+  ARGS plan --map ${data}/wall_gap.map --scen ${data}/wall_gap.scen --scen-index 7
+  STDERR "--scen-index 7")
+ghpf_cli_test(usage_json_error EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --path x.txt --json
+  ALLOW_STDOUT STDOUT "^{\"error\":\"usage\",\"message\":[^\n]*}\n$" JSON_KEYS error message)
+
+# ---- 3: io ------------------------------------------------------------------------------------
+ghpf_cli_test(io_missing_map EXIT 3 ARGS plan --map no_such_map.yaml ${ok_ends}
+  STDERR "no_such_map.yaml")
+ghpf_cli_test(io_missing_image EXIT 3 ARGS plan --map ${gen}/missing_image.yaml ${ok_ends}
+  STDERR "not_there.pgm")
+ghpf_cli_test(io_missing_scen EXIT 3 ARGS plan --map ${data}/wall_gap.map --scen no_such.scen
+  STDERR "no_such.scen")
+ghpf_cli_test(io_output_folder EXIT 3 ARGS plan --map ${yaml} ${ok_ends} --path no_dir/p.json
+  STDERR "folder 'no_dir' does not exist")
+
+# ---- 4: format --------------------------------------------------------------------------------
+ghpf_cli_test(format_yaml_garbage EXIT 4 ARGS plan --map ${gen}/garbage.yaml ${ok_ends}
+  STDERR "garbage.yaml")
+ghpf_cli_test(format_yaml_missing_key EXIT 4 ARGS plan --map ${gen}/no_resolution.yaml ${ok_ends}
+  STDERR "resolution")
+ghpf_cli_test(format_pgm_truncated EXIT 4 ARGS plan --map ${gen}/truncated.pgm --start-cell 1,1
+  --goal-cell 2,2 STDERR "truncated.pgm")
+ghpf_cli_test(format_pgm_garbage EXIT 4 ARGS plan --map ${gen}/garbage.pgm --start-cell 1,1
+  --goal-cell 2,2 STDERR "garbage.pgm")
+ghpf_cli_test(format_png_garbage EXIT 4 ARGS plan --map ${gen}/garbage.png --start-cell 1,1
+  --goal-cell 2,2 STDERR "garbage.png")
+ghpf_cli_test(format_map_garbage EXIT 4 ARGS plan --map ${gen}/garbage.map --start-cell 1,1
+  --goal-cell 2,2 STDERR "garbage.map")
+ghpf_cli_test(format_npy_garbage EXIT 4 ARGS plan --map ${gen}/garbage.npy --start-cell 1,1
+  --goal-cell 2,2 STDERR "garbage.npy")
+ghpf_cli_test(format_scen_garbage EXIT 4 ARGS plan --map ${data}/wall_gap.map
+  --scen ${gen}/garbage.scen STDERR "garbage.scen")
+
+# ---- 5: invalid map ---------------------------------------------------------------------------
+foreach(bad nan inf negative above_one)
+  ghpf_cli_test(invalid_map_${bad} EXIT 5 ARGS plan --map ${data}/${bad}.npy --start-cell 0,0
+    --goal-cell 5,3 STDERR "${bad}.npy")
+endforeach()
+
+# ---- 6: invalid problem -----------------------------------------------------------------------
+ghpf_cli_test(problem_start_outside EXIT 6 ARGS plan --map ${yaml} --start 5,5 --goal 0.75,-0.35
+  STDERR "start")
+ghpf_cli_test(problem_goal_cell_outside EXIT 6 ARGS plan --map ${yaml} --start-cell 2,2
+  --goal-cell 20,0 STDERR "goal cell \\(20, 0\\) is outside the map \\(20 x 12 cells\\)")
+ghpf_cli_test(problem_start_forbidden EXIT 6 ARGS plan --map ${yaml} --start-cell 10,0
+  --goal-cell 17,2 STDERR "start")
+ghpf_cli_test(problem_goal_forbidden EXIT 6 ARGS plan --map ${yaml} --start-cell 2,2
+  --goal-cell 10,5 STDERR "goal")
+ghpf_cli_test(problem_same_cell EXIT 6 ARGS plan --map ${yaml} --start -0.78,-0.38
+  --goal -0.72,-0.32)
+ghpf_cli_test(problem_scen_other_map EXIT 6 ARGS plan --map ${data}/open_4x6.npy
+  --scen ${data}/wall_gap.scen STDERR "20 x 12 map")
+# A failing run writes nothing, even the outputs it could have written.
+ghpf_cli_test(problem_no_partial_outputs EXIT 6 ARGS plan --map ${yaml} --start-cell 2,2
+  --goal-cell 10,5 --png out.png --path out.json --potential V.npy
+  ABSENT out.png out.json V.npy V.npy.json)
+ghpf_cli_test(problem_json_error EXIT 6 ARGS plan --map ${yaml} --start-cell 10,0 --goal-cell 17,2
+  --json ALLOW_STDOUT STDOUT "\"error\":\"invalid_problem\"" JSON_KEYS message)
+
+# ---- 7 .. 10 ----------------------------------------------------------------------------------
+ghpf_cli_test(no_path EXIT 7 ARGS plan --map ${data}/two_rooms.map --start-cell 2,2
+  --goal-cell 17,2 --path p.json ABSENT p.json)
+ghpf_cli_test(too_large EXIT 8 ARGS plan --map ${gen}/huge.pgm --start-cell 1,1 --goal-cell 2,2
+  STDERR "huge.pgm")
+set_tests_properties(cli.too_large PROPERTIES TIMEOUT 5)
+ghpf_cli_test(not_converged EXIT 9 ARGS plan --map ${yaml} ${ok_ends} --solver cg --max-iter 1
+  --path p.json ABSENT p.json STDERR "did not converge")
+find_program(GHPF_TIMEOUT_PROGRAM timeout)
+if(GHPF_TIMEOUT_PROGRAM)
+  # SIGINT after 0.5 s, mid-solve; --preserve-status passes ghpf's own exit code through.
+  ghpf_cli_test(cancelled EXIT 10
+    WRAP ${GHPF_TIMEOUT_PROGRAM} --signal=INT --preserve-status 0.5
+    ARGS plan --map ${gen}/open_600.map --start-cell 0,0 --goal-cell 599,599 --solver cg
+         --tol 1e-14 --max-iter 100000000 --png p.png ABSENT p.png)
+endif()

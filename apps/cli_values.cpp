@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "cli_values.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <system_error>
+
+#include "ghpf/error.hpp"
+
+namespace ghpf::cli {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+// from_chars rather than stod: it neither skips garbage nor depends on the C locale, so
+// "1,x" and "1.5e" are rejected instead of being read as 1 and 1.5.
+template <class T>
+std::optional<T> parse_number(std::string_view s) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  T value{};
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (s.empty() || ec != std::errc{} || end != s.data() + s.size()) return std::nullopt;
+  return value;
+}
+
+template <class T>
+std::pair<T, T> parse_pair(std::string_view text, std::string_view option, const char* shape) {
+  const auto usage = [&] {
+    return Error(ErrorCode::kUsage,
+                 std::string(option) + ": expected " + shape + ", got '" + std::string(text) + "'");
+  };
+  const std::size_t comma = text.find(',');
+  if (comma == std::string_view::npos) throw usage();
+  const auto a = parse_number<T>(text.substr(0, comma));
+  const auto b = parse_number<T>(text.substr(comma + 1));
+  if (!a || !b) throw usage();
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(*a) || !std::isfinite(*b)) throw usage();
+  }
+  return {*a, *b};
+}
+
+}  // namespace
+
+Vec2 parse_point(std::string_view text, std::string_view option) {
+  const auto [x, y] = parse_pair<double>(text, option, "X,Y in metres");
+  return {x, y};
+}
+
+CellIndex parse_cell(std::string_view text, std::string_view option) {
+  const auto [i, j] = parse_pair<int>(text, option, "I,J (column, row from the south)");
+  return {i, j};
+}
+
+std::string lower_extension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+void check_output_file(const std::filesystem::path& file, std::string_view option,
+                       std::initializer_list<std::string_view> extensions) {
+  const std::string ext = lower_extension(file);
+  if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end()) {
+    std::string allowed;
+    for (std::string_view e : extensions)
+      allowed += (allowed.empty() ? "" : " or ") + std::string(e);
+    throw Error(ErrorCode::kUsage,
+                std::string(option) + ": '" + file.string() + "' must end in " + allowed);
+  }
+  // The writers are atomic, but finding a missing folder only after a long solve wastes it.
+  std::error_code ec;
+  const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
+  if (!std::filesystem::is_directory(folder, ec)) {
+    throw Error(ErrorCode::kIo, std::string(option) + ": cannot write '" + file.string() +
+                                    "': folder '" + folder.string() + "' does not exist");
+  }
+  if (std::filesystem::is_directory(file, ec)) {
+    throw Error(ErrorCode::kIo,
+                std::string(option) + ": cannot write '" + file.string() + "': it is a folder");
+  }
+}
+
+}  // namespace ghpf::cli

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: Apache-2.0
+// Option values that CLI11 cannot check alone: "X,Y" pairs and output file names.
+#pragma once
+
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+
+#include "ghpf/grid.hpp"
+
+namespace ghpf::cli {
+
+/// "X,Y" in metres (finite numbers, spaces allowed around them). Error(kUsage) naming `option`.
+Vec2 parse_point(std::string_view text, std::string_view option);
+
+/// "I,J" as integers (column, row from the south). Error(kUsage) naming `option`.
+CellIndex parse_cell(std::string_view text, std::string_view option);
+
+/// Checks, before any work is done, that `file` can be written as the output of `option`: its
+/// extension is one of `extensions` (lower case, with the dot; compared case-insensitively) or
+/// Error(kUsage); its folder exists and `file` is not a folder, or Error(kIo).
+void check_output_file(const std::filesystem::path& file, std::string_view option,
+                       std::initializer_list<std::string_view> extensions);
+
+/// Lower-case extension with the dot (".json"), "" if none.
+std::string lower_extension(const std::filesystem::path& file);
+
+}  // namespace ghpf::cli

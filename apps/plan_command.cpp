@@ -1,0 +1,451 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "plan_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "cli_values.hpp"
+#include "ghpf/error.hpp"
+#include "ghpf/io/image.hpp"
+#include "ghpf/io/movingai.hpp"
+#include "ghpf/io/npy.hpp"
+#include "ghpf/io/path_io.hpp"
+#include "ghpf/planner.hpp"
+#include "ghpf/policy.hpp"
+#include "ghpf/render/plan_picture.hpp"
+#include "ghpf/solver.hpp"
+#include "plan_report.hpp"
+#include "progress.hpp"
+
+namespace ghpf::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// CLI11's PositiveNumber reports "not in range 0 to 1.79769e+308"; say it plainly instead.
+const CLI::Validator kPositive(
+    [](const std::string& text) {
+      double value = 0.0;
+      const bool ok = CLI::detail::lexical_cast(text, value) && value > 0.0 && std::isfinite(value);
+      return ok ? std::string() : "must be a positive number, got '" + text + "'";
+    },
+    "POSITIVE");
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// ---- before any work: the command line on its own ----------------------------------------
+
+/// Start and goal as typed: a world point, a cell, or neither (then the scenario gives them).
+struct EndSpec {
+  std::optional<Vec2> point;
+  std::optional<CellIndex> cell;
+};
+
+EndSpec parse_end(const std::string& point, const std::string& cell, const char* name) {
+  EndSpec spec;
+  if (!point.empty()) spec.point = parse_point(point, std::string("--") + name);
+  if (!cell.empty()) spec.cell = parse_cell(cell, std::string("--") + name + "-cell");
+  return spec;
+}
+
+void require_one(const EndSpec& spec, const char* name) {
+  if (!spec.point && !spec.cell) {
+    throw Error(ErrorCode::kUsage, std::string("plan: give --") + name + " X,Y or --" + name +
+                                       "-cell I,J (or --scen FILE)");
+  }
+}
+
+/// Every output file with the option that names it, sidecars included, so that two outputs
+/// can never overwrite each other.
+std::vector<std::pair<std::string, fs::path>> planned_files(const PlanArgs& a) {
+  std::vector<std::pair<std::string, fs::path>> files;
+  if (!a.path_file.empty()) files.emplace_back("--path", a.path_file);
+  if (!a.potential_file.empty()) {
+    files.emplace_back("--potential", a.potential_file);
+    files.emplace_back("--potential (sidecar)", io::sidecar_path(a.potential_file));
+  }
+  if (!a.policy_file.empty()) {
+    files.emplace_back("--policy", a.policy_file);
+    files.emplace_back("--policy (sidecar)", io::sidecar_path(a.policy_file));
+  }
+  if (!a.png_file.empty()) files.emplace_back("--png", a.png_file);
+  return files;
+}
+
+void check_distinct(const PlanArgs& a) {
+  const auto files = planned_files(a);
+  std::map<fs::path, std::string> seen;
+  std::error_code ec;
+  for (const auto& [option, file] : files) {
+    const fs::path key = fs::absolute(file, ec).lexically_normal();
+    const auto [it, fresh] = seen.emplace(key, option);
+    if (!fresh) {
+      throw Error(ErrorCode::kUsage,
+                  option + " and " + it->second + " both write '" + file.string() + "'");
+    }
+    if (fs::exists(file, ec) && fs::equivalent(file, a.map, ec)) {
+      throw Error(ErrorCode::kUsage, option + " would overwrite the input map '" + a.map + "'");
+    }
+  }
+}
+
+void check_outputs(const PlanArgs& a) {
+  if (!a.path_file.empty()) check_output_file(a.path_file, "--path", {".json", ".csv"});
+  if (!a.potential_file.empty()) check_output_file(a.potential_file, "--potential", {".npy"});
+  if (!a.policy_file.empty()) check_output_file(a.policy_file, "--policy", {".npy"});
+  if (!a.png_file.empty()) check_output_file(a.png_file, "--png", {".png"});
+  check_distinct(a);
+}
+
+io::MapFormat map_format(const std::string& name) {
+  static const std::map<std::string, io::MapFormat> kFormats = {
+      {"auto", io::MapFormat::kAuto},
+      {"nav2", io::MapFormat::kNav2Yaml},
+      {"image", io::MapFormat::kImage},
+      {"movingai", io::MapFormat::kMovingAi},
+      {"npy", io::MapFormat::kNpy}};
+  return kFormats.at(name);  // CLI11 has checked the name
+}
+
+io::MapLoadOptions load_options(const PlanArgs& a) {
+  io::MapLoadOptions options;
+  options.format = map_format(a.map_format);
+  options.unknown_fitness = a.unknown_fitness;
+  if (a.resolution > 0.0) options.resolution = a.resolution;
+  if (!a.origin.empty()) options.origin = parse_point(a.origin, "--origin");
+  return options;
+}
+
+/// The command line, checked: what it says about start, goal and map, outputs validated.
+struct Request {
+  EndSpec start;
+  EndSpec goal;
+  io::MapLoadOptions map_options;
+};
+
+Request check_request(const PlanArgs& a) {
+  Request r{parse_end(a.start, a.start_cell, "start"), parse_end(a.goal, a.goal_cell, "goal"),
+            load_options(a)};
+  if (a.scen.empty()) {
+    require_one(r.start, "start");
+    require_one(r.goal, "goal");
+  }
+  check_outputs(a);
+  return r;
+}
+
+// ---- start and goal on the loaded map ---------------------------------------------------------
+
+Endpoint at_cell(const GridGeometry& g, CellIndex cell, const char* name) {
+  if (!g.contains(cell)) {
+    throw Error(ErrorCode::kInvalidProblem, std::string(name) + " cell (" + std::to_string(cell.i) +
+                                                ", " + std::to_string(cell.j) +
+                                                ") is outside the map (" + std::to_string(g.nx) +
+                                                " x " + std::to_string(g.ny) + " cells)");
+  }
+  return {g.cell_center(cell), cell};
+}
+
+Endpoint resolve(const GridGeometry& g, const EndSpec& spec, const char* name) {
+  if (spec.cell) return at_cell(g, *spec.cell, name);
+  return {*spec.point, locate(g, *spec.point, name)};
+}
+
+std::pair<Endpoint, Endpoint> from_scenario(const PlanArgs& a, const GridGeometry& g) {
+  const auto entries = io::read_movingai_scen(a.scen);
+  if (a.scen_index < 0 || static_cast<std::size_t>(a.scen_index) >= entries.size()) {
+    throw Error(ErrorCode::kUsage, "--scen-index " + std::to_string(a.scen_index) + ": '" + a.scen +
+                                       "' has problems 0.." +
+                                       std::to_string(static_cast<long>(entries.size()) - 1));
+  }
+  const io::ScenarioEntry& e = entries[static_cast<std::size_t>(a.scen_index)];
+  if (e.width != g.nx || e.height != g.ny) {
+    throw Error(ErrorCode::kInvalidProblem, "'" + a.scen + "' is for a " + std::to_string(e.width) +
+                                                " x " + std::to_string(e.height) + " map, but '" +
+                                                a.map + "' is " + std::to_string(g.nx) + " x " +
+                                                std::to_string(g.ny));
+  }
+  return {at_cell(g, io::scenario_start_cell(e), "start"),
+          at_cell(g, io::scenario_goal_cell(e), "goal")};
+}
+
+std::pair<Endpoint, Endpoint> endpoints(const PlanArgs& a, const Request& r,
+                                        const GridGeometry& g) {
+  if (!a.scen.empty()) return from_scenario(a, g);
+  return {resolve(g, r.start, "start"), resolve(g, r.goal, "goal")};
+}
+
+// ---- the solve ------------------------------------------------------------------------------
+
+PlanOptions plan_options(const PlanArgs& a) {
+  PlanOptions options;
+  options.potential.floor = a.floor;
+  options.potential.solver = a.solver;
+  options.potential.solver_params.rel_tol = a.tolerance;
+  options.potential.solver_params.max_iterations = a.max_iterations;
+  return options;
+}
+
+void require_converged(const SolveReport& r, const PlanArgs& a) {
+  if (r.converged) return;
+  char residual[64];
+  std::snprintf(residual, sizeof residual, "%.2e (tolerance %.1e)", r.relative_residual,
+                a.tolerance);
+  throw Error(ErrorCode::kNotConverged, "solver " + r.solver +
+                                            " did not converge: relative residual " + residual +
+                                            " after " + std::to_string(r.iterations) +
+                                            " iterations; raise --max-iter or --tol");
+}
+
+void require_reached(const TracedPath& path) {
+  // trace_path guarantees arrival from any admissible start; failing that is a bug of ghpf.
+  if (!path.reached_goal) {
+    throw Error(ErrorCode::kInternal, "the traced path stopped before the goal (" +
+                                          std::to_string(path.points.size()) + " points)");
+  }
+}
+
+PlanResult solve(const PlanArgs& a, const FitnessMap& p, const Endpoint& start,
+                 const Endpoint& goal, ProgressReporter& progress, std::stop_token stop) {
+  SolveControl control;
+  control.progress = [&progress](int it, double residual) { progress.iteration(it, residual); };
+  control.stop = std::move(stop);
+  PlanResult result = plan(p, start.point, goal.point, plan_options(a), control);
+  progress.solved(result.potential.report);
+  require_converged(result.potential.report, a);
+  require_reached(result.path);
+  return result;
+}
+
+// ---- outputs: everything computed first, then each file written atomically ------------------
+
+struct Products {
+  std::optional<Field<Vec2>> policy;
+  std::optional<io::RgbImage> picture;
+};
+
+Products make_products(const PlanArgs& a, const FitnessMap& p, const PlanResult& r,
+                       const Endpoint& start, const Endpoint& goal) {
+  Products out;
+  const bool arrows = !a.png_file.empty() && !a.no_arrows;
+  if (!a.policy_file.empty() || arrows) out.policy = PolicyField(r.potential).at_cell_centres();
+  if (a.png_file.empty()) return out;
+  render::PlanScene scene;
+  scene.fitness = &p;
+  scene.potential = &r.potential;
+  scene.policy = arrows ? &*out.policy : nullptr;
+  scene.paths.push_back(r.path.points);
+  scene.starts.push_back(start.point);
+  scene.goals.push_back(goal.point);
+  render::PictureOptions options;
+  options.max_side_px = a.png_size;
+  options.contour_count = a.contours;
+  options.arrows = arrows;
+  out.picture = render::draw_plan(scene, options);
+  return out;
+}
+
+std::vector<double> flatten(const Field<Vec2>& u) {
+  std::vector<double> data;
+  data.reserve(2 * u.size());
+  for (const Vec2& v : u.values()) {
+    data.push_back(v.x);
+    data.push_back(v.y);
+  }
+  return data;
+}
+
+using Written = std::vector<std::pair<std::string, std::string>>;
+
+void write_fields(const PlanArgs& a, const PlanResult& r, const Products& products,
+                  Written& written) {
+  const GridGeometry& g = r.potential.v.geometry();
+  const auto ny = static_cast<std::size_t>(g.ny);
+  const auto nx = static_cast<std::size_t>(g.nx);
+  if (!a.potential_file.empty()) {
+    io::write_npy(a.potential_file, r.potential.v.storage(), {ny, nx});
+    io::write_grid_sidecar(a.potential_file, g, {ny, nx},
+                           "potential V (dimensionless, V(start)=1, V(goal)=0)", "1");
+    written.emplace_back("potential", a.potential_file);
+    written.emplace_back("potential_sidecar", io::sidecar_path(a.potential_file).string());
+  }
+  if (!a.policy_file.empty()) {
+    io::write_npy(a.policy_file, flatten(*products.policy), {ny, nx, 2});
+    io::write_grid_sidecar(a.policy_file, g, {ny, nx, 2},
+                           "policy u = -grad V at cell centres, [u_x, u_y]", "1/m");
+    written.emplace_back("policy", a.policy_file);
+    written.emplace_back("policy_sidecar", io::sidecar_path(a.policy_file).string());
+  }
+}
+
+Written write_outputs(const PlanArgs& a, const PlanResult& r, const Products& products) {
+  Written written;
+  if (!a.path_file.empty()) {
+    io::write_path(a.path_file, r.path.points, a.frame_id);
+    written.emplace_back("path", a.path_file);
+  }
+  write_fields(a, r, products, written);
+  if (products.picture) {
+    io::write_png(a.png_file, *products.picture);
+    written.emplace_back("png", a.png_file);
+  }
+  return written;
+}
+
+void print_report(const PlanArgs& a, const PlanReport& report) {
+  if (a.json) {
+    std::cout << summary_json(report) << '\n';
+  } else if (!a.quiet) {
+    std::cout << summary_line(report) << '\n';
+  }
+}
+
+}  // namespace
+
+// ---- the command line ---------------------------------------------------------------------
+
+PlanCommand::PlanCommand(CLI::App& app) {
+  command_ = app.add_subcommand("plan", "Plan a path on a map with the gamma-harmonic potential");
+  command_->footer("Exit codes and output formats: docs/cli.md");
+  add_map_options();
+  add_problem_options();
+  add_solver_options();
+  add_output_options();
+}
+
+void PlanCommand::add_map_options() {
+  command_->add_option("--map", args_.map, "Map: nav2 .yaml, image .pgm/.png, MovingAI .map, .npy")
+      ->required()
+      ->type_name("MAP");
+  command_->add_option("--map-format", args_.map_format, "Map kind; auto = by extension")
+      ->check(CLI::IsMember({"auto", "nav2", "image", "movingai", "npy"}, CLI::ignore_case))
+      ->capture_default_str()
+      ->type_name("FORMAT");
+  command_->add_option("--resolution", args_.resolution, "Metres per cell (images and .npy)")
+      ->check(kPositive)
+      ->type_name("R");
+  command_->add_option("--origin", args_.origin, "Lower-left corner of cell (0,0), metres")
+      ->type_name("X,Y");
+  command_->add_option("--unknown", args_.unknown_fitness, "P of nav2 unknown cells")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str()
+      ->type_name("P");
+}
+
+void PlanCommand::add_problem_options() {
+  auto* start =
+      command_->add_option("--start", args_.start, "Start in world metres")->type_name("X,Y");
+  auto* start_cell = command_
+                         ->add_option("--start-cell", args_.start_cell,
+                                      "Start cell: column I, row J from the south edge")
+                         ->type_name("I,J");
+  auto* goal = command_->add_option("--goal", args_.goal, "Goal in world metres")->type_name("X,Y");
+  auto* goal_cell = command_
+                        ->add_option("--goal-cell", args_.goal_cell,
+                                     "Goal cell: column I, row J from the south edge")
+                        ->type_name("I,J");
+  start->excludes(start_cell);
+  goal->excludes(goal_cell);
+  auto* scen =
+      command_
+          ->add_option("--scen", args_.scen, "MovingAI .scen file: start and goal from problem K")
+          ->type_name("FILE")
+          ->excludes(start)
+          ->excludes(start_cell)
+          ->excludes(goal)
+          ->excludes(goal_cell);
+  command_->add_option("--scen-index", args_.scen_index, "Problem of --scen, from 0")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str()
+      ->type_name("K")
+      ->needs(scen);
+}
+
+void PlanCommand::add_solver_options() {
+  command_->add_option("--floor", args_.floor, "Solve with max(P, EPS): a field inside P = 0")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str()
+      ->type_name("EPS");
+  command_->add_option("--solver", args_.solver, "Linear solver")
+      ->check(CLI::IsMember(solver_names()))
+      ->capture_default_str();
+  command_->add_option("--tol", args_.tolerance, "Relative residual tolerance")
+      ->check(kPositive)
+      ->capture_default_str();
+  command_->add_option("--max-iter", args_.max_iterations, "Iteration limit; 0 = solver default")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str()
+      ->type_name("N");
+}
+
+void PlanCommand::add_output_options() {
+  auto* path = command_->add_option("--path", args_.path_file, "Write the path (.json or .csv)")
+                   ->type_name("OUT");
+  command_->add_option("--frame-id", args_.frame_id, "header.frame_id of the path JSON")
+      ->capture_default_str()
+      ->needs(path);
+  command_->add_option("--potential", args_.potential_file, "Write V as .npy + .npy.json")
+      ->type_name("V.npy");
+  command_->add_option("--policy", args_.policy_file, "Write u = -grad V as .npy + .npy.json")
+      ->type_name("U.npy");
+  auto* png = command_->add_option("--png", args_.png_file, "Write a picture of the plan")
+                  ->type_name("PIC.png");
+  command_->add_option("--png-size", args_.png_size, "Longest side of the picture, pixels")
+      ->check(CLI::Range(16, 16384))
+      ->capture_default_str()
+      ->type_name("PX")
+      ->needs(png);
+  command_->add_flag("--no-arrows", args_.no_arrows, "No policy arrows in the picture")->needs(png);
+  command_->add_option("--contours", args_.contours, "Iso-V lines in the picture; 0 = none")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str()
+      ->type_name("N")
+      ->needs(png);
+  command_->add_flag("--json", args_.json, "Print the summary as one JSON object");
+  command_->add_flag("--quiet", args_.quiet, "Print no summary line (errors still go to stderr)");
+  command_->add_flag("--progress", args_.progress,
+                     "Solver progress on stderr (a line on a terminal, else JSON lines)");
+}
+
+// ---- the run --------------------------------------------------------------------------------
+
+int PlanCommand::run(std::stop_token stop) const {
+  const auto began = Clock::now();
+  const Request request = check_request(args_);  // every usage error before any work
+
+  ProgressReporter progress = ProgressReporter::for_stderr(args_.progress);
+  progress.stage("load");
+  const auto load_began = Clock::now();
+  const io::LoadedMap map = io::load_map(args_.map, request.map_options);
+  const double load_seconds = seconds_since(load_began);
+  const auto [start, goal] = endpoints(args_, request, map.fitness.geometry());
+
+  progress.stage("solve");
+  const PlanResult result = solve(args_, map.fitness, start, goal, progress, std::move(stop));
+
+  progress.stage("write");
+  PlanReport report;
+  report.outputs =
+      write_outputs(args_, result, make_products(args_, map.fitness, result, start, goal));
+  report.map_file = args_.map;
+  report.map = &map;
+  report.result = &result;
+  report.start = start;
+  report.goal = goal;
+  report.tolerance = args_.tolerance;
+  report.load_seconds = load_seconds;
+  report.total_seconds = seconds_since(began);
+  print_report(args_, report);
+  return 0;
+}
+
+}  // namespace ghpf::cli

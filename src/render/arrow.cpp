@@ -28,10 +28,8 @@ void add_triangle(Mask& mask, Vec2 a, Vec2 b, Vec2 c) {
   const double area2 = cross(b - a, c - a);
   if (!std::isfinite(area2) || area2 == 0.0) return;
   const double orientation = area2 > 0.0 ? 1.0 : -1.0;
-  const int x_lo = std::max(mask.x0(), static_cast<int>(std::floor(std::min({a.x, b.x, c.x}) - 1)));
-  const int x_hi = std::min(mask.x1(), static_cast<int>(std::ceil(std::max({a.x, b.x, c.x}) + 1)));
-  const int y_lo = std::max(mask.y0(), static_cast<int>(std::floor(std::min({a.y, b.y, c.y}) - 1)));
-  const int y_hi = std::min(mask.y1(), static_cast<int>(std::ceil(std::max({a.y, b.y, c.y}) + 1)));
+  const auto [x_lo, x_hi] = mask.columns(std::min({a.x, b.x, c.x}), std::max({a.x, b.x, c.x}));
+  const auto [y_lo, y_hi] = mask.rows(std::min({a.y, b.y, c.y}), std::max({a.y, b.y, c.y}));
   for (int y = y_lo; y < y_hi; ++y) {
     for (int x = x_lo; x < x_hi; ++x) {
       const Vec2 p{x + 0.5, y + 0.5};

@@ -16,10 +16,21 @@ bool arrow_allowed(const FitnessMap& fitness, const Potential* potential, int i,
   return fitness(i, j) > 0.0;
 }
 
+// Per pixel, how much of it arrows may cover: its admissible fraction with a potential, and
+// whether it shows any P > 0 without one.
+std::vector<float> arrow_ground(const MapSamples& samples, bool has_potential) {
+  if (has_potential) return samples.admissible;
+  std::vector<float> ground(samples.p.size());
+  for (std::size_t k = 0; k < ground.size(); ++k) ground[k] = samples.p[k] > 0.0f ? 1.0f : 0.0f;
+  return ground;
+}
+
 }  // namespace
 
 void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fitness,
-                 const Potential* potential, const Field<Vec2>& policy, int spacing_px) {
+                 const Potential* potential, const MapSamples& samples, const Field<Vec2>& policy,
+                 int spacing_px) {
+  const std::vector<float> ground = arrow_ground(samples, potential != nullptr);
   const int stride = std::max(1, static_cast<int>(std::ceil(spacing_px / frame.scale() - 1e-9)));
   const double length = 0.62 * spacing_px;
   const double head = std::max(3.0, 0.38 * length);
@@ -40,9 +51,11 @@ void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fi
       const Vec2 tail = centre - (0.5 * length) * dir;
       const Vec2 tip = centre + (0.5 * length) * dir;
       // The halo is the same arrow grown by about a pixel all round.
-      paint(canvas, arrow_mask(canvas, tail - dir, tip + 1.5 * dir, shaft + 2.0, head + 3.0),
-            kArrowHalo, kArrowHaloOpacity);
-      paint(canvas, arrow_mask(canvas, tail, tip, shaft, head), kArrow, kArrowOpacity);
+      paint_clipped(canvas,
+                    arrow_mask(canvas, tail - dir, tip + 1.5 * dir, shaft + 2.0, head + 3.0),
+                    kArrowHalo, kArrowHaloOpacity, ground);
+      paint_clipped(canvas, arrow_mask(canvas, tail, tip, shaft, head), kArrow, kArrowOpacity,
+                    ground);
     }
   }
 }

@@ -5,14 +5,17 @@
 #include "canvas.hpp"
 #include "ghpf/grid.hpp"
 #include "ghpf/potential.hpp"
+#include "map_samples.hpp"
 #include "picture_frame.hpp"
 
 namespace ghpf::render::detail {
 
 /// Draws the direction of u at the centres of every k-th cell in both directions, with k the
 /// smallest stride that puts arrows at least spacing_px apart, all of one length. Cells with
-/// u = 0 or non-finite, forbidden or excluded cells (P = 0 cells without a potential) get none.
+/// u = 0 or non-finite, forbidden or excluded cells (P = 0 cells without a potential) get none,
+/// and arrows near a wall are clipped at it, so forbidden ground stays untouched.
 void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fitness,
-                 const Potential* potential, const Field<Vec2>& policy, int spacing_px);
+                 const Potential* potential, const MapSamples& samples, const Field<Vec2>& policy,
+                 int spacing_px);
 
 }  // namespace ghpf::render::detail

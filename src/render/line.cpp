@@ -26,11 +26,8 @@ double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
 void add_segment(Mask& mask, Vec2 a, Vec2 b, double width) {
   if (!finite(a) || !finite(b) || !(width > 0.0)) return;
   const double half = 0.5 * width;
-  const double reach = half + 1.0;
-  const int x_lo = std::max(mask.x0(), static_cast<int>(std::floor(std::min(a.x, b.x) - reach)));
-  const int x_hi = std::min(mask.x1(), static_cast<int>(std::ceil(std::max(a.x, b.x) + reach)));
-  const int y_lo = std::max(mask.y0(), static_cast<int>(std::floor(std::min(a.y, b.y) - reach)));
-  const int y_hi = std::min(mask.y1(), static_cast<int>(std::ceil(std::max(a.y, b.y) + reach)));
+  const auto [x_lo, x_hi] = mask.columns(std::min(a.x, b.x) - half, std::max(a.x, b.x) + half);
+  const auto [y_lo, y_hi] = mask.rows(std::min(a.y, b.y) - half, std::max(a.y, b.y) + half);
   for (int y = y_lo; y < y_hi; ++y) {
     for (int x = x_lo; x < x_hi; ++x) {
       const double d = segment_distance({x + 0.5, y + 0.5}, a, b);

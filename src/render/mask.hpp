@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "canvas.hpp"
@@ -27,6 +28,11 @@ class Mask {
   bool empty() const { return width_ <= 0 || height_ <= 0; }
 
   float at(int x, int y) const { return cov_[offset(x, y)]; }
+
+  /// Columns [first, last) of the mask that the pixel-coordinate range [lo, hi] touches, with a
+  /// pixel of margin. Clamped before converting, so far-off shapes cannot overflow an int.
+  std::pair<int, int> columns(double lo, double hi) const { return span(lo, hi, x0_, x1()); }
+  std::pair<int, int> rows(double lo, double hi) const { return span(lo, hi, y0_, y1()); }
   /// Union with another shape's coverage at (x, y), which must lie inside the mask.
   void add(int x, int y, float coverage) {
     float& c = cov_[offset(x, y)];
@@ -34,6 +40,7 @@ class Mask {
   }
 
  private:
+  static std::pair<int, int> span(double lo, double hi, int first, int last);
   std::size_t offset(int x, int y) const {
     return static_cast<std::size_t>(y - y0_) * static_cast<std::size_t>(width_) +
            static_cast<std::size_t>(x - x0_);
@@ -52,5 +59,10 @@ double band_coverage(double d, double lo, double hi);
 
 /// Blends colour c into the canvas with opacity alpha * coverage.
 void paint(Canvas& canvas, const Mask& mask, Rgb c, float alpha = 1.0f);
+
+/// As paint, with the coverage further scaled by clip[y * width + x] in [0, 1] (one value per
+/// canvas pixel): keeps a layer off part of the picture.
+void paint_clipped(Canvas& canvas, const Mask& mask, Rgb c, float alpha,
+                   const std::vector<float>& clip);
 
 }  // namespace ghpf::render::detail

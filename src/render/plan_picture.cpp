@@ -16,8 +16,9 @@ namespace ghpf::render {
 
 namespace {
 
-// A side beyond this is a mistake (or an attempt to exhaust memory), not a picture.
-constexpr int kMaxPictureSide = 16384;
+// A side beyond this is a mistake, not a picture: the float canvas and samples of an 8192^2
+// picture already take about 1.6 GB.
+constexpr int kMaxPictureSide = 8192;
 constexpr int kMaxContours = 1000;
 constexpr int kMinArrowSpacing = 4;
 
@@ -75,7 +76,7 @@ io::RgbImage draw_plan(const PlanScene& scene, const PictureOptions& options) {
   detail::draw_shading(canvas, samples, options.potential_colour && scene.potential != nullptr);
   if (scene.potential != nullptr) detail::draw_contours(canvas, samples, options.contour_count);
   if (options.arrows && scene.policy != nullptr) {
-    detail::draw_arrows(canvas, frame, fitness, scene.potential, *scene.policy,
+    detail::draw_arrows(canvas, frame, fitness, scene.potential, samples, *scene.policy,
                         options.arrow_spacing_px);
   }
   detail::draw_paths(canvas, frame, scene.paths);

@@ -130,16 +130,17 @@ TEST(RenderPlanPicture, PathLandsWhereTheWorldToPixelMappingSays) {
 // --- potential colour ---------------------------------------------------------------------
 
 TEST(RenderPlanPicture, ForbiddenCellsStayBlackAndExcludedCellsStayGrey) {
-  // A 40 x 40 map: a P = 0 block in the west half and P = 0.5 excluded cells in the north-east.
+  // A 40 x 40 map: a P = 0 block in the west and P = 0.5 excluded cells in the north-east.
+  // Arrows sit in columns 1, 4, ..., 22, so the arrows of column 22 point into the wall.
   const FitnessMap map = make_map(geometry(40, 40), [](int i, int j) {
-    if (i < 20) return 0.0;
+    if (i < 22) return 0.0;
     return j >= 30 ? 0.5 : 1.0;
   });
   Potential pot = make_potential(map, [](int i, int) { return 1.0 - i / 40.0; });
   for (int j = 30; j < 40; ++j) {
-    for (int i = 20; i < 40; ++i) pot.state(i, j) = CellState::kExcluded;
+    for (int i = 22; i < 40; ++i) pot.state(i, j) = CellState::kExcluded;
   }
-  const Field<Vec2> policy(map.geometry(), Vec2{1.0, 0.5});  // non-zero even in walls
+  const Field<Vec2> policy(map.geometry(), Vec2{-1.0, 0.5});  // into the wall, even in it
   PlanScene scene;
   scene.fitness = &map;
   scene.potential = &pot;
@@ -149,15 +150,15 @@ TEST(RenderPlanPicture, ForbiddenCellsStayBlackAndExcludedCellsStayGrey) {
   options.contour_count = 12;
   const io::RgbImage image = draw_plan(scene, options);
 
-  // Away from the wall's edge (arrows from admissible cells may reach a little into it).
+  // Right up to the wall's edge: arrows from admissible cells next to it are clipped there.
   for (int y = 0; y < 400; ++y) {
-    for (int x = 0; x < 170; ++x) ASSERT_EQ(pixel(image, x, y), kBlack) << x << "," << y;
+    for (int x = 0; x < 220; ++x) ASSERT_EQ(pixel(image, x, y), kBlack) << x << "," << y;
   }
-  // Excluded cells: plain grey 128 away from arrows reaching in from the south.
+  // Excluded cells: plain grey 128, no tint, contour or arrow.
   int grey = 0;
   int checked = 0;
-  for (int y = 0; y < 70; ++y) {
-    for (int x = 230; x < 400; ++x) {
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 220; x < 400; ++x) {
       ++checked;
       if (pixel(image, x, y) == (Pixel{128, 128, 128})) ++grey;
     }

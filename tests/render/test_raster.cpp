@@ -85,6 +85,18 @@ TEST(RenderRaster, NonFinitePointsBreakTheLine) {
   EXPECT_GT(m.at(30, 9), 0.9f);
 }
 
+TEST(RenderRaster, FarOffPointsAreClippedNotOverflowed) {
+  // A path point far outside the picture (a bad pose, or a huge map zoomed) must only clip.
+  const Canvas canvas(40, 20);
+  const std::vector<Vec2> points{{5.0, 10.0}, {1e15, 10.0}};
+  const Mask m = polyline_mask(canvas, points, 2.0);
+  EXPECT_EQ(m.x1(), 40);
+  EXPECT_NEAR(column_total(m, 30), 2.0, 1e-6);
+  Mask t(canvas, {0.0, 0.0}, {39.0, 19.0});
+  add_triangle(t, {-1e12, -1e12}, {1e12, -1e12}, {0.0, 1e12});
+  EXPECT_GT(t.at(20, 10), 0.0f);
+}
+
 TEST(RenderRaster, DiscAreaIsPiRSquared) {
   const Canvas canvas(40, 40);
   for (const double r : {3.0, 6.5, 12.0}) {

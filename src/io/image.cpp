@@ -66,6 +66,13 @@ void write_gray(const std::filesystem::path& path, int width, int height,
 
 FitnessMap image_to_fitness(const Image& image, double resolution, Vec2 origin) {
   check_grid_size(image.width, image.height, "image");
+  if (image.channels < 1 || image.channels > 4 || image.max_value == 0 ||
+      image.samples.size() != static_cast<std::size_t>(image.width) *
+                                  static_cast<std::size_t>(image.height) *
+                                  static_cast<std::size_t>(image.channels)) {
+    throw Error(ErrorCode::kInternal,
+                "image_to_fitness: the image's samples do not match its size");
+  }
   GridGeometry geometry;
   geometry.nx = image.width;
   geometry.ny = image.height;

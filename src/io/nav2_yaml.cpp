@@ -40,7 +40,7 @@ class YamlKeys {
   double get_finite(const char* key) const {
     const double value = get<double>(key, "a number");
     if (!std::isfinite(value)) {
-      detail::fail_at(ErrorCode::kInvalidMap, file_, line_of(doc_[key]),
+      detail::fail_at(ErrorCode::kInvalidMap, file_, line_of(key),
                       std::string("key '") + key + "' must be a finite number");
     }
     return value;
@@ -51,11 +51,17 @@ class YamlKeys {
                               : node.IsNull()     ? std::string("nothing")
                               : node.IsSequence() ? std::string("a list")
                                                   : std::string("a mapping");
-    detail::fail_at(ErrorCode::kFormat, file_, line_of(node),
+    detail::fail_at(ErrorCode::kFormat, file_, line_of(key),
                     std::string("key '") + key + "' must be " + expected + ", got " + shown);
   }
 
-  static long line_of(const YAML::Node& node) { return node.Mark().line + 1; }
+  // The 1-based line of `key` itself: an empty value's own mark points past the key's line.
+  long line_of(const char* key) const {
+    for (const auto& entry : doc_) {
+      if (entry.first.IsScalar() && entry.first.Scalar() == key) return entry.first.Mark().line + 1;
+    }
+    return 0;
+  }
 
  private:
   const YAML::Node& doc_;
@@ -68,7 +74,7 @@ std::string lowercase(std::string text) {
   return text;
 }
 
-Nav2Mode parse_mode(const YamlKeys& keys, const YAML::Node& doc, const fs::path& yaml) {
+Nav2Mode parse_mode(const YamlKeys& keys, const fs::path& yaml) {
   // nav2: an absent mode is trinary; the name is compared case-insensitively.
   if (!keys.has("mode")) return Nav2Mode::kTrinary;
   const std::string given = keys.get<std::string>("mode", "one of trinary, scale, raw");
@@ -76,7 +82,7 @@ Nav2Mode parse_mode(const YamlKeys& keys, const YAML::Node& doc, const fs::path&
   if (name == "trinary") return Nav2Mode::kTrinary;
   if (name == "scale") return Nav2Mode::kScale;
   if (name == "raw") return Nav2Mode::kRaw;
-  detail::fail_at(ErrorCode::kFormat, yaml, YamlKeys::line_of(doc["mode"]),
+  detail::fail_at(ErrorCode::kFormat, yaml, keys.line_of("mode"),
                   "key 'mode' is '" + given + "'; expected trinary, scale or raw");
 }
 
@@ -113,8 +119,7 @@ Nav2MapInfo read_nav2_yaml(const fs::path& yaml) {
 
   const std::string image = keys.get<std::string>("image", "a file name");
   if (image.empty()) {
-    detail::fail_at(ErrorCode::kFormat, yaml, YamlKeys::line_of(doc["image"]),
-                    "key 'image' is empty");
+    detail::fail_at(ErrorCode::kFormat, yaml, keys.line_of("image"), "key 'image' is empty");
   }
   // As nav2: a relative image name is relative to the YAML file's folder.
   const fs::path image_path(image);
@@ -122,18 +127,18 @@ Nav2MapInfo read_nav2_yaml(const fs::path& yaml) {
 
   info.resolution = keys.get_finite("resolution");
   if (!(info.resolution > 0.0)) {
-    detail::fail_at(ErrorCode::kInvalidMap, yaml, YamlKeys::line_of(doc["resolution"]),
+    detail::fail_at(ErrorCode::kInvalidMap, yaml, keys.line_of("resolution"),
                     "key 'resolution' must be positive (metres per cell)");
   }
 
   const auto origin = keys.get<std::vector<double>>("origin", "a list [x, y, yaw]");
   if (origin.size() != 3) {
     detail::fail_at(
-        ErrorCode::kFormat, yaml, YamlKeys::line_of(doc["origin"]),
+        ErrorCode::kFormat, yaml, keys.line_of("origin"),
         "key 'origin' must have 3 elements [x, y, yaw], not " + std::to_string(origin.size()));
   }
   if (!std::all_of(origin.begin(), origin.end(), [](double v) { return std::isfinite(v); })) {
-    detail::fail_at(ErrorCode::kInvalidMap, yaml, YamlKeys::line_of(doc["origin"]),
+    detail::fail_at(ErrorCode::kInvalidMap, yaml, keys.line_of("origin"),
                     "key 'origin' must hold finite numbers");
   }
   info.origin = {origin[0], origin[1]};
@@ -142,7 +147,7 @@ Nav2MapInfo read_nav2_yaml(const fs::path& yaml) {
   // nav2 requires both thresholds and negate; it has no defaults for them when loading.
   info.free_thresh = keys.get_finite("free_thresh");
   info.occupied_thresh = keys.get_finite("occupied_thresh");
-  info.mode = parse_mode(keys, doc, yaml);
+  info.mode = parse_mode(keys, yaml);
   info.negate = parse_negate(keys, doc, yaml);
   return info;
 }

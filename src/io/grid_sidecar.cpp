@@ -43,7 +43,8 @@ fs::path sidecar_path(const fs::path& npy) {
 void write_grid_sidecar(const fs::path& npy, const GridGeometry& geometry,
                         const std::vector<std::size_t>& shape, const std::string& quantity,
                         const std::string& units) {
-  const json doc = {
+  // ordered_json keeps "schema" first and the keys in the order documented.
+  const nlohmann::ordered_json doc = {
       {"schema", kSchema},
       {"resolution", geometry.resolution},
       {"origin", {geometry.origin.x, geometry.origin.y}},

@@ -18,7 +18,8 @@
 namespace ghpf::io {
 namespace {
 
-using nlohmann::json;
+// ordered_json keeps the keys in the order written: "schema" first, position before orientation.
+using json = nlohmann::ordered_json;
 
 // Heading (yaw, radians) at each pose: the direction of the segment that leaves it. The last
 // pose keeps the heading it arrived with; a repeated point (zero-length segment) keeps the

@@ -23,12 +23,14 @@ constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;
 
 class NpyFile {
  public:
-  explicit NpyFile(const fs::path& path) : path_(path), in_(path, std::ios::binary) {
+  explicit NpyFile(const fs::path& path) : path_(path) {
+    // Linux opens a folder for reading without complaint; only the reads would fail.
+    std::error_code ec;
+    if (fs::is_directory(path, ec))
+      detail::fail(ErrorCode::kIo, path, "cannot read: is a directory");
+    in_.open(path, std::ios::binary);
     if (!in_) {
       const int err = errno;
-      std::error_code ec;
-      if (fs::is_directory(path, ec))
-        detail::fail(ErrorCode::kIo, path, "cannot read: is a directory");
       detail::fail(ErrorCode::kIo, path, std::string("cannot open: ") + std::strerror(err));
     }
     read_header();

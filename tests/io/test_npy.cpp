@@ -133,6 +133,7 @@ TEST(Npy, MalformedFilesAreFormatErrorsNamingTheFile) {
   huge_len[8] = huge_len[9] = huge_len[10] = huge_len[11] = '\x7f';
   check(huge_len, {"header length"});
   expect_error([&] { read_npy(dir / "missing.npy"); }, ErrorCode::kIo, {"missing.npy"});
+  expect_error([&] { read_npy(dir.path()); }, ErrorCode::kIo, {"is a directory"});
 }
 
 TEST(NpyFitness, NeedsATwoDimensionalArray) {

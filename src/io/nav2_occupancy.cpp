@@ -30,9 +30,10 @@ std::uint32_t to_quantum(std::uint32_t sample, std::uint32_t max_value) {
   return (sample * 65535u + max_value / 2) / max_value;
 }
 
-// GraphicsMagick's grey conversion: Rec. 601 luma 0.299 R + 0.587 G + 0.114 B from single-precision
-// tables, rounded on the 16-bit scale, then cut (not rounded) to 8 bits by the 8-bit export.
-// Grey pixels (R = G = B) pass through unchanged.
+// GraphicsMagick's grey conversion (SetImageType(GrayscaleType) -> RGBTransformImage to
+// GRAYColorspace): Rec. 601 luma from single-precision tables, 0.299f R + 0.587f G + 0.114f B
+// summed in float on the 16-bit scale, rounded there (+0.5, floor), then cut, not rounded, to 8
+// bits by the 8-bit "I" export (ScaleQuantumToChar, q / 257). Grey images skip the transform.
 std::uint8_t magick_gray8(const Image& image, std::size_t pixel) {
   const std::size_t base = pixel * static_cast<std::size_t>(image.channels);
   const std::uint32_t r = to_quantum(image.samples[base], image.max_value);
@@ -40,12 +41,10 @@ std::uint8_t magick_gray8(const Image& image, std::size_t pixel) {
   if (image.channels >= 3) {
     const std::uint32_t g = to_quantum(image.samples[base + 1], image.max_value);
     const std::uint32_t b = to_quantum(image.samples[base + 2], image.max_value);
-    if (r != g || g != b) {
-      const double luma = static_cast<double>(static_cast<float>(0.299 * r)) +
-                          static_cast<double>(static_cast<float>(0.587 * g)) +
-                          static_cast<double>(static_cast<float>(0.114 * b));
-      gray = luma >= 65535.0 ? 65535u : static_cast<std::uint32_t>(luma + 0.5);
-    }
+    const float luma = 0.299f * static_cast<float>(r) + 0.587f * static_cast<float>(g) +
+                       0.114f * static_cast<float>(b);
+    const double v = static_cast<double>(luma);
+    gray = v > 65535.0 ? 65535u : static_cast<std::uint32_t>(std::floor(v + 0.5));
   }
   return static_cast<std::uint8_t>(gray / 257u);
 }

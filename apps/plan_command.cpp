@@ -143,6 +143,18 @@ Request check_request(const PlanArgs& a) {
   return r;
 }
 
+/// nav2 YAML and MovingAI files place themselves; an override the loader would ignore is a
+/// mistake worth saying so.
+void check_overrides_apply(const PlanArgs& a, const io::LoadedMap& map) {
+  if (map.kind != "nav2" && map.kind != "movingai") return;
+  const char* option = a.resolution > 0.0  ? "--resolution"
+                       : !a.origin.empty() ? "--origin"
+                                           : nullptr;
+  if (option == nullptr) return;
+  throw Error(ErrorCode::kUsage, std::string(option) + " applies to image and .npy maps; '" +
+                                     a.map + "' (" + map.kind + ") places itself");
+}
+
 // ---- start and goal on the loaded map ---------------------------------------------------------
 
 Endpoint at_cell(const GridGeometry& g, CellIndex cell, const char* name) {
@@ -427,6 +439,7 @@ int PlanCommand::run(std::stop_token stop) const {
   const auto load_began = Clock::now();
   const io::LoadedMap map = io::load_map(args_.map, request.map_options);
   const double load_seconds = seconds_since(load_began);
+  check_overrides_apply(args_, map);
   const auto [start, goal] = endpoints(args_, request, map.fitness.geometry());
 
   progress.stage("solve");

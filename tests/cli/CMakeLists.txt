@@ -135,6 +135,8 @@ ghpf_cli_test(usage_needs_png EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --no-arr
 ghpf_cli_test(usage_scen_index EXIT 2
   ARGS plan --map ${data}/wall_gap.map --scen ${data}/wall_gap.scen --scen-index 7
   STDERR "--scen-index 7")
+ghpf_cli_test(usage_resolution_nav2 EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --resolution 2
+  STDERR "--resolution applies to image and .npy maps")
 ghpf_cli_test(usage_json_error EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --path x.txt --json
   ALLOW_STDOUT STDOUT "^{\"error\":\"usage\",\"message\":[^\n]*}\n$" JSON_KEYS error message)
 

@@ -1,17 +1,22 @@
 // SPDX-License-Identifier: Apache-2.0
 // Aggregation multigrid preconditioned flexible CG for the GHPF operator.
 //
-// Coarse levels aggregate 2 x 2 blocks of cells. With piecewise-constant prolongation the
-// Galerkin operator P^T A P of a 5-point finite-volume operator is again 5-point: the coarse
-// face conductance is the sum of the fine conductances crossing the block boundary, and the
-// coarse Dirichlet coupling is the sum of the fine ones. So every level is the same structure,
-// no index arrays, and a P = 0 wall stays a zero coupling on every level (aggregates never
-// conduct through a wall, only within a block). Unsmoothed aggregation needs Krylov
-// acceleration on the coarse levels to be grid-independent: each coarse problem is solved by
-// two steps of flexible CG preconditioned by the next level (Notay's K-cycle).
+// Aggregates are grown inside a geometric 2 x 2 block of the level below (so they stay compact
+// and the hierarchy is about log4 N deep), but a cell joins an aggregate only across a coupling
+// that both sides find strong (at least kStrength of their largest coupling). So an aggregate
+// never spans a wall, a one-cell corridor is never merged with the corridor beside it, and a
+// P = 1e-6 cell is never averaged with its P = 1 neighbours: what defeats geometric multigrid on
+// obstacle maps (issue notes in docs/solver.md). Coarse operators are Galerkin with
+// piecewise-constant prolongation (the summed couplings between aggregates), so they stay
+// M-matrices. Unsmoothed aggregation needs Krylov acceleration on the coarse levels to be
+// grid-independent: each coarse problem is solved by up to two steps of flexible CG preconditioned
+// by the next level (Notay's K-cycle). Smoother: symmetric Gauss-Seidel (forward before, backward
+// after), so the cycle is symmetric.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <numeric>
 #include <vector>
 
 #include "cg_solver.hpp"
@@ -22,196 +27,327 @@ namespace ghpf::detail {
 
 namespace {
 
-constexpr std::size_t kCoarsestCells = 256;  // solved directly (dense Cholesky)
-constexpr double kKcycleTolerance = 0.25;    // skip the second Krylov step below this ratio
+constexpr std::size_t kCoarsestSize = 300;  // solved directly (dense Cholesky)
+constexpr double kStrength = 0.25;          // both-sided strength of connection
+constexpr double kKcycleTolerance = 0.25;   // skip the second Krylov step below this ratio
+constexpr double kStalled = 0.97;           // coarse/fine size ratio that counts as no progress
+constexpr int kMaxLevels = 60;
+
+using Index = std::uint32_t;
+constexpr Index kNone = static_cast<Index>(-1);
+
+// Off-diagonal couplings in CSR (values are the negative conductances) and the diagonal apart.
+struct Matrix {
+  std::size_t n = 0;
+  std::vector<std::size_t> row{0};
+  std::vector<Index> col;
+  std::vector<double> val;
+  std::vector<double> diag;
+};
 
 struct Level {
-  StencilSystem op;
+  Matrix a;
   std::vector<double> inv_diag;
-  // Work vectors: rhs/sol are this level's coarse problem, the rest K-cycle scratch.
-  std::vector<double> r, rhs, sol, c1, v1, c2, v2, rt;
-  std::size_t size() const { return op.size(); }
-  std::size_t idx(int i, int j) const {
-    return static_cast<std::size_t>(j) * static_cast<std::size_t>(op.nx) +
-           static_cast<std::size_t>(i);
+  std::vector<std::int32_t> bx, by;  // geometric block of each node, for the next grouping
+  std::vector<Index> aggregate;      // node -> node of the next level
+  // rhs/sol hold this level's coarse problem; the rest is scratch.
+  std::vector<double> rhs, sol, r, c1, v1, c2, v2, rt;
+};
+
+void multiply(const Matrix& a, std::span<const double> x, std::span<double> y) {
+  const std::size_t n = a.n;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = a.diag[i] * x[i];
+    for (std::size_t k = a.row[i]; k < a.row[i + 1]; ++k) s += a.val[k] * x[a.col[k]];
+    y[i] = s;
+  }
+}
+
+double dot_n(std::span<const double> a, std::span<const double> b) {
+  return dot(a, b);
+}
+
+// Union-find with path halving, for growing aggregates.
+struct DisjointSets {
+  std::vector<Index> parent;
+  explicit DisjointSets(std::size_t n) : parent(n) {
+    std::iota(parent.begin(), parent.end(), Index{0});
+  }
+  Index find(Index x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(Index a, Index b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
   }
 };
 
-void finish_level(Level& l, bool coarse) {
-  const std::size_t n = l.size();
-  l.inv_diag.assign(n, 0.0);
-  for (int j = 0; j < l.op.ny; ++j) {
-    for (int i = 0; i < l.op.nx; ++i) {
-      const std::size_t c = l.idx(i, j);
-      if (!l.op.unknown[c]) continue;
-      double d = l.op.diag_extra[c] + l.op.east[c] + l.op.north[c];
-      if (i > 0) d += l.op.east[c - 1];
-      if (j > 0) d += l.op.north[c - static_cast<std::size_t>(l.op.nx)];
-      l.inv_diag[c] = d > 0.0 ? 1.0 / d : 0.0;
-    }
+// Assigns every node of `l` to an aggregate; returns the aggregate count.
+std::size_t aggregate(Level& l, double strength, bool attach_loners) {
+  const Matrix& a = l.a;
+  std::vector<double> strongest(a.n, 0.0);
+  for (std::size_t i = 0; i < a.n; ++i) {
+    for (std::size_t k = a.row[i]; k < a.row[i + 1]; ++k)
+      strongest[i] = std::max(strongest[i], -a.val[k]);
   }
-  l.r.assign(n, 0.0);
-  // The finest level is only smoothed; the Krylov scratch lives on the coarse levels.
-  if (coarse) {
-    for (auto* v : {&l.rhs, &l.sol, &l.c1, &l.v1, &l.c2, &l.v2, &l.rt}) v->assign(n, 0.0);
-  }
-}
-
-Level coarsen(const Level& f) {
-  Level c;
-  c.op.nx = (f.op.nx + 1) / 2;
-  c.op.ny = (f.op.ny + 1) / 2;
-  const std::size_t n = c.size();
-  c.op.east.assign(n, 0.0);
-  c.op.north.assign(n, 0.0);
-  c.op.diag_extra.assign(n, 0.0);
-  c.op.unknown.assign(n, 0);
-#pragma omp parallel for schedule(static)
-  for (int jc = 0; jc < c.op.ny; ++jc) {
-    for (int ic = 0; ic < c.op.nx; ++ic) {
-      const std::size_t k = c.idx(ic, jc);
-      for (int dj = 0; dj < 2; ++dj) {
-        const int j = 2 * jc + dj;
-        if (j >= f.op.ny) continue;
-        for (int di = 0; di < 2; ++di) {
-          const int i = 2 * ic + di;
-          if (i >= f.op.nx) continue;
-          const std::size_t fc = f.idx(i, j);
-          c.op.unknown[k] |= f.op.unknown[fc];
-          c.op.diag_extra[k] += f.op.diag_extra[fc];
-          // Fine faces on the block's east/north side cross into the next block; faces inside
-          // the block cancel in P^T A P. The last column/row holds 0 by contract.
-          if (di == 1) c.op.east[k] += f.op.east[fc];
-          if (dj == 1) c.op.north[k] += f.op.north[fc];
-        }
+  DisjointSets sets(a.n);
+  auto same_group = [&](std::size_t i, Index j) {
+    return l.bx[i] / 2 == l.bx[j] / 2 && l.by[i] / 2 == l.by[j] / 2;
+  };
+  std::vector<std::uint8_t> joined(a.n, 0);
+  for (std::size_t i = 0; i < a.n; ++i) {
+    for (std::size_t k = a.row[i]; k < a.row[i + 1]; ++k) {
+      const Index j = a.col[k];
+      const double g = -a.val[k];
+      if (j > i && same_group(i, j) && g > 0.0 && g >= strength * strongest[i] &&
+          g >= strength * strongest[j]) {
+        sets.unite(static_cast<Index>(i), j);
+        joined[i] = joined[j] = 1;
       }
     }
   }
-  finish_level(c, true);
+  // In the fallback, a node left alone joins the neighbour in its block that it couples to most.
+  std::vector<std::pair<Index, Index>> choices;
+  for (std::size_t i = 0; i < a.n && attach_loners; ++i) {
+    if (joined[i]) continue;
+    double best = 0.0;
+    Index pick = kNone;
+    for (std::size_t k = a.row[i]; k < a.row[i + 1]; ++k) {
+      if (-a.val[k] > best && same_group(i, a.col[k])) {
+        best = -a.val[k];
+        pick = a.col[k];
+      }
+    }
+    if (pick != kNone) choices.emplace_back(static_cast<Index>(i), pick);
+  }
+  for (const auto& [i, j] : choices) sets.unite(i, j);
+  l.aggregate.assign(a.n, 0);
+  std::vector<Index> id(a.n, kNone);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < a.n; ++i) {
+    const Index root = sets.find(static_cast<Index>(i));
+    if (id[root] == static_cast<Index>(-1)) id[root] = static_cast<Index>(count++);
+    l.aggregate[i] = id[root];
+  }
+  return count;
+}
+
+// Galerkin coarse operator P^T A P for piecewise-constant P, and the coarse nodes' blocks.
+Level coarsen(const Level& f, std::size_t nc) {
+  Level c;
+  Matrix& ac = c.a;
+  ac.n = nc;
+  ac.diag.assign(nc, 0.0);
+  c.bx.assign(nc, 0);
+  c.by.assign(nc, 0);
+  // Members of each aggregate, by counting sort.
+  std::vector<std::size_t> start(nc + 1, 0);
+  for (const Index g : f.aggregate) ++start[g + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Index> members(f.a.n);
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < f.a.n; ++i) members[fill[f.aggregate[i]]++] = static_cast<Index>(i);
+
+  std::vector<std::int64_t> slot(nc, -1);  // position of coarse column J in the row being built
+  ac.row.assign(1, 0);
+  for (std::size_t g = 0; g < nc; ++g) {
+    const std::size_t row_begin = ac.col.size();
+    double diag = 0.0;
+    for (std::size_t m = start[g]; m < start[g + 1]; ++m) {
+      const Index i = members[m];
+      diag += f.a.diag[i];
+      for (std::size_t k = f.a.row[i]; k < f.a.row[i + 1]; ++k) {
+        const Index gj = f.aggregate[f.a.col[k]];
+        if (gj == g) {
+          diag += f.a.val[k];  // a coupling inside the aggregate cancels against the diagonal
+          continue;
+        }
+        if (slot[gj] < 0) {
+          slot[gj] = static_cast<std::int64_t>(ac.col.size());
+          ac.col.push_back(gj);
+          ac.val.push_back(0.0);
+        }
+        ac.val[static_cast<std::size_t>(slot[gj])] += f.a.val[k];
+      }
+    }
+    for (std::size_t k = row_begin; k < ac.col.size(); ++k) slot[ac.col[k]] = -1;
+    ac.diag[g] = diag;
+    ac.row.push_back(ac.col.size());
+    const Index first = members[start[g]];
+    c.bx[g] = f.bx[first] / 2;
+    c.by[g] = f.by[first] / 2;
+  }
   return c;
 }
 
-// Dense Cholesky factor of the coarsest operator, over its unknowns.
-struct DenseSolver {
-  std::vector<std::size_t> cells;
-  std::vector<double> l;  // lower triangle, row-major m x m
-  std::vector<double> work;
+void prepare(Level& l, bool coarse) {
+  const std::size_t n = l.a.n;
+  l.inv_diag.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(l.a.diag[i] > 0.0)) throw Error(ErrorCode::kInternal, "mg: a level has a zero diagonal");
+    l.inv_diag[i] = 1.0 / l.a.diag[i];
+  }
+  l.r.assign(n, 0.0);
+  l.rhs.assign(n, 0.0);
+  l.sol.assign(n, 0.0);
+  if (coarse) {
+    for (auto* v : {&l.c1, &l.v1, &l.c2, &l.v2, &l.rt}) v->assign(n, 0.0);
+  }
+}
 
-  void factor(const Level& lv) {
-    cells.clear();
-    for (std::size_t c = 0; c < lv.size(); ++c) {
-      if (lv.op.unknown[c]) cells.push_back(c);
+// Dense Cholesky factor of the coarsest operator.
+class DenseCholesky {
+ public:
+  void factor(const Matrix& a) {
+    m_ = a.n;
+    l_.assign(m_ * m_, 0.0);
+    for (std::size_t i = 0; i < m_; ++i) {
+      l_[i * m_ + i] = a.diag[i];
+      for (std::size_t k = a.row[i]; k < a.row[i + 1]; ++k) l_[i * m_ + a.col[k]] = a.val[k];
     }
-    const std::size_t m = cells.size();
-    std::vector<long> pos(lv.size(), -1);
-    for (std::size_t k = 0; k < m; ++k) pos[cells[k]] = static_cast<long>(k);
-    l.assign(m * m, 0.0);
-    const std::size_t nx = static_cast<std::size_t>(lv.op.nx);
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t c = cells[k];
-      l[k * m + k] = 1.0 / lv.inv_diag[c];
-      const std::size_t i = c % nx;
-      const std::size_t j = c / nx;
-      auto couple = [&](std::size_t other, double g) {
-        if (g == 0.0 || pos[other] < 0) return;
-        l[k * m + static_cast<std::size_t>(pos[other])] -= g;
-      };
-      if (i + 1 < nx) couple(c + 1, lv.op.east[c]);
-      if (i > 0) couple(c - 1, lv.op.east[c - 1]);
-      if (j + 1 < static_cast<std::size_t>(lv.op.ny)) couple(c + nx, lv.op.north[c]);
-      if (j > 0) couple(c - nx, lv.op.north[c - nx]);
-    }
-    for (std::size_t k = 0; k < m; ++k) {
-      double d = l[k * m + k];
-      for (std::size_t p = 0; p < k; ++p) d -= l[k * m + p] * l[k * m + p];
+    for (std::size_t k = 0; k < m_; ++k) {
+      double d = l_[k * m_ + k];
+      for (std::size_t p = 0; p < k; ++p) d -= l_[k * m_ + p] * l_[k * m_ + p];
       if (!(d > 0.0))
         throw Error(ErrorCode::kInternal, "mg: coarsest operator is not positive definite");
       d = std::sqrt(d);
-      l[k * m + k] = d;
-      for (std::size_t r = k + 1; r < m; ++r) {
-        double s = l[r * m + k];
-        for (std::size_t p = 0; p < k; ++p) s -= l[r * m + p] * l[k * m + p];
-        l[r * m + k] = s / d;
+      l_[k * m_ + k] = d;
+      for (std::size_t r = k + 1; r < m_; ++r) {
+        double s = l_[r * m_ + k];
+        for (std::size_t p = 0; p < k; ++p) s -= l_[r * m_ + p] * l_[k * m_ + p];
+        l_[r * m_ + k] = s / d;
       }
     }
-    work.assign(m, 0.0);
+  }
+  void solve(std::span<const double> b, std::span<double> x) const {
+    for (std::size_t k = 0; k < m_; ++k) {
+      double s = b[k];
+      for (std::size_t p = 0; p < k; ++p) s -= l_[k * m_ + p] * x[p];
+      x[k] = s / l_[k * m_ + k];
+    }
+    for (std::size_t k = m_; k-- > 0;) {
+      double s = x[k];
+      for (std::size_t r = k + 1; r < m_; ++r) s -= l_[r * m_ + k] * x[r];
+      x[k] = s / l_[k * m_ + k];
+    }
   }
 
-  void solve(std::span<const double> b, std::span<double> x) {
-    const std::size_t m = cells.size();
-    for (std::size_t k = 0; k < m; ++k) {
-      double s = b[cells[k]];
-      for (std::size_t p = 0; p < k; ++p) s -= l[k * m + p] * work[p];
-      work[k] = s / l[k * m + k];
-    }
-    for (std::size_t kk = m; kk-- > 0;) {
-      double s = work[kk];
-      for (std::size_t r = kk + 1; r < m; ++r) s -= l[r * m + kk] * work[r];
-      work[kk] = s / l[kk * m + kk];
-    }
-    std::fill(x.begin(), x.end(), 0.0);
-    for (std::size_t k = 0; k < m; ++k) x[cells[k]] = work[k];
-  }
+ private:
+  std::size_t m_ = 0;
+  std::vector<double> l_;
 };
 
 class AggregationMultigrid final : public Preconditioner {
  public:
-  explicit AggregationMultigrid(const StencilSystem& a) {
-    Level fine;
-    fine.op = a;  // one copy of the fine operator; the fast solver issue removes it
-    finish_level(fine, false);
-    levels_.push_back(std::move(fine));
-    while (levels_.back().size() > kCoarsestCells &&
-           (levels_.back().op.nx > 1 || levels_.back().op.ny > 1)) {
-      levels_.push_back(coarsen(levels_.back()));
+  explicit AggregationMultigrid(const StencilSystem& s) : cells_(s.size()) {
+    levels_.push_back(finest_level(s));
+    prepare(levels_.back(), false);
+    while (levels_.back().a.n > kCoarsestSize && static_cast<int>(levels_.size()) < kMaxLevels) {
+      Level& f = levels_.back();
+      // Strong couplings only. Loners (cells no neighbour finds strong, such as isolated
+      // P = 1e-6 cells) stay singletons level after level; joining them to a free neighbour
+      // would spoil the coarse representation of pockets sealed off by weak walls (measured:
+      // 19 -> 164+ iterations), so only when a level barely shrinks does every coupled pair in
+      // a block join.
+      const double stalled = kStalled * static_cast<double>(f.a.n);
+      std::size_t nc = aggregate(f, kStrength, false);
+      if (nc > stalled) nc = aggregate(f, 0.0, true);
+      Level c = coarsen(f, nc);
+      prepare(c, true);
+      levels_.push_back(std::move(c));
     }
-    coarsest_.factor(levels_.back());
+    coarsest_.factor(levels_.back().a);
   }
 
   void apply(std::span<const double> r, std::span<double> z) override {
+    Level& top = levels_.front();
+    const std::size_t n = compact_to_cell_.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) top.rhs[k] = r[compact_to_cell_[k]];
     if (levels_.size() == 1) {
-      coarsest_.solve(r, z);
-      return;
+      coarsest_.solve(top.rhs, top.sol);
+    } else {
+      cycle(0, top.rhs, top.sol);
     }
-    cycle(0, r, z);
+    std::fill(z.begin(), z.end(), 0.0);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) z[compact_to_cell_[k]] = top.sol[k];
   }
 
-  std::size_t level_count() const { return levels_.size(); }
+  std::size_t level_count() const {
+    return levels_.size();
+  }
 
  private:
-  // Red-black Gauss-Seidel; `forward` = red then black, else black then red, so that the
-  // post-smoother is the adjoint of the pre-smoother and the cycle stays symmetric.
-  static void smooth(Level& l, std::span<const double> b, std::span<double> x, bool forward) {
-    const std::size_t nx = static_cast<std::size_t>(l.op.nx);
-    for (int pass = 0; pass < 2; ++pass) {
-      const int colour = forward ? pass : 1 - pass;
-#pragma omp parallel for schedule(static)
-      for (int j = 0; j < l.op.ny; ++j) {
-        for (int i = (j + colour) & 1; i < l.op.nx; i += 2) {
-          const std::size_t c = l.idx(i, j);
-          if (!l.op.unknown[c]) continue;
-          double s = b[c];
-          if (i + 1 < l.op.nx) s += l.op.east[c] * x[c + 1];
-          if (i > 0) s += l.op.east[c - 1] * x[c - 1];
-          if (j + 1 < l.op.ny) s += l.op.north[c] * x[c + nx];
-          if (j > 0) s += l.op.north[c - nx] * x[c - nx];
-          x[c] = s * l.inv_diag[c];
-        }
+  // The unknowns of the 5-point system as a matrix; node coordinates are the cell (i, j).
+  Level finest_level(const StencilSystem& s) {
+    std::vector<Index> compact(s.size(), static_cast<Index>(-1));
+    for (std::size_t c = 0; c < s.size(); ++c) {
+      if (s.unknown[c]) {
+        compact[c] = static_cast<Index>(compact_to_cell_.size());
+        compact_to_cell_.push_back(c);
       }
+    }
+    Level l;
+    Matrix& a = l.a;
+    a.n = compact_to_cell_.size();
+    a.diag.resize(a.n);
+    l.bx.resize(a.n);
+    l.by.resize(a.n);
+    a.col.reserve(4 * a.n);
+    a.val.reserve(4 * a.n);
+    const std::size_t nx = static_cast<std::size_t>(s.nx);
+    for (std::size_t k = 0; k < a.n; ++k) {
+      const std::size_t c = compact_to_cell_[k];
+      const std::size_t i = c % nx;
+      const std::size_t j = c / nx;
+      auto add = [&](std::size_t other, double g) {
+        if (g > 0.0 && compact[other] != static_cast<Index>(-1)) {
+          a.col.push_back(compact[other]);
+          a.val.push_back(-g);
+        }
+      };
+      if (j > 0) add(c - nx, s.north[c - nx]);
+      if (i > 0) add(c - 1, s.east[c - 1]);
+      if (i + 1 < nx) add(c + 1, s.east[c]);
+      if (j + 1 < static_cast<std::size_t>(s.ny)) add(c + nx, s.north[c]);
+      a.row.push_back(a.col.size());
+      a.diag[k] = s.diagonal(c);
+      l.bx[k] = static_cast<std::int32_t>(i);
+      l.by[k] = static_cast<std::int32_t>(j);
+    }
+    return l;
+  }
+
+  static void gauss_seidel(const Level& l, std::span<const double> b, std::span<double> x,
+                           bool forward) {
+    const Matrix& a = l.a;
+    const std::size_t n = a.n;
+    for (std::size_t step = 0; step < n; ++step) {
+      const std::size_t i = forward ? step : n - 1 - step;
+      double s = b[i];
+      for (std::size_t k = a.row[i]; k < a.row[i + 1]; ++k) s -= a.val[k] * x[a.col[k]];
+      x[i] = s * l.inv_diag[i];
     }
   }
 
-  // x = B_l b: one symmetric smoothing step around a coarse correction.
+  // x = B_l b: forward Gauss-Seidel, coarse correction, backward Gauss-Seidel.
   void cycle(std::size_t lv, std::span<const double> b, std::span<double> x) {
     Level& l = levels_[lv];
     Level& c = levels_[lv + 1];
     std::fill(x.begin(), x.end(), 0.0);
-    smooth(l, b, x, true);
-    residual(l.op, b, x, l.r);
-    restrict_to(l, l.r, c);
+    gauss_seidel(l, b, x, true);
+    multiply(l.a, x, l.r);
+    const std::size_t n = l.a.n;
+    std::fill(c.rhs.begin(), c.rhs.end(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) c.rhs[l.aggregate[i]] += b[i] - l.r[i];
     coarse_solve(lv + 1);
-    prolong_add(l, c.sol, x);
-    smooth(l, b, x, false);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) x[i] += c.sol[l.aggregate[i]];
+    gauss_seidel(l, b, x, false);
   }
 
   // Approximately solves level lv's problem rhs -> sol (K-cycle: two flexible CG steps).
@@ -221,17 +357,16 @@ class AggregationMultigrid final : public Preconditioner {
       coarsest_.solve(l.rhs, l.sol);
       return;
     }
-    const StencilSystem& a = l.op;
+    const std::size_t n = l.a.n;
     cycle(lv, l.rhs, l.c1);
-    ghpf::apply(a, l.c1, l.v1);
-    const double rho1 = dot(l.c1, l.v1);
-    const double alpha1 = dot(l.c1, l.rhs);
+    multiply(l.a, l.c1, l.v1);
+    const double rho1 = dot_n(l.c1, l.v1);
+    const double alpha1 = dot_n(l.c1, l.rhs);
     if (!(rho1 > 0.0)) {
       std::fill(l.sol.begin(), l.sol.end(), 0.0);
       return;
     }
     const double a1 = alpha1 / rho1;
-    const std::size_t n = l.size();
     double rt2 = 0.0;
     double rhs2 = 0.0;
 #pragma omp parallel for reduction(+ : rt2, rhs2) schedule(static)
@@ -241,18 +376,16 @@ class AggregationMultigrid final : public Preconditioner {
       rhs2 += l.rhs[k] * l.rhs[k];
     }
     if (rt2 <= kKcycleTolerance * kKcycleTolerance * rhs2) {
-#pragma omp parallel for schedule(static)
       for (std::size_t k = 0; k < n; ++k) l.sol[k] = a1 * l.c1[k];
       return;
     }
     cycle(lv, l.rt, l.c2);
-    ghpf::apply(a, l.c2, l.v2);
-    const double gamma = dot(l.c2, l.v1);
-    const double beta = dot(l.c2, l.v2);
-    const double alpha2 = dot(l.c2, l.rt);
+    multiply(l.a, l.c2, l.v2);
+    const double gamma = dot_n(l.c2, l.v1);
+    const double beta = dot_n(l.c2, l.v2);
+    const double alpha2 = dot_n(l.c2, l.rt);
     const double rho2 = beta - gamma * gamma / rho1;
     if (!(rho2 > 0.0)) {
-#pragma omp parallel for schedule(static)
       for (std::size_t k = 0; k < n; ++k) l.sol[k] = a1 * l.c1[k];
       return;
     }
@@ -262,34 +395,10 @@ class AggregationMultigrid final : public Preconditioner {
     for (std::size_t k = 0; k < n; ++k) l.sol[k] = w1 * l.c1[k] + w2 * l.c2[k];
   }
 
-  static void restrict_to(const Level& f, std::span<const double> r, Level& c) {
-#pragma omp parallel for schedule(static)
-    for (int jc = 0; jc < c.op.ny; ++jc) {
-      for (int ic = 0; ic < c.op.nx; ++ic) {
-        double s = 0.0;
-        for (int j = 2 * jc; j < std::min(2 * jc + 2, f.op.ny); ++j) {
-          for (int i = 2 * ic; i < std::min(2 * ic + 2, f.op.nx); ++i) s += r[f.idx(i, j)];
-        }
-        c.rhs[c.idx(ic, jc)] = c.op.unknown[c.idx(ic, jc)] ? s : 0.0;
-      }
-    }
-  }
-
-  static void prolong_add(const Level& f, std::span<const double> xc, std::span<double> x) {
-    const std::size_t ncx = static_cast<std::size_t>((f.op.nx + 1) / 2);
-#pragma omp parallel for schedule(static)
-    for (int j = 0; j < f.op.ny; ++j) {
-      for (int i = 0; i < f.op.nx; ++i) {
-        const std::size_t c = f.idx(i, j);
-        if (f.op.unknown[c]) {
-          x[c] += xc[static_cast<std::size_t>(j / 2) * ncx + static_cast<std::size_t>(i / 2)];
-        }
-      }
-    }
-  }
-
+  std::size_t cells_;
+  std::vector<std::size_t> compact_to_cell_;
   std::vector<Level> levels_;
-  DenseSolver coarsest_;
+  DenseCholesky coarsest_;
 };
 
 }  // namespace

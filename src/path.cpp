@@ -17,8 +17,13 @@ constexpr double kFlat = 1e-13;
 
 class Tracer {
  public:
-  Tracer(const Potential& potential, const PolicyField& policy, const TraceOptions& options)
-      : potential_(potential), policy_(policy), options_(options), g_(potential.v.geometry()) {}
+  Tracer(const Potential& potential, const PolicyField& policy, const TraceOptions& options,
+         std::vector<std::int64_t>& tree)
+      : potential_(potential),
+        policy_(policy),
+        options_(options),
+        g_(potential.v.geometry()),
+        tree_(tree) {}
 
   TracedPath run(Vec2 start_world, Vec2 goal_world) {
     pos_ = g_.world_to_grid(start_world);
@@ -223,15 +228,22 @@ class Tracer {
   Vec2 pos_{};
   Vec2 goal_{};
   double best_ = 1.0;
-  std::vector<std::int64_t> tree_;
+  std::vector<std::int64_t>& tree_;  // built on the first stall, shared by later traces
   TracedPath out_;
 };
 
 }  // namespace
 
+PathTracer::PathTracer(const Potential& potential, const PolicyField& policy, TraceOptions options)
+    : potential_(potential), policy_(policy), options_(options) {}
+
+TracedPath PathTracer::trace(Vec2 start, Vec2 goal) {
+  return Tracer(potential_, policy_, options_, descent_tree_).run(start, goal);
+}
+
 TracedPath trace_path(const Potential& potential, const PolicyField& policy, Vec2 start, Vec2 goal,
                       const TraceOptions& options) {
-  return Tracer(potential, policy, options).run(start, goal);
+  return PathTracer(potential, policy, options).trace(start, goal);
 }
 
 }  // namespace ghpf

@@ -2,6 +2,7 @@
 // Tracing the path dx/ds = u / |u| (eq. 7, 11) from a start to the target.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "ghpf/grid.hpp"
@@ -34,5 +35,19 @@ struct TracedPath {
 /// (kInvalidProblem) if start is not in an admissible cell.
 TracedPath trace_path(const Potential& potential, const PolicyField& policy, Vec2 start, Vec2 goal,
                       const TraceOptions& options = {});
+
+/// Traces many paths on one field (many starts, one solve), building the descent tree at most
+/// once. Keeps references to `potential` and `policy`, which must outlive it.
+class PathTracer {
+ public:
+  PathTracer(const Potential& potential, const PolicyField& policy, TraceOptions options = {});
+  TracedPath trace(Vec2 start, Vec2 goal);
+
+ private:
+  const Potential& potential_;
+  const PolicyField& policy_;
+  TraceOptions options_;
+  std::vector<std::int64_t> descent_tree_;
+};
 
 }  // namespace ghpf

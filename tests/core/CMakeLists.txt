@@ -9,3 +9,6 @@ ghpf_add_test(core_tests
   test_metrics.cpp
   test_planner.cpp
   LIBS ghpf::core)
+
+# The path guarantees on the MovingAI maps in ../shared/data (needs the map reader).
+ghpf_add_test(path_movingai_tests test_path_movingai.cpp LIBS ghpf::core ghpf::io)

@@ -33,13 +33,14 @@ void expect_reaches_goal_from_everywhere(const FitnessMap& p, CellIndex s, CellI
   const FitnessMap mask = admissible_mask(pot);
   const GridGeometry& g = p.geometry();
   const Vec2 goal = g.cell_center(t);
+  PathTracer tracer(pot, policy);
   int checked = 0;
   for (int j = 0; j < g.ny; ++j) {
     for (int i = 0; i < g.nx; ++i) {
       if (!is_admissible(pot.state(i, j))) continue;
       // Start off-centre too, where the interpolated policy is least symmetric.
       const Vec2 from = g.cell_center({i, j}) + Vec2{0.2 * g.resolution, -0.15 * g.resolution};
-      const TracedPath path = trace_path(pot, policy, from, goal);
+      const TracedPath path = tracer.trace(from, goal);
       ASSERT_TRUE(path.reached_goal) << what << " from " << i << "," << j;
       ASSERT_EQ(path.points.back(), goal);
       const PathMetrics m = evaluate_path(mask, path.points);

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: Apache-2.0
+// The path guarantees on real benchmark maps (MovingAI, ../shared/data): from the scenario
+// start and from sampled admissible cells the path reaches the goal and never enters a blocked
+// or excluded cell.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "ghpf/io/movingai.hpp"
+#include "ghpf/metrics.hpp"
+#include "ghpf/path.hpp"
+#include "ghpf/policy.hpp"
+#include "ghpf/potential.hpp"
+
+namespace ghpf {
+namespace {
+
+const std::filesystem::path kData = GHPF_SHARED_DATA_DIR "/movingai";
+
+struct MapCase {
+  const char* map;
+  const char* scen;
+};
+
+class MovingAiMaps : public ::testing::TestWithParam<MapCase> {};
+
+TEST_P(MovingAiMaps, ReachesGoalFromSampledCellsWithoutEnteringBlockedCells) {
+  const MapCase mc = GetParam();
+  const std::filesystem::path map_path = kData / "maps" / mc.map;
+  const std::filesystem::path scen_path = kData / "scenarios" / mc.scen;
+  if (!std::filesystem::exists(map_path)) GTEST_SKIP() << "no shared data at " << map_path;
+  const FitnessMap p = io::read_movingai_map(map_path);
+  const std::vector<io::ScenarioEntry> scen = io::read_movingai_scen(scen_path);
+  ASSERT_FALSE(scen.empty());
+  std::mt19937 rng(42);
+  // The longest problems are the hardest: take the last scenario.
+  for (const std::size_t k : {scen.size() - 1}) {
+    const io::ScenarioEntry& e = scen[k];
+    const CellIndex s = io::scenario_start_cell(e);
+    const CellIndex t = io::scenario_goal_cell(e);
+    const Potential pot = solve_potential(p, s, t);
+    const PolicyField policy(pot);
+    FitnessMap mask(p.geometry(), 0.0);
+    std::vector<CellIndex> admissible;
+    for (std::size_t c = 0; c < mask.size(); ++c) {
+      if (!is_admissible(pot.state.storage()[c])) continue;
+      mask.storage()[c] = 1.0;
+      admissible.push_back(p.geometry().cell_of_index(c));
+    }
+    std::vector<CellIndex> starts{s};
+    std::uniform_int_distribution<std::size_t> pick(0, admissible.size() - 1);
+    for (int n = 0; n < 12; ++n) starts.push_back(admissible[pick(rng)]);
+    const Vec2 goal = p.geometry().cell_center(t);
+    PathTracer tracer(pot, policy);
+    for (const CellIndex from : starts) {
+      const TracedPath path = tracer.trace(p.geometry().cell_center(from), goal);
+      ASSERT_TRUE(path.reached_goal) << mc.map << " scenario " << k;
+      ASSERT_EQ(path.points.back(), goal);
+      ASSERT_GT(evaluate_path(mask, path.points).min_fitness, 0.0)
+          << mc.map << " scenario " << k << " from " << from.i << "," << from.j;
+    }
+    // Sanity of the scores: the 8-connected optimum cannot cut corners, an any-angle path can
+    // (by up to 2 - sqrt(2) per turn in a one-cell corridor), so compare with the straight line.
+    const PathMetrics m = evaluate_path(p, tracer.trace(p.geometry().cell_center(s), goal).points);
+    EXPECT_GE(m.length, norm(goal - p.geometry().cell_center(s)));
+    EXPECT_LE(m.length, 1.5 * e.optimal_length) << mc.map;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Shared, MovingAiMaps,
+    ::testing::Values(MapCase{"dao/arena.map", "dao/arena.map.scen"},
+                      MapCase{"dao/den312d.map", "dao/den312d.map.scen"},
+                      MapCase{"cities/Berlin_0_256.map", "cities/Berlin_0_256.map.scen"},
+                      MapCase{"mazes/maze512-1-0.map", "mazes/maze512-1-0.map.scen"},
+                      MapCase{"random/random512-10-0.map", "random/random512-10-0.map.scen"},
+                      MapCase{"rooms/8room_000.map", "rooms/8room_000.map.scen"},
+                      MapCase{"bg512/AR0011SR.map", "bg512/AR0011SR.map.scen"}),
+    [](const ::testing::TestParamInfo<MapCase>& info) {
+      std::string name = std::filesystem::path(info.param.map).stem().string();
+      for (char& ch : name) {
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      }
+      return name;
+    });
+
+}  // namespace
+}  // namespace ghpf

@@ -113,7 +113,9 @@ io::MapFormat map_format(const std::string& name) {
       {"image", io::MapFormat::kImage},
       {"movingai", io::MapFormat::kMovingAi},
       {"npy", io::MapFormat::kNpy}};
-  return kFormats.at(name);  // CLI11 has checked the name
+  const auto it = kFormats.find(name);  // CLI11 has already folded the case and checked the name
+  if (it == kFormats.end()) throw Error(ErrorCode::kUsage, "--map-format: unknown '" + name + "'");
+  return it->second;
 }
 
 io::MapLoadOptions load_options(const PlanArgs& a) {
@@ -339,7 +341,7 @@ void PlanCommand::add_map_options() {
       ->required()
       ->type_name("MAP");
   command_->add_option("--map-format", args_.map_format, "Map kind; auto = by extension")
-      ->check(CLI::IsMember({"auto", "nav2", "image", "movingai", "npy"}, CLI::ignore_case))
+      ->transform(CLI::IsMember({"auto", "nav2", "image", "movingai", "npy"}, CLI::ignore_case))
       ->capture_default_str()
       ->type_name("FORMAT");
   command_->add_option("--resolution", args_.resolution, "Metres per cell (images and .npy)")

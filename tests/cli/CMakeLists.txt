@@ -103,6 +103,8 @@ ghpf_cli_test(image_cells EXIT 0
 ghpf_cli_test(movingai_scen EXIT 0
   ARGS plan --map ${data}/wall_gap.map --scen ${data}/wall_gap.scen --scen-index 1 --json
   STDOUT "\"start\":{[^}]*\"cell\":\\[1,10\\]" JSON_KEYS length_m)
+ghpf_cli_test(map_format_any_case EXIT 0 ARGS plan --map ${data}/wall_gap.pgm --map-format Image
+  --start-cell 2,2 --goal-cell 17,2 --quiet)
 ghpf_cli_test(npy_map EXIT 0 ARGS plan --map ${data}/open_4x6.npy --start-cell 0,0 --goal-cell 5,3)
 ghpf_cli_test(solver_cg EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --solver cg --tol 1e-8
   STDOUT "iterations \\(cg\\)")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # ghpf CLI test map (nav2 map_server format): 2 m x 1.2 m, wall with a gap near the north edge.
 image: wall_gap.pgm
 mode: trinary

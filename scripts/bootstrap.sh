@@ -70,7 +70,7 @@ run_ctest() {
   ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" 2>&1 | tee "$dir/ctest.log"
 }
 
-summary_of() { grep -E 'tests passed|No tests were found' "$1/ctest.log" | tail -n 1 || true; }
+summary_of() { [[ -f "$1/ctest.log" ]] && grep -E 'tests passed|No tests were found' "$1/ctest.log" | tail -n 1 || true; }
 
 cmd_demo() {
   install_packages
@@ -95,7 +95,7 @@ cmd_test() {
   if [[ ! -d ../shared/data ]]; then
     say "note: ../shared/data is missing; tests that read the public data may skip or fail"
   fi
-  local release_rc=0 sanitize_rc=0
+  local release_rc=0 sanitize_rc=0 sanitize_note=
 
   configure "$RELEASE_DIR" -DCMAKE_BUILD_TYPE=Release
   cmake --build "$RELEASE_DIR" -j "$JOBS"
@@ -104,15 +104,20 @@ cmd_test() {
   # Benchmarks are built (and smoke-tested, if they register tests) in the Release tree only.
   configure "$SANITIZE_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGHPF_SANITIZE=ON \
     -DGHPF_BUILD_BENCH=OFF
-  cmake --build "$SANITIZE_DIR" -j "$JOBS"
-  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0} \
-    UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
-    run_ctest "$SANITIZE_DIR" || sanitize_rc=$?
+  rm -f "$SANITIZE_DIR/ctest.log"
+  if cmake --build "$SANITIZE_DIR" -j "$JOBS"; then
+    ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0} \
+      UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
+      run_ctest "$SANITIZE_DIR" || sanitize_rc=$?
+  else
+    sanitize_rc=$?
+    sanitize_note="build failed"
+  fi
 
   say "release  (ctest rc $release_rc): $(summary_of "$RELEASE_DIR")"
-  say "sanitize (ctest rc $sanitize_rc): $(summary_of "$SANITIZE_DIR")"
+  say "sanitize (rc $sanitize_rc): ${sanitize_note:-$(summary_of "$SANITIZE_DIR")}"
   if [[ $release_rc -ne 0 || $sanitize_rc -ne 0 ]]; then
-    die "tests failed"
+    die "a build or a test failed"
   fi
 }
 

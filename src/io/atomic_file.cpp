@@ -23,8 +23,13 @@ namespace fs = std::filesystem;
 // and a per-process counter. Hidden (leading dot) so a crash leaves no file that looks like output.
 fs::path temporary_path_for(const fs::path& path) {
   static std::atomic<unsigned long> counter{0};
-  const std::string name = "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                           "-" + std::to_string(counter.fetch_add(1));
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "." + std::string temporaries.
+  std::string name(".");
+  name += path.filename().string();
+  name += ".tmp-";
+  name += std::to_string(::getpid());
+  name += '-';
+  name += std::to_string(counter.fetch_add(1));
   return path.parent_path() / name;
 }
 

@@ -1,1 +1,14 @@
 # SPDX-License-Identifier: Apache-2.0
+find_package(benchmark REQUIRED)
+
+# Solver and planner benchmarks (Google Benchmark). Run: build/release/bench/ghpf_bench
+# --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; see docs/solver.md.
+add_executable(ghpf_bench
+  bench_solver.cpp
+  bench_plan.cpp
+  bench_maps.cpp
+)
+target_link_libraries(ghpf_bench PRIVATE ghpf::core ghpf::io benchmark::benchmark_main ghpf_build_flags)
+target_compile_definitions(ghpf_bench PRIVATE
+  GHPF_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  GHPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

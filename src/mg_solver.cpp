@@ -32,6 +32,9 @@ constexpr double kStrength = 0.25;          // both-sided strength of connection
 constexpr double kKcycleTolerance = 0.25;   // skip the second Krylov step below this ratio
 constexpr double kStalled = 0.97;           // coarse/fine size ratio that counts as no progress
 constexpr int kMaxLevels = 60;
+// Below this many nodes a loop runs on one thread: the K-cycle visits the small coarse levels
+// thousands of times per iteration, and each parallel region costs a fork and a barrier.
+constexpr std::size_t kParallelMin = 32768;
 
 using Index = std::uint32_t;
 constexpr Index kNone = static_cast<Index>(-1);
@@ -56,7 +59,7 @@ struct Level {
 
 void multiply(const Matrix& a, std::span<const double> x, std::span<double> y) {
   const std::size_t n = a.n;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     double s = a.diag[i] * x[i];
     for (std::size_t k = a.row[i]; k < a.row[i + 1]; ++k) s += a.val[k] * x[a.col[k]];
@@ -265,7 +268,7 @@ class AggregationMultigrid final : public Preconditioner {
   void apply(std::span<const double> r, std::span<double> z) override {
     Level& top = levels_.front();
     const std::size_t n = compact_to_cell_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) top.rhs[k] = r[compact_to_cell_[k]];
     if (levels_.size() == 1) {
       coarsest_.solve(top.rhs, top.sol);
@@ -273,7 +276,7 @@ class AggregationMultigrid final : public Preconditioner {
       cycle(0, top.rhs, top.sol);
     }
     std::fill(z.begin(), z.end(), 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) z[compact_to_cell_[k]] = top.sol[k];
   }
 
@@ -345,7 +348,7 @@ class AggregationMultigrid final : public Preconditioner {
     std::fill(c.rhs.begin(), c.rhs.end(), 0.0);
     for (std::size_t i = 0; i < n; ++i) c.rhs[l.aggregate[i]] += b[i] - l.r[i];
     coarse_solve(lv + 1);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) x[i] += c.sol[l.aggregate[i]];
     gauss_seidel(l, b, x, false);
   }
@@ -369,7 +372,7 @@ class AggregationMultigrid final : public Preconditioner {
     const double a1 = alpha1 / rho1;
     double rt2 = 0.0;
     double rhs2 = 0.0;
-#pragma omp parallel for reduction(+ : rt2, rhs2) schedule(static)
+#pragma omp parallel for reduction(+ : rt2, rhs2) schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) {
       l.rt[k] = l.rhs[k] - a1 * l.v1[k];
       rt2 += l.rt[k] * l.rt[k];
@@ -391,7 +394,7 @@ class AggregationMultigrid final : public Preconditioner {
     }
     const double w1 = a1 - gamma * alpha2 / (rho1 * rho2);
     const double w2 = alpha2 / rho2;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) l.sol[k] = w1 * l.c1[k] + w2 * l.c2[k];
   }
 

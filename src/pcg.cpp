@@ -14,7 +14,7 @@ namespace ghpf::detail {
 double dot(std::span<const double> a, std::span<const double> b) {
   double s = 0.0;
   const std::size_t n = a.size();
-#pragma omp parallel for reduction(+ : s) schedule(static)
+#pragma omp parallel for reduction(+ : s) schedule(static) if (n > 32768)
   for (std::size_t k = 0; k < n; ++k) s += a[k] * b[k];
   return s;
 }

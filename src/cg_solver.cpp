@@ -2,7 +2,6 @@
 // Jacobi-preconditioned CG: the simple, obviously correct reference solver.
 #include "cg_solver.hpp"
 
-#include <chrono>
 #include <vector>
 
 #include "pcg.hpp"
@@ -34,14 +33,9 @@ class JacobiPreconditioner final : public Preconditioner {
 SolveReport JacobiCgSolver::solve(const StencilSystem& a, std::span<const double> b,
                                   std::span<double> x, const SolverParams& params,
                                   const SolveControl& control) {
-  const auto t0 = std::chrono::steady_clock::now();
-  JacobiPreconditioner m(a);
-  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // CG on the 5-point operator needs O(n) iterations on an n x n grid; allow plenty.
   const int default_max = 20 * (a.nx + a.ny) + 1000;
-  SolveReport report = run_pcg(a, b, x, m, params, control, name(), default_max);
-  report.setup_seconds = setup;
-  return report;
+  return solve_preconditioned<JacobiPreconditioner>(a, b, x, params, control, name(), default_max);
 }
 
 }  // namespace ghpf::detail

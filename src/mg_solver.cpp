@@ -13,7 +13,6 @@
 // by the next level (Notay's K-cycle). Smoother: symmetric Gauss-Seidel (forward before, backward
 // after), so the cycle is symmetric.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -245,7 +244,7 @@ class DenseCholesky {
 
 class AggregationMultigrid final : public Preconditioner {
  public:
-  explicit AggregationMultigrid(const StencilSystem& s) : cells_(s.size()) {
+  explicit AggregationMultigrid(const StencilSystem& s) {
     levels_.push_back(finest_level(s));
     prepare(levels_.back(), false);
     while (levels_.back().a.n > kCoarsestSize && static_cast<int>(levels_.size()) < kMaxLevels) {
@@ -280,9 +279,6 @@ class AggregationMultigrid final : public Preconditioner {
     for (std::size_t k = 0; k < n; ++k) z[compact_to_cell_[k]] = top.sol[k];
   }
 
-  std::size_t level_count() const {
-    return levels_.size();
-  }
 
  private:
   // The unknowns of the 5-point system as a matrix; node coordinates are the cell (i, j).
@@ -398,7 +394,6 @@ class AggregationMultigrid final : public Preconditioner {
     for (std::size_t k = 0; k < n; ++k) l.sol[k] = w1 * l.c1[k] + w2 * l.c2[k];
   }
 
-  std::size_t cells_;
   std::vector<std::size_t> compact_to_cell_;
   std::vector<Level> levels_;
   DenseCholesky coarsest_;
@@ -409,12 +404,8 @@ class AggregationMultigrid final : public Preconditioner {
 SolveReport MultigridCgSolver::solve(const StencilSystem& a, std::span<const double> b,
                                      std::span<double> x, const SolverParams& params,
                                      const SolveControl& control) {
-  const auto t0 = std::chrono::steady_clock::now();
-  AggregationMultigrid m(a);
-  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  SolveReport report = run_pcg(a, b, x, m, params, control, name(), 500);
-  report.setup_seconds = setup;
-  return report;
+  // Grid-independent: 15-20 iterations on every map kind in docs/solver.md; 500 is a wide margin.
+  return solve_preconditioned<AggregationMultigrid>(a, b, x, params, control, name(), 500);
 }
 
 }  // namespace ghpf::detail

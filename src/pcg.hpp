@@ -2,6 +2,7 @@
 // Flexible preconditioned conjugate gradients shared by the solvers (internal header).
 #pragma once
 
+#include <chrono>
 #include <span>
 #include <string_view>
 
@@ -25,5 +26,19 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
                     std::string_view solver_name, int default_max_iterations);
 
 double dot(std::span<const double> a, std::span<const double> b);
+
+/// Builds the preconditioner M from A (timed as setup), then runs run_pcg with it.
+template <class M>
+SolveReport solve_preconditioned(const StencilSystem& a, std::span<const double> b,
+                                 std::span<double> x, const SolverParams& params,
+                                 const SolveControl& control, std::string_view solver_name,
+                                 int default_max_iterations) {
+  const auto t0 = std::chrono::steady_clock::now();
+  M m(a);
+  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SolveReport report = run_pcg(a, b, x, m, params, control, solver_name, default_max_iterations);
+  report.setup_seconds = setup;
+  return report;
+}
 
 }  // namespace ghpf::detail

@@ -16,7 +16,8 @@ function(ghpf_add_test name)
   target_compile_definitions(${name} PRIVATE
     GHPF_TEST_DATA_DIR="${GHPF_TEST_DATA_DIR}"
     GHPF_SHARED_DATA_DIR="${GHPF_SHARED_DATA_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Prefixed with the executable ("core_tests.Path.Smooth...") so `ctest -R core` selects a suite.
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 add_subdirectory(core)

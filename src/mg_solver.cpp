@@ -279,7 +279,6 @@ class AggregationMultigrid final : public Preconditioner {
     for (std::size_t k = 0; k < n; ++k) z[compact_to_cell_[k]] = top.sol[k];
   }
 
-
  private:
   // The unknowns of the 5-point system as a matrix; node coordinates are the cell (i, j).
   Level finest_level(const StencilSystem& s) {

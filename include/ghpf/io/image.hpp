@@ -14,8 +14,8 @@ namespace ghpf::io {
 struct Image {
   int width = 0;
   int height = 0;
-  int channels = 1;           ///< 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
-  std::uint32_t max_value = 255;  ///< 255 or 65535 (PGM may give any maxval up to 65535)
+  int channels = 1;                    ///< 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
+  std::uint32_t max_value = 255;       ///< 255 or 65535 (PGM may give any maxval up to 65535)
   std::vector<std::uint16_t> samples;  ///< width*height*channels, interleaved
 };
 

@@ -15,8 +15,8 @@ enum class Nav2Mode { kTrinary, kScale, kRaw };
 struct Nav2MapInfo {
   std::filesystem::path image;
   double resolution = 0.0;
-  Vec2 origin{};      ///< pose of the lower-left pixel's corner, metres
-  double yaw = 0.0;   ///< read and kept; ghpf grids are axis-aligned (yaw is reported, not used)
+  Vec2 origin{};     ///< pose of the lower-left pixel's corner, metres
+  double yaw = 0.0;  ///< read and kept; ghpf grids are axis-aligned (yaw is reported, not used)
   bool negate = false;
   double occupied_thresh = 0.65;
   double free_thresh = 0.196;

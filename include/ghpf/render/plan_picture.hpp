@@ -12,20 +12,20 @@
 namespace ghpf::render {
 
 struct PictureOptions {
-  int max_side_px = 1024;      ///< longest side of the picture; small maps are scaled up to it
+  int max_side_px = 1024;        ///< longest side of the picture; small maps are scaled up to it
   bool potential_colour = true;  ///< tint admissible cells by V
-  int contour_count = 16;      ///< iso-V lines; 0 = none
-  bool arrows = true;          ///< policy arrows on a regular grid
+  int contour_count = 16;        ///< iso-V lines; 0 = none
+  bool arrows = true;            ///< policy arrows on a regular grid
   int arrow_spacing_px = 28;
 };
 
 struct PlanScene {
-  const FitnessMap* fitness = nullptr;     ///< required
-  const Potential* potential = nullptr;    ///< optional: colour, contours, arrows
-  const Field<Vec2>* policy = nullptr;     ///< optional: arrows (u at cell centres, world units)
-  std::vector<std::vector<Vec2>> paths;    ///< world metres; the first is drawn most prominently
-  std::vector<Vec2> starts;                ///< world metres
-  std::vector<Vec2> goals;                 ///< world metres
+  const FitnessMap* fitness = nullptr;   ///< required
+  const Potential* potential = nullptr;  ///< optional: colour, contours, arrows
+  const Field<Vec2>* policy = nullptr;   ///< optional: arrows (u at cell centres, world units)
+  std::vector<std::vector<Vec2>> paths;  ///< world metres; the first is drawn most prominently
+  std::vector<Vec2> starts;              ///< world metres
+  std::vector<Vec2> goals;               ///< world metres
 };
 
 /// Renders the scene north-up (row 0 of the image is the north edge).

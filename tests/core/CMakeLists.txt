@@ -7,6 +7,7 @@ ghpf_add_test(core_tests
   test_potential_properties.cpp
   test_path.cpp
   test_metrics.cpp
+  test_policy.cpp
   test_planner.cpp
   LIBS ghpf::core)
 

@@ -36,6 +36,14 @@ void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fi
   const double head = std::max(3.0, 0.38 * length);
   const double shaft = std::clamp(0.05 * spacing_px, 1.0, 2.5);
   const GridGeometry& g = frame.geometry();
+  // Where V is flat (regions reached only through the start or the goal, whose exact V is
+  // constant) u is rounding noise of the solve; an arrow there would show a direction that is
+  // not there. V carries ~1e-10 relative error, so |u| below 1e-8 of its largest value is noise.
+  double largest = 0.0;
+  for (const Vec2 v : policy.values()) {
+    if (std::isfinite(norm(v))) largest = std::max(largest, norm(v));
+  }
+  const double noise = 1e-8 * largest;
   // Rows counted from the north edge so the top-left arrow sits half a stride from the corner,
   // as the eye reads the picture.
   for (int row = stride / 2; row < g.ny; row += stride) {
@@ -44,7 +52,7 @@ void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fi
       if (!arrow_allowed(fitness, potential, i, j)) continue;
       const Vec2 u = policy(i, j);
       const double n = norm(u);
-      if (!std::isfinite(n) || n == 0.0) continue;
+      if (!std::isfinite(n) || n == 0.0 || n < noise) continue;
       // World y is north, picture y is down: flip the y component.
       const Vec2 dir{u.x / n, -u.y / n};
       const Vec2 centre = frame.grid_to_pixel({i + 0.5, j + 0.5});

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 #include <random>
 
 #include "ghpf/io/movingai.hpp"
@@ -22,6 +23,9 @@ struct MapCase {
   const char* map;
   const char* scen;
 };
+
+// Names the case in test listings (otherwise gtest prints its bytes).
+void PrintTo(const MapCase& c, std::ostream* os) { *os << c.map; }
 
 class MovingAiMaps : public ::testing::TestWithParam<MapCase> {};
 

@@ -8,8 +8,9 @@
 namespace ghpf {
 
 /// Bytes of working memory a 2D plan needs per cell (map, potential, faces, solver hierarchy,
-/// policy): a deliberate overestimate used to refuse maps before allocating.
-inline constexpr std::uint64_t kPlanBytesPerCell = 160;
+/// policy), used to refuse maps before allocating. Measured peak: 320 bytes per cell for a
+/// 1024^2 plan with the mg solver (docs/solver.md); this adds a margin.
+inline constexpr std::uint64_t kPlanBytesPerCell = 340;
 
 /// Physical memory of this machine in bytes (0 if unknown).
 std::uint64_t physical_memory_bytes();

@@ -25,7 +25,9 @@ struct MapCase {
 };
 
 // Names the case in test listings (otherwise gtest prints its bytes).
-void PrintTo(const MapCase& c, std::ostream* os) { *os << c.map; }
+void PrintTo(const MapCase& c, std::ostream* os) {
+  *os << c.map;
+}
 
 class MovingAiMaps : public ::testing::TestWithParam<MapCase> {};
 

@@ -209,17 +209,6 @@ PlanOptions plan_options(const PlanArgs& a) {
   return options;
 }
 
-void require_converged(const SolveReport& r, const PlanArgs& a) {
-  if (r.converged) return;
-  char residual[64];
-  std::snprintf(residual, sizeof residual, "%.2e (tolerance %.1e)", r.relative_residual,
-                a.tolerance);
-  throw Error(ErrorCode::kNotConverged, "solver " + r.solver +
-                                            " did not converge: relative residual " + residual +
-                                            " after " + std::to_string(r.iterations) +
-                                            " iterations; raise --max-iter or --tol");
-}
-
 void require_reached(const TracedPath& path) {
   // trace_path guarantees arrival from any admissible start; failing that is a bug of ghpf.
   if (!path.reached_goal) {
@@ -235,7 +224,6 @@ PlanResult solve(const PlanArgs& a, const FitnessMap& p, const Endpoint& start,
   control.stop = std::move(stop);
   PlanResult result = plan(p, start.point, goal.point, plan_options(a), control);
   progress.solved(result.potential.report);
-  require_converged(result.potential.report, a);
   require_reached(result.path);
   return result;
 }

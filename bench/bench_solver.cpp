@@ -31,31 +31,19 @@ void solve(benchmark::State& state, const char* solver, MapKind kind) {
   state.SetLabel(kind_name(kind));
 }
 
-void mg_noise(benchmark::State& s) {
-  solve(s, "mg", MapKind::kWhiteNoise);
-}
-void cg_noise(benchmark::State& s) {
-  solve(s, "cg", MapKind::kWhiteNoise);
-}
-void mg_uniform(benchmark::State& s) {
-  solve(s, "mg", MapKind::kUniform);
-}
-void mg_obstacles(benchmark::State& s) {
-  solve(s, "mg", MapKind::kObstacles);
-}
-void cg_obstacles(benchmark::State& s) {
-  solve(s, "cg", MapKind::kObstacles);
-}
-void mg_obstacles_floor(benchmark::State& s) {
-  solve(s, "mg", MapKind::kObstaclesFloor);
-}
+// One benchmark per (solver, map kind); names read solve/<solver>_<kind>/<side>.
+#define GHPF_SOLVE_BENCH(tag, solver, kind, ...)       \
+  BENCHMARK_CAPTURE(solve, tag, solver, MapKind::kind) \
+      ->ArgsProduct({{__VA_ARGS__}})                   \
+      ->Unit(benchmark::kMillisecond)                  \
+      ->UseRealTime()
 
-BENCHMARK(mg_noise)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(cg_noise)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(mg_uniform)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(mg_obstacles)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(cg_obstacles)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(mg_obstacles_floor)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
+GHPF_SOLVE_BENCH(mg_noise, "mg", kWhiteNoise, 256, 512, 1024);
+GHPF_SOLVE_BENCH(cg_noise, "cg", kWhiteNoise, 256, 512, 1024);
+GHPF_SOLVE_BENCH(mg_uniform, "mg", kUniform, 256, 1024);
+GHPF_SOLVE_BENCH(mg_obstacles, "mg", kObstacles, 256, 1024);
+GHPF_SOLVE_BENCH(cg_obstacles, "cg", kObstacles, 256);
+GHPF_SOLVE_BENCH(mg_obstacles_floor, "mg", kObstaclesFloor, 256);
 
 }  // namespace
 }  // namespace ghpf::bench

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace ghpf {
@@ -12,11 +13,8 @@ namespace {
 
 // P of the cell holding grid point g; 0 outside the map.
 double fitness_at(const FitnessMap& p, Vec2 g) {
-  const GridGeometry& geo = p.geometry();
-  if (!(g.x >= 0.0 && g.y >= 0.0 && g.x <= geo.nx && g.y <= geo.ny)) return 0.0;
-  const int i = std::min(static_cast<int>(g.x), geo.nx - 1);
-  const int j = std::min(static_cast<int>(g.y), geo.ny - 1);
-  return p(i, j);
+  const std::optional<CellIndex> c = p.geometry().cell_at_grid(g);
+  return c ? p[*c] : 0.0;
 }
 
 // Adds the exact integral of 1/P ds along one segment (grid coordinates in, metres out): P is

@@ -66,10 +66,6 @@ void multiply(const Matrix& a, std::span<const double> x, std::span<double> y) {
   }
 }
 
-double dot_n(std::span<const double> a, std::span<const double> b) {
-  return dot(a, b);
-}
-
 // Union-find with path halving, for growing aggregates.
 struct DisjointSets {
   std::vector<Index> parent;
@@ -358,8 +354,8 @@ class AggregationMultigrid final : public Preconditioner {
     const std::size_t n = l.a.n;
     cycle(lv, l.rhs, l.c1);
     multiply(l.a, l.c1, l.v1);
-    const double rho1 = dot_n(l.c1, l.v1);
-    const double alpha1 = dot_n(l.c1, l.rhs);
+    const double rho1 = dot(l.c1, l.v1);
+    const double alpha1 = dot(l.c1, l.rhs);
     if (!(rho1 > 0.0)) {
       std::fill(l.sol.begin(), l.sol.end(), 0.0);
       return;
@@ -379,9 +375,9 @@ class AggregationMultigrid final : public Preconditioner {
     }
     cycle(lv, l.rt, l.c2);
     multiply(l.a, l.c2, l.v2);
-    const double gamma = dot_n(l.c2, l.v1);
-    const double beta = dot_n(l.c2, l.v2);
-    const double alpha2 = dot_n(l.c2, l.rt);
+    const double gamma = dot(l.c2, l.v1);
+    const double beta = dot(l.c2, l.v2);
+    const double alpha2 = dot(l.c2, l.rt);
     const double rho2 = beta - gamma * gamma / rho1;
     if (!(rho2 > 0.0)) {
       for (std::size_t k = 0; k < n; ++k) l.sol[k] = a1 * l.c1[k];

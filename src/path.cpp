@@ -66,11 +66,7 @@ class Tracer {
   }
 
  private:
-  std::optional<CellIndex> cell_of(Vec2 g) const {
-    if (!(g.x >= 0.0 && g.y >= 0.0 && g.x <= g_.nx && g.y <= g_.ny)) return std::nullopt;
-    return CellIndex{std::min(static_cast<int>(g.x), g_.nx - 1),
-                     std::min(static_cast<int>(g.y), g_.ny - 1)};
-  }
+  std::optional<CellIndex> cell_of(Vec2 g) const { return g_.cell_at_grid(g); }
   double v_of(CellIndex c) const { return potential_.v[c]; }
   bool admissible(int i, int j) const {
     return g_.contains({i, j}) && is_admissible(potential_.state(i, j));

@@ -2,6 +2,7 @@
 #include "ghpf/policy.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace ghpf {
 
@@ -50,9 +51,10 @@ double PolicyField::uy_face(int i, int j_face) const {
 Vec2 PolicyField::at_grid(Vec2 g) const {
   const int nx = geometry_.nx;
   const int ny = geometry_.ny;
-  if (!(g.x >= 0.0 && g.y >= 0.0 && g.x <= nx && g.y <= ny)) return {};
-  const int i = std::min(static_cast<int>(g.x), nx - 1);
-  const int j = std::min(static_cast<int>(g.y), ny - 1);
+  const std::optional<CellIndex> cell = geometry_.cell_at_grid(g);
+  if (!cell) return {};
+  const int i = cell->i;
+  const int j = cell->j;
   const Field<CellState>& s = *state_;
   if (!is_admissible(s(i, j))) return {};
   const double tx = g.x - i;  // position inside the cell, [0, 1]

@@ -127,10 +127,13 @@ Potential solve_potential(const FitnessMap& p_in, CellIndex start, CellIndex goa
     throw Error(ErrorCode::kInvalidProblem,
                 "start and goal lie in the same cell " + cell_text(start) + "; nothing to plan");
   }
-  FitnessMap p = p_in;
+  // Only a floor changes P; otherwise the user's map is used as it is, not copied.
+  FitnessMap floored;
   if (options.floor > 0.0) {
-    for (double& v : p.storage()) v = std::max(v, options.floor);
+    floored = p_in;
+    for (double& v : floored.storage()) v = std::max(v, options.floor);
   }
+  const FitnessMap& p = options.floor > 0.0 ? floored : p_in;
   check_endpoint(g, p, start, "start");
   check_endpoint(g, p, goal, "goal");
 

@@ -70,6 +70,8 @@ struct GridGeometry {
   /// The cell holding world point p; nullopt outside [origin, origin + n*res]. A point on the
   /// north or east map edge belongs to the last cell.
   std::optional<CellIndex> cell_at(Vec2 p) const;
+  /// The same for a point in continuous grid coordinates (see world_to_grid).
+  std::optional<CellIndex> cell_at_grid(Vec2 g) const;
   /// World extent of the map: lower-left and upper-right corners, metres.
   Vec2 lower_left() const { return origin; }
   Vec2 upper_right() const { return {origin.x + nx * resolution, origin.y + ny * resolution}; }

@@ -33,8 +33,8 @@ class JacobiPreconditioner final : public Preconditioner {
 SolveReport JacobiCgSolver::solve(const StencilSystem& a, std::span<const double> b,
                                   std::span<double> x, const SolverParams& params,
                                   const SolveControl& control) {
-  // CG on the 5-point operator needs O(n) iterations on an n x n grid; allow plenty.
-  const int default_max = 20 * (a.nx + a.ny) + 1000;
+  // CG on the 5/7-point operator needs O(n) iterations on an n x n (x n) grid; allow plenty.
+  const int default_max = 20 * (a.nx + a.ny + a.nz) + 1000;
   return solve_preconditioned<JacobiPreconditioner>(a, b, x, params, control, name(), default_max);
 }
 

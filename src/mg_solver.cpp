@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // Aggregation multigrid preconditioned flexible CG for the GHPF operator.
 //
-// Aggregates are grown inside a geometric 2 x 2 block of the level below (so they stay compact
-// and the hierarchy is about log4 N deep), but a cell joins an aggregate only across a coupling
-// that both sides find strong (at least kStrength of their largest coupling). So an aggregate
-// never spans a wall, a one-cell corridor is never merged with the corridor beside it, and a
-// P = 1e-6 cell is never averaged with its P = 1 neighbours: what defeats geometric multigrid on
-// obstacle maps (issue notes in docs/solver.md). Coarse operators are Galerkin with
+// Aggregates are grown inside a geometric 2 x 2 (2 x 2 x 2 in 3D) block of the level below (so they
+// stay compact and the hierarchy is about log4 N deep), but a cell joins an aggregate only across a
+// coupling that both sides find strong (at least kStrength of their largest coupling). So an
+// aggregate never spans a wall, a one-cell corridor is never merged with the corridor beside it,
+// and a P = 1e-6 cell is never averaged with its P = 1 neighbours: what defeats geometric multigrid
+// on obstacle maps (issue notes in docs/solver.md). Coarse operators are Galerkin with
 // piecewise-constant prolongation (the summed couplings between aggregates), so they stay
 // M-matrices. Unsmoothed aggregation needs Krylov acceleration on the coarse levels to be
 // grid-independent: each coarse problem is solved by up to two steps of flexible CG preconditioned
@@ -50,8 +50,8 @@ struct Matrix {
 struct Level {
   Matrix a;
   std::vector<double> inv_diag;
-  std::vector<std::int32_t> bx, by;  // geometric block of each node, for the next grouping
-  std::vector<Index> aggregate;      // node -> node of the next level
+  std::vector<std::int32_t> bx, by, bz;  // geometric block of each node, for the next grouping
+  std::vector<Index> aggregate;          // node -> node of the next level
   // rhs/sol hold this level's coarse problem; the rest is scratch.
   std::vector<double> rhs, sol, r, c1, v1, c2, v2, rt;
 };
@@ -93,7 +93,7 @@ std::size_t aggregate(Level& l, double strength, bool attach_loners) {
   }
   DisjointSets sets(a.n);
   auto same_group = [&](std::size_t i, Index j) {
-    return l.bx[i] / 2 == l.bx[j] / 2 && l.by[i] / 2 == l.by[j] / 2;
+    return l.bx[i] / 2 == l.bx[j] / 2 && l.by[i] / 2 == l.by[j] / 2 && l.bz[i] / 2 == l.bz[j] / 2;
   };
   std::vector<std::uint8_t> joined(a.n, 0);
   for (std::size_t i = 0; i < a.n; ++i) {
@@ -141,6 +141,7 @@ Level coarsen(const Level& f, std::size_t nc) {
   ac.diag.assign(nc, 0.0);
   c.bx.assign(nc, 0);
   c.by.assign(nc, 0);
+  c.bz.assign(nc, 0);
   // Members of each aggregate, by counting sort.
   std::vector<std::size_t> start(nc + 1, 0);
   for (const Index g : f.aggregate) ++start[g + 1];
@@ -177,6 +178,7 @@ Level coarsen(const Level& f, std::size_t nc) {
     const Index first = members[start[g]];
     c.bx[g] = f.bx[first] / 2;
     c.by[g] = f.by[first] / 2;
+    c.bz[g] = f.bz[first] / 2;
   }
   return c;
 }
@@ -276,7 +278,7 @@ class AggregationMultigrid final : public Preconditioner {
   }
 
  private:
-  // The unknowns of the 5-point system as a matrix; node coordinates are the cell (i, j).
+  // The unknowns of the 5/7-point system as a matrix; node coordinates are the cell (i, j, k).
   Level finest_level(const StencilSystem& s) {
     std::vector<Index> compact(s.size(), static_cast<Index>(-1));
     for (std::size_t c = 0; c < s.size(); ++c) {
@@ -291,27 +293,36 @@ class AggregationMultigrid final : public Preconditioner {
     a.diag.resize(a.n);
     l.bx.resize(a.n);
     l.by.resize(a.n);
-    a.col.reserve(4 * a.n);
-    a.val.reserve(4 * a.n);
+    l.bz.resize(a.n);
+    const bool up = s.has_up();
+    a.col.reserve((up ? 6 : 4) * a.n);
+    a.val.reserve((up ? 6 : 4) * a.n);
     const std::size_t nx = static_cast<std::size_t>(s.nx);
+    const std::size_t ny = static_cast<std::size_t>(s.ny);
+    const std::size_t nz = static_cast<std::size_t>(s.nz);
+    const std::size_t layer = s.layer();
     for (std::size_t k = 0; k < a.n; ++k) {
       const std::size_t c = compact_to_cell_[k];
       const std::size_t i = c % nx;
-      const std::size_t j = c / nx;
+      const std::size_t j = (c / nx) % ny;
+      const std::size_t z = c / layer;
       auto add = [&](std::size_t other, double g) {
         if (g > 0.0 && compact[other] != static_cast<Index>(-1)) {
           a.col.push_back(compact[other]);
           a.val.push_back(-g);
         }
       };
+      if (up && z > 0) add(c - layer, s.up[c - layer]);
       if (j > 0) add(c - nx, s.north[c - nx]);
       if (i > 0) add(c - 1, s.east[c - 1]);
       if (i + 1 < nx) add(c + 1, s.east[c]);
-      if (j + 1 < static_cast<std::size_t>(s.ny)) add(c + nx, s.north[c]);
+      if (j + 1 < ny) add(c + nx, s.north[c]);
+      if (up && z + 1 < nz) add(c + layer, s.up[c]);
       a.row.push_back(a.col.size());
       a.diag[k] = s.diagonal(c);
       l.bx[k] = static_cast<std::int32_t>(i);
       l.by[k] = static_cast<std::int32_t>(j);
+      l.bz[k] = static_cast<std::int32_t>(z);
     }
     return l;
   }

@@ -16,6 +16,11 @@ add_library(ghpf_core
   path.cpp
   metrics.cpp
   planner.cpp
+  drift_field.cpp
+  drift_resample.cpp
+  anderson_mixing.cpp
+  drift_planner.cpp
+  drift_metrics.cpp
 )
 add_library(ghpf::core ALIAS ghpf_core)
 target_include_directories(ghpf_core PUBLIC

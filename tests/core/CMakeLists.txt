@@ -14,3 +14,10 @@ ghpf_add_test(core_tests
 
 # The path guarantees on the MovingAI maps in ../shared/data (needs the map reader).
 ghpf_add_test(path_movingai_tests test_path_movingai.cpp LIBS ghpf::core ghpf::io)
+
+# The drift-sensitive planner of section IV: fields, resampling, eq. (15)-(17), the measures.
+ghpf_add_test(drift_tests
+  test_drift_field.cpp
+  test_drift_planner.cpp
+  test_drift_metrics.cpp
+  LIBS ghpf::core)

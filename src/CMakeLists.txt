@@ -21,6 +21,13 @@ add_library(ghpf_core
   anderson_mixing.cpp
   drift_planner.cpp
   drift_metrics.cpp
+  volume.cpp
+  volume_potential.cpp
+  volume_policy.cpp
+  volume_descent.cpp
+  volume_path.cpp
+  volume_metrics.cpp
+  volume_planner.cpp
 )
 add_library(ghpf::core ALIAS ghpf_core)
 target_include_directories(ghpf_core PUBLIC

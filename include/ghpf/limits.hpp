@@ -22,4 +22,17 @@ std::uint64_t max_plan_cells();
 /// planned in memory, and Error(kFormat) if a dimension is zero or negative.
 void check_grid_size(std::int64_t nx, std::int64_t ny, std::string_view what);
 
+/// Bytes of working memory a volume plan needs per voxel at its peak (the mg solve: P, states,
+/// the 7-point system, the solution and the solver's vectors and hierarchy), used to refuse
+/// volumes before allocating. Measured on the MovingAI A1 map (docs/solver.md, "Volumes"); this
+/// adds a margin.
+inline constexpr std::uint64_t kVolumePlanBytesPerVoxel = 200;
+
+/// Largest number of voxels ghpf accepts for a volume plan on this machine.
+std::uint64_t max_plan_voxels();
+
+/// Throws Error(kTooLarge) if an nx x ny x nz volume (read from `what`) cannot be planned in
+/// memory, and Error(kFormat) if a dimension is zero or negative.
+void check_volume_size(std::int64_t nx, std::int64_t ny, std::int64_t nz, std::string_view what);
+
 }  // namespace ghpf

@@ -14,6 +14,7 @@ add_library(ghpf_io
   map_loader.cpp
   movingai_map.cpp
   movingai_scen.cpp
+  movingai_3d.cpp
   nav2_occupancy.cpp
   nav2_yaml.cpp
   npy_header.cpp
@@ -21,6 +22,8 @@ add_library(ghpf_io
   npy_write.cpp
   path_io.cpp
   text_parse.cpp
+  volume_loader.cpp
+  vtk_image.cpp
 )
 add_library(ghpf::io ALIAS ghpf_io)
 target_link_libraries(ghpf_io

@@ -20,6 +20,9 @@ using nlohmann::json;
 constexpr const char* kSchema = "ghpf.grid/1";
 constexpr const char* kLayout =
     "C order, a[j][i] (and a[j][i][k] for vectors), row j = 0 at the south edge";
+constexpr const char* kVolumeLayout =
+    "C order, a[k][j][i] (and a[k][j][i][c] for vectors), layer k = 0 at the bottom, row j = 0 "
+    "at the south edge";
 
 double finite_number(const json& doc, const char* key, const fs::path& file) {
   const auto it = doc.find(key);
@@ -56,10 +59,33 @@ void write_grid_sidecar(const fs::path& npy, const GridGeometry& geometry,
   write_file_atomically(sidecar_path(npy), doc.dump(2) + "\n");
 }
 
+void write_volume_sidecar(const fs::path& npy, const VolumeGeometry& geometry,
+                          const std::vector<std::size_t>& shape, const std::string& quantity,
+                          const std::string& units) {
+  const nlohmann::ordered_json doc = {
+      {"schema", kSchema},
+      {"resolution", geometry.resolution},
+      {"origin", {geometry.origin.x, geometry.origin.y, geometry.origin.z}},
+      {"shape", shape},
+      {"layout", kVolumeLayout},
+      {"quantity", quantity},
+      {"units", units},
+  };
+  write_file_atomically(sidecar_path(npy), doc.dump(2) + "\n");
+}
+
 namespace detail {
 
-std::optional<GridPlacement> read_grid_sidecar(const fs::path& npy,
-                                               const std::vector<std::size_t>& shape) {
+namespace {
+
+struct Placement {
+  double resolution = 1.0;
+  std::vector<double> origin;
+};
+
+// The sidecar of `npy`, checked, with an origin of `dims` numbers (2 for maps, 3 for volumes).
+std::optional<Placement> read_placement(const fs::path& npy, const std::vector<std::size_t>& shape,
+                                        std::size_t dims) {
   const fs::path file = sidecar_path(npy);
   std::error_code ec;
   if (!fs::exists(file, ec)) return std::nullopt;
@@ -74,19 +100,24 @@ std::optional<GridPlacement> read_grid_sidecar(const fs::path& npy,
   if (schema == doc.end() || !schema->is_string() || schema->get<std::string>() != kSchema) {
     fail(ErrorCode::kFormat, file, std::string("key 'schema' must be \"") + kSchema + "\"");
   }
-  GridPlacement placement;
+  Placement placement;
   placement.resolution = finite_number(doc, "resolution", file);
   if (!(placement.resolution > 0.0)) {
     fail(ErrorCode::kInvalidMap, file, "key 'resolution' must be positive (metres per cell)");
   }
   const auto origin = doc.find("origin");
-  if (origin == doc.end() || !origin->is_array() || origin->size() != 2 ||
-      !(*origin)[0].is_number() || !(*origin)[1].is_number()) {
-    fail(ErrorCode::kFormat, file, "key 'origin' must be [x, y] in metres");
+  bool numbers = origin != doc.end() && origin->is_array() && origin->size() == dims;
+  for (std::size_t k = 0; numbers && k < dims; ++k) numbers = (*origin)[k].is_number();
+  if (!numbers) {
+    fail(ErrorCode::kFormat, file,
+         dims == 2 ? "key 'origin' must be [x, y] in metres"
+                   : "key 'origin' must be [x, y, z] in metres");
   }
-  placement.origin = {(*origin)[0].get<double>(), (*origin)[1].get<double>()};
-  if (!std::isfinite(placement.origin.x) || !std::isfinite(placement.origin.y)) {
-    fail(ErrorCode::kInvalidMap, file, "key 'origin' must hold finite numbers");
+  for (std::size_t k = 0; k < dims; ++k) {
+    placement.origin.push_back((*origin)[k].get<double>());
+    if (!std::isfinite(placement.origin.back())) {
+      fail(ErrorCode::kInvalidMap, file, "key 'origin' must hold finite numbers");
+    }
   }
   if (const auto given = doc.find("shape"); given != doc.end()) {
     bool same = given->is_array() && given->size() == shape.size();
@@ -99,6 +130,23 @@ std::optional<GridPlacement> read_grid_sidecar(const fs::path& npy,
     }
   }
   return placement;
+}
+
+}  // namespace
+
+std::optional<GridPlacement> read_grid_sidecar(const fs::path& npy,
+                                               const std::vector<std::size_t>& shape) {
+  const auto placement = read_placement(npy, shape, 2);
+  if (!placement) return std::nullopt;
+  return GridPlacement{placement->resolution, {placement->origin[0], placement->origin[1]}};
+}
+
+std::optional<VolumePlacement> read_volume_sidecar(const fs::path& npy,
+                                                   const std::vector<std::size_t>& shape) {
+  const auto placement = read_placement(npy, shape, 3);
+  if (!placement) return std::nullopt;
+  return VolumePlacement{placement->resolution,
+                         {placement->origin[0], placement->origin[1], placement->origin[2]}};
 }
 
 }  // namespace detail

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ghpf/grid.hpp"
+#include "ghpf/volume.hpp"
 
 namespace ghpf::io::detail {
 
@@ -21,5 +22,14 @@ struct GridPlacement {
 /// Error(kFormat) naming the sidecar for a malformed one.
 std::optional<GridPlacement> read_grid_sidecar(const std::filesystem::path& npy,
                                                const std::vector<std::size_t>& shape);
+
+struct VolumePlacement {
+  double resolution = 1.0;
+  Vec3 origin{};
+};
+
+/// The same for an (nz, ny, nx) volume: the origin is [x, y, z].
+std::optional<VolumePlacement> read_volume_sidecar(const std::filesystem::path& npy,
+                                                   const std::vector<std::size_t>& shape);
 
 }  // namespace ghpf::io::detail

@@ -172,4 +172,30 @@ FitnessMap read_npy_fitness(const fs::path& path) {
   return FitnessMap(geometry, file.read_values());
 }
 
+FitnessVolume read_npy_fitness_volume(const fs::path& path) {
+  NpyFile file(path);
+  const auto& shape = file.header().shape;
+  if (shape.size() != 3) {
+    detail::fail(ErrorCode::kFormat, path,
+                 "a fitness volume must be a 3-D (nz, ny, nx) array, this one has " +
+                     std::to_string(shape.size()) + " dimensions");
+  }
+  check_volume_size(static_cast<std::int64_t>(shape[2]), static_cast<std::int64_t>(shape[1]),
+                    static_cast<std::int64_t>(shape[0]), path.string());
+  VolumeGeometry geometry;
+  geometry.nz = static_cast<int>(shape[0]);
+  geometry.ny = static_cast<int>(shape[1]);
+  geometry.nx = static_cast<int>(shape[2]);
+  if (const auto placement = detail::read_volume_sidecar(path, shape)) {
+    geometry.resolution = placement->resolution;
+    geometry.origin = placement->origin;
+  }
+  // a[k][j][i] is voxel (i, j, k) already: the volume's own order, no flip.
+  return FitnessVolume(geometry, file.read_values());
+}
+
+std::size_t npy_dimensions(const fs::path& path) {
+  return NpyFile(path).header().shape.size();
+}
+
 }  // namespace ghpf::io

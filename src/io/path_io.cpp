@@ -96,4 +96,78 @@ void write_path(const std::filesystem::path& path, std::span<const Vec2> points,
       "cannot tell the path format from the extension '" + ext + "' (expected .json or .csv)");
 }
 
+namespace {
+
+// The unit quaternion (x, y, z, w) that turns the x axis onto the direction of each segment:
+// yaw about z, then pitch about the new y axis. A zero-length segment keeps the previous
+// direction, as in 2D; the last pose keeps the one it arrived with.
+std::vector<std::array<double, 4>> orientations(std::span<const Vec3> points) {
+  const std::size_t n = points.size();
+  std::vector<std::optional<Vec3>> dirs;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const Vec3 d = points[k + 1] - points[k];
+    dirs.push_back(norm(d) > 0.0 ? std::optional<Vec3>(d) : std::nullopt);
+  }
+  std::optional<Vec3> current;
+  for (const auto& d : dirs) {
+    if (d) {
+      current = d;
+      break;
+    }
+  }
+  std::vector<std::array<double, 4>> out(n, {0.0, 0.0, 0.0, 1.0});
+  auto quaternion = [](Vec3 d) -> std::array<double, 4> {
+    const double yaw = std::atan2(d.y, d.x);
+    const double pitch = -std::atan2(d.z, std::hypot(d.x, d.y));
+    const double sz = std::sin(yaw / 2), cz = std::cos(yaw / 2);
+    const double sy = std::sin(pitch / 2), cy = std::cos(pitch / 2);
+    return {-sz * sy, cz * sy, cy * sz, cz * cy};  // q_z(yaw) * q_y(pitch)
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k < dirs.size() && dirs[k]) current = dirs[k];
+    if (current) out[k] = quaternion(*current);
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_path_json(const std::filesystem::path& path, std::span<const Vec3> points,
+                     const std::string& frame_id) {
+  const auto q = orientations(points);
+  json poses = json::array();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    poses.push_back({
+        {"header", {{"frame_id", frame_id}}},
+        {"pose",
+         {{"position", {{"x", points[k].x}, {"y", points[k].y}, {"z", points[k].z}}},
+          {"orientation", {{"x", q[k][0]}, {"y", q[k][1]}, {"z", q[k][2]}, {"w", q[k][3]}}}}},
+    });
+  }
+  const json doc = {
+      {"schema", "ghpf.path/1"},
+      {"header", {{"frame_id", frame_id}}},
+      {"poses", std::move(poses)},
+  };
+  write_file_atomically(path, doc.dump(2) + "\n");
+}
+
+void write_path_csv(const std::filesystem::path& path, std::span<const Vec3> points) {
+  std::string text = "x,y,z\n";
+  for (const Vec3& p : points) {
+    text += shortest(p.x) + "," + shortest(p.y) + "," + shortest(p.z) + "\n";
+  }
+  write_file_atomically(path, text);
+}
+
+void write_path(const std::filesystem::path& path, std::span<const Vec3> points,
+                const std::string& frame_id) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".json") return write_path_json(path, points, frame_id);
+  if (ext == ".csv") return write_path_csv(path, points);
+  detail::fail(
+      ErrorCode::kUsage, path,
+      "cannot tell the path format from the extension '" + ext + "' (expected .json or .csv)");
+}
+
 }  // namespace ghpf::io

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ghpf/grid.hpp"
+#include "ghpf/volume.hpp"
 
 namespace ghpf::io {
 
@@ -37,5 +38,18 @@ void write_grid_sidecar(const std::filesystem::path& npy, const GridGeometry& ge
 /// A (ny, nx) array as P; resolution/origin from the sidecar if present, else 1 m and (0, 0).
 /// Row j = 0 is the south edge (no flip).
 FitnessMap read_npy_fitness(const std::filesystem::path& path);
+
+/// An (nz, ny, nx) array as a volume's P: a[k][j][i] is voxel (i, j, k), k = 0 the bottom layer,
+/// j = 0 the south row (no flip); placed by its sidecar (origin [x, y, z]) if present, else 1 m
+/// voxels at (0, 0, 0).
+FitnessVolume read_npy_fitness_volume(const std::filesystem::path& path);
+
+/// The number of dimensions of an .npy array, from its header alone.
+std::size_t npy_dimensions(const std::filesystem::path& path);
+
+/// Writes the sidecar of a volume field: origin [x, y, z], layout a[k][j][i].
+void write_volume_sidecar(const std::filesystem::path& npy, const VolumeGeometry& geometry,
+                          const std::vector<std::size_t>& shape, const std::string& quantity,
+                          const std::string& units);
 
 }  // namespace ghpf::io

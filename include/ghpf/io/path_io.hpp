@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ghpf/grid.hpp"
+#include "ghpf/volume.hpp"
 
 namespace ghpf::io {
 
@@ -21,6 +22,19 @@ void write_path_csv(const std::filesystem::path& path, std::span<const Vec2> poi
 
 /// By extension: .json or .csv; Error(kUsage) otherwise.
 void write_path(const std::filesystem::path& path, std::span<const Vec2> points,
+                const std::string& frame_id = "map");
+
+/// A path through a volume as the same nav_msgs/Path-shaped JSON, with z filled in; each
+/// orientation turns the x axis onto the direction of the path there (yaw about z, then pitch
+/// about the new y axis, nose down positive as in REP-103). Written atomically.
+void write_path_json(const std::filesystem::path& path, std::span<const Vec3> points,
+                     const std::string& frame_id = "map");
+
+/// "x,y,z" header then one line per point, metres. Written atomically.
+void write_path_csv(const std::filesystem::path& path, std::span<const Vec3> points);
+
+/// By extension: .json or .csv; Error(kUsage) otherwise.
+void write_path(const std::filesystem::path& path, std::span<const Vec3> points,
                 const std::string& frame_id = "map");
 
 }  // namespace ghpf::io

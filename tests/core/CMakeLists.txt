@@ -21,3 +21,6 @@ ghpf_add_test(drift_tests
   test_drift_planner.cpp
   test_drift_metrics.cpp
   LIBS ghpf::core)
+
+# Planning in volumes: the 7-point solve, the 3D policy, tracer and scores.
+ghpf_add_test(volume_tests test_volume_potential.cpp test_volume_path.cpp LIBS ghpf::core)

@@ -9,4 +9,5 @@ ghpf_add_test(io_tests
   test_nav2_map.cpp
   test_npy.cpp
   test_path_io.cpp
+  test_volume_io.cpp
   LIBS ghpf::io nlohmann_json::nlohmann_json)

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: Apache-2.0
+// The 7-point GHPF solve: residual recomputed from P and V, maximum principle (Prop. 2),
+// Dirichlet energy (eq. 35), cell roles and error codes, for every solver.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ghpf/error.hpp"
+#include "ghpf/solver.hpp"
+#include "ghpf/volume_potential.hpp"
+#include "volumes.hpp"
+
+namespace ghpf {
+namespace {
+
+class EverySolverVolume : public ::testing::TestWithParam<std::string> {
+ protected:
+  PotentialOptions options() const {
+    PotentialOptions o;
+    o.solver = GetParam();
+    return o;
+  }
+};
+
+TEST_P(EverySolverVolume, IndependentResidualAndMaximumPrincipleOnRandomVolumes) {
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    FitnessVolume p = testing::obstacle_volume(14, 11, 9, seed, 0.1 * seed);
+    p(1, 1, 1) = p(12, 9, 7) = 1.0;
+    try {
+      const VolumePotential pot = solve_potential(p, {1, 1, 1}, {12, 9, 7}, options());
+      EXPECT_TRUE(pot.report.converged);
+      EXPECT_LT(testing::independent_relative_residual(p, pot), 1e-9) << seed;
+      EXPECT_LE(testing::max_principle_violation(pot), 1e-9) << seed;
+      for (std::size_t c = 0; c < pot.v.size(); ++c) {
+        const double v = pot.v.storage()[c];
+        ASSERT_TRUE(v >= 0.0 && v <= 1.0) << v;
+        if (!is_admissible(pot.state.storage()[c])) {
+          ASSERT_EQ(v, 1.0);
+        }
+      }
+      EXPECT_EQ(pot.unknowns + 2 + pot.excluded_voxels + pot.forbidden_voxels, p.size());
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::kNoPath) << seed;  // sealed ends at high obstacle density
+    }
+  }
+}
+
+TEST_P(EverySolverVolume, SolutionMinimisesDirichletEnergy) {
+  const FitnessVolume p = testing::obstacle_volume(10, 9, 8, 7, 0.15);
+  FitnessVolume q = p;
+  q(1, 1, 1) = q(8, 7, 6) = 1.0;
+  const VolumePotential pot = solve_potential(q, {1, 1, 1}, {8, 7, 6}, options());
+  const double e0 = dirichlet_energy(q, pot);
+  // Any perturbation of the active V raises the energy (eq. 35: V is its minimiser).
+  VolumePotential moved = pot;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  for (std::size_t c = 0; c < moved.v.size(); ++c) {
+    if (moved.state.storage()[c] == CellState::kActive) moved.v.storage()[c] += u(rng);
+  }
+  EXPECT_GT(dirichlet_energy(q, moved), e0);
+  EXPECT_GT(e0, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, EverySolverVolume, ::testing::ValuesIn(solver_names()),
+                         [](const auto& info) { return info.param; });
+
+TEST(VolumePotential, LayeredSlabIsPiecewiseLinear) {
+  // P constant per layer across z: the exact solution between source and sink layers is
+  // piecewise linear with slopes inversely proportional to P; with a source and a sink voxel in
+  // a 1 x 1 column it is exact at the voxel centres (series conductances).
+  FitnessVolume p = testing::uniform_volume(1, 1, 6);
+  const double layer[6] = {1.0, 0.5, 0.25, 1.0, 0.8, 1.0};
+  for (int k = 0; k < 6; ++k) p(0, 0, k) = layer[k];
+  const VolumePotential pot = solve_potential(p, {0, 0, 0}, {0, 0, 5});
+  double resistance[6] = {};
+  double total = 0.0;
+  for (int k = 0; k < 5; ++k) total += resistance[k] = 1.0 / testing::hm(layer[k], layer[k + 1]);
+  double v = 1.0;
+  for (int k = 1; k < 5; ++k) {
+    v -= resistance[k - 1] / total;
+    EXPECT_NEAR(pot.v(0, 0, k), v, 1e-10) << k;
+  }
+}
+
+TEST(VolumePotential, RolesAndErrors) {
+  FitnessVolume p = testing::uniform_volume(6, 5, 4);
+  // A sealed pocket: voxel (4, 3, 2) boxed in by P = 0 on all six sides.
+  for (const VoxelIndex w : {VoxelIndex{3, 3, 2}, VoxelIndex{5, 3, 2}, VoxelIndex{4, 2, 2},
+                             VoxelIndex{4, 4, 2}, VoxelIndex{4, 3, 1}, VoxelIndex{4, 3, 3}}) {
+    p[w] = 0.0;
+  }
+  const VolumePotential pot = solve_potential(p, {0, 0, 0}, {5, 4, 3});
+  EXPECT_EQ(pot.state(4, 3, 2), CellState::kExcluded);
+  EXPECT_EQ(pot.v(4, 3, 2), 1.0);
+  EXPECT_EQ(pot.state(3, 3, 2), CellState::kForbidden);
+  EXPECT_EQ(pot.excluded_voxels, 1u);
+  EXPECT_EQ(pot.forbidden_voxels, 6u);
+  EXPECT_EQ(pot.state(0, 0, 0), CellState::kSource);
+  EXPECT_EQ(pot.state(5, 4, 3), CellState::kSink);
+
+  auto code_of = [&](VoxelIndex s, VoxelIndex t) {
+    try {
+      (void)solve_potential(p, s, t);
+    } catch (const Error& e) {
+      return e.code();
+    }
+    return ErrorCode::kInternal;
+  };
+  EXPECT_EQ(code_of({6, 0, 0}, {5, 4, 3}), ErrorCode::kInvalidProblem);   // outside
+  EXPECT_EQ(code_of({0, 0, -1}, {5, 4, 3}), ErrorCode::kInvalidProblem);  // outside
+  EXPECT_EQ(code_of({3, 3, 2}, {5, 4, 3}), ErrorCode::kInvalidProblem);   // forbidden
+  EXPECT_EQ(code_of({1, 1, 1}, {1, 1, 1}), ErrorCode::kInvalidProblem);   // same voxel
+  EXPECT_EQ(code_of({0, 0, 0}, {4, 3, 2}), ErrorCode::kNoPath);           // sealed pocket
+  FitnessVolume bad = p;
+  bad(2, 2, 2) = 1.5;
+  EXPECT_THROW(
+      {
+        try {
+          (void)solve_potential(bad, {0, 0, 0}, {5, 4, 3});
+        } catch (const Error& e) {
+          EXPECT_EQ(e.code(), ErrorCode::kInvalidMap);
+          EXPECT_NE(std::string(e.what()).find("(2, 2, 2)"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      Error);
+  // With a floor the pocket joins: nothing is forbidden or excluded.
+  PotentialOptions floored;
+  floored.floor = 1e-3;
+  const VolumePotential f = solve_potential(p, {0, 0, 0}, {4, 3, 2}, floored);
+  EXPECT_EQ(f.forbidden_voxels + f.excluded_voxels, 0u);
+  EXPECT_LT(f.v(3, 3, 2), 1.0);
+}
+
+TEST(VolumePotential, OneLayerVolumeMatchesThe2dSolve) {
+  // nz = 1: the 7-point system is the 5-point one, so V equals the 2D solve of the same P.
+  const FitnessMap p2 = [] {
+    FitnessMap m(GridGeometry{13, 9, 1.0, {0.0, 0.0}}, 1.0);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.05, 1.0);
+    for (double& v : m.storage()) v = u(rng);
+    return m;
+  }();
+  FitnessVolume p3(VolumeGeometry{13, 9, 1, 1.0, {}}, p2.storage());
+  const Potential a = solve_potential(p2, {1, 2}, {11, 7});
+  const VolumePotential b = solve_potential(p3, {1, 2, 0}, {11, 7, 0});
+  for (std::size_t c = 0; c < p2.size(); ++c) {
+    EXPECT_NEAR(a.v.storage()[c], b.v.storage()[c], 1e-9) << c;
+  }
+}
+
+}  // namespace
+}  // namespace ghpf

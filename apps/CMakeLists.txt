@@ -11,6 +11,8 @@ add_executable(ghpf
   plan_command.cpp
   plan_report.cpp
   progress.cpp
+  volume_plan.cpp
+  volume_plan_report.cpp
 )
 set_target_properties(ghpf PROPERTIES OUTPUT_NAME ghpf)
 # The version shown by `ghpf --version` comes from project(VERSION ...), never from a header.

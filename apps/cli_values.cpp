@@ -2,6 +2,7 @@
 #include "cli_values.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -48,7 +49,40 @@ std::pair<T, T> parse_pair(std::string_view text, std::string_view option, const
   return {*a, *b};
 }
 
+// Exactly three comma-separated numbers.
+template <class T>
+std::array<T, 3> parse_triple(std::string_view text, std::string_view option, const char* shape) {
+  const auto usage = [&] {
+    return Error(ErrorCode::kUsage,
+                 std::string(option) + ": expected " + shape + ", got '" + std::string(text) + "'");
+  };
+  std::array<T, 3> out{};
+  std::size_t from = 0;
+  for (std::size_t n = 0; n < 3; ++n) {
+    const std::size_t comma = n < 2 ? text.find(',', from) : text.size();
+    if (comma == std::string_view::npos) throw usage();
+    const auto v = parse_number<T>(text.substr(from, comma - from));
+    if (!v) throw usage();
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(*v)) throw usage();
+    }
+    out[n] = *v;
+    from = comma + 1;
+  }
+  return out;
+}
+
 }  // namespace
+
+Vec3 parse_point3(std::string_view text, std::string_view option) {
+  const auto p = parse_triple<double>(text, option, "X,Y,Z in metres");
+  return {p[0], p[1], p[2]};
+}
+
+VoxelIndex parse_voxel(std::string_view text, std::string_view option) {
+  const auto c = parse_triple<int>(text, option, "I,J,K (column, row from the south, layer)");
+  return {c[0], c[1], c[2]};
+}
 
 Vec2 parse_point(std::string_view text, std::string_view option) {
   const auto [x, y] = parse_pair<double>(text, option, "X,Y in metres");

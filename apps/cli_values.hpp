@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "ghpf/grid.hpp"
+#include "ghpf/volume.hpp"
 
 namespace ghpf::cli {
 
@@ -16,6 +17,12 @@ Vec2 parse_point(std::string_view text, std::string_view option);
 
 /// "I,J" as integers (column, row from the south). Error(kUsage) naming `option`.
 CellIndex parse_cell(std::string_view text, std::string_view option);
+
+/// "X,Y,Z" in metres, for volumes. Error(kUsage) naming `option`.
+Vec3 parse_point3(std::string_view text, std::string_view option);
+
+/// "I,J,K" as integers (column, row from the south, layer from the bottom). Error(kUsage).
+VoxelIndex parse_voxel(std::string_view text, std::string_view option);
 
 /// Checks, before any work is done, that `file` can be written as the output of `option`: its
 /// extension is one of `extensions` (lower case, with the dot; compared case-insensitively) or

@@ -16,12 +16,14 @@
 #include "ghpf/io/movingai.hpp"
 #include "ghpf/io/npy.hpp"
 #include "ghpf/io/path_io.hpp"
+#include "ghpf/io/volume_loader.hpp"
 #include "ghpf/planner.hpp"
 #include "ghpf/policy.hpp"
 #include "ghpf/render/plan_picture.hpp"
 #include "ghpf/solver.hpp"
 #include "plan_report.hpp"
 #include "progress.hpp"
+#include "volume_plan.hpp"
 
 namespace ghpf::cli {
 namespace {
@@ -325,11 +327,15 @@ PlanCommand::PlanCommand(CLI::App& app) {
 }
 
 void PlanCommand::add_map_options() {
-  command_->add_option("--map", args_.map, "Map: nav2 .yaml, image .pgm/.png, MovingAI .map, .npy")
+  command_
+      ->add_option("--map", args_.map,
+                   "Map: nav2 .yaml, image .pgm/.png, MovingAI .map, .npy; volume: MovingAI "
+                   ".3dmap, VTK .vtk, 3-D .npy")
       ->required()
       ->type_name("MAP");
   command_->add_option("--map-format", args_.map_format, "Map kind; auto = by extension")
-      ->transform(CLI::IsMember({"auto", "nav2", "image", "movingai", "npy"}, CLI::ignore_case))
+      ->transform(CLI::IsMember({"auto", "nav2", "image", "movingai", "npy", "movingai3d", "vtk"},
+                                CLI::ignore_case))
       ->capture_default_str()
       ->type_name("FORMAT");
   command_->add_option("--resolution", args_.resolution, "Metres per cell (images and .npy)")
@@ -421,6 +427,8 @@ void PlanCommand::add_output_options() {
 // ---- the run --------------------------------------------------------------------------------
 
 int PlanCommand::run(std::stop_token stop) const {
+  // Volumes (.3dmap, .vtk, a 3-D .npy) take the same options in three dimensions.
+  if (io::is_volume_map(args_.map, args_.map_format)) return run_volume_plan(args_, stop);
   const auto began = Clock::now();
   const Request request = check_request(args_);  // every usage error before any work
 

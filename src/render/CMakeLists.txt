@@ -15,6 +15,7 @@ add_library(ghpf_render
   picture_frame.cpp
   plan_picture.cpp
   shading_layer.cpp
+  volume_picture.cpp
 )
 add_library(ghpf::render ALIAS ghpf_render)
 target_link_libraries(ghpf_render PUBLIC ghpf_core ghpf_io PRIVATE ghpf_build_flags)

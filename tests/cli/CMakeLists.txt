@@ -212,3 +212,75 @@ if(GHPF_TIMEOUT_PROGRAM)
     ARGS plan --map ${gen}/open_600.map --start-cell 0,0 --goal-cell 599,599 --solver cg
          --tol 1e-14 --max-iter 100000000 --png p.png ABSENT p.png)
 endif()
+
+# ---- volumes: the same command on a .3dmap, a VTK image and a 3-D .npy ------------------------
+# A 12 x 10 x 8 box with a wall at x = 6 open above (z = 7) and to the north (y >= 8).
+set(box_voxels "")
+foreach(k RANGE 0 6)
+  foreach(j RANGE 0 7)
+    string(APPEND box_voxels "6 ${j} ${k}\n")
+  endforeach()
+endforeach()
+file(WRITE ${gen}/box.3dmap "voxel 12 10 8\n${box_voxels}")
+file(WRITE ${gen}/box.3dscen "version 1\nbox.3dmap\n1 1 1 10 8 6 13.0 1.0\n2 2 2 11 9 30 40.0 1.0\n")
+# A pocket sealed on all six sides around voxel (3, 3, 3).
+file(WRITE ${gen}/pocket.3dmap
+     "voxel 8 8 8\n2 3 3\n4 3 3\n3 2 3\n3 4 3\n3 3 2\n3 3 4\n")
+file(WRITE ${gen}/garbage.3dmap "voxel 12 10\n1 2 3\n")
+file(WRITE ${gen}/huge.3dmap "voxel 100000 100000 100000\n")
+file(WRITE ${gen}/box.vtk
+     "# vtk DataFile Version 3.0\nbox\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 4 4 4\n"
+     "ORIGIN 10 20 30\nSPACING 0.5 0.5 0.5\nCELL_DATA 27\nSCALARS P float 1\n"
+     "LOOKUP_TABLE default\n1 1 1 1 1 1 1 1 1\n1 1 1 1 0 1 1 1 1\n1 1 1 1 1 1 1 1 1\n")
+set(box ${gen}/box.3dmap)
+set(box_ends --start 1.5,1.5,1.5 --goal 10.5,8.5,6.5)
+
+ghpf_cli_test(volume_summary EXIT 0 ARGS plan --map ${box} ${box_ends}
+  STDOUT "^ghpf: path [0-9.]+ m, risk [0-9.]+ m, min P 1.00, [0-9]+ iterations \\(mg\\), residual [-+.e0-9]+, 0 voxels excluded, solve [0-9.]+ s, trace [0-9.]+ s, total [0-9.]+ s\n$")
+ghpf_cli_test(volume_outputs EXIT 0
+  ARGS plan --map ${box} --start-cell 1,1,1 --goal-cell 10,8,6 --path p.json --potential V.vtk
+       --policy U.npy --png pic.png --json
+  CREATES p.json V.vtk U.npy U.npy.json pic.png
+  JSON_KEYS length_m risk reached_goal map.nz start.z goal.cell
+  FILE_JSON p.json poses.0.pose.position.z U.npy.json origin
+  MAGIC V.vtk 232076746b20 U.npy 934e554d5059 pic.png 89504e470d0a1a0a
+  FILE_REGEX V.vtk "^DIMENSIONS 13 11 9$" V.vtk "^CELL_DATA 960$" V.vtk "^SCALARS V double 1$")
+ghpf_cli_test(volume_csv EXIT 0 ARGS plan --map ${box} ${box_ends} --path p.csv --quiet
+  CREATES p.csv FILE_REGEX p.csv "^x,y,z$" p.csv "^1.5,1.5,1.5$")
+ghpf_cli_test(volume_scen EXIT 0
+  ARGS plan --map ${box} --scen ${gen}/box.3dscen --scen-index 0 --json
+  STDOUT "\"start\":{\"x\":1.5,\"y\":1.5,\"z\":1.5,\"cell\":\\[1,1,1\\]}.*\"scenario\":{\"index\":0,\"optimal_length\":13.0}"
+  JSON_KEYS scenario.optimal_length)
+ghpf_cli_test(volume_vtk_map EXIT 0
+  ARGS plan --map ${gen}/box.vtk --start 10.25,20.25,30.25 --goal 11.25,21.25,31.25 --json
+  STDOUT "\"kind\":\"vtk\".*\"origin\":\\[10.0,20.0,30.0\\]" JSON_KEYS length_m)
+# V of one plan, as an (nz, ny, nx) .npy with its sidecar, is a volume map for the next.
+ghpf_cli_test(volume_npy_out EXIT 0 ARGS plan --map ${box} ${box_ends} --potential V.npy --quiet
+  CREATES V.npy V.npy.json FILE_JSON V.npy.json shape)
+ghpf_cli_test(volume_npy_map EXIT 0
+  ARGS plan --map ${CMAKE_CURRENT_BINARY_DIR}/out/volume_npy_out/V.npy --start-cell 2,1,1
+       --goal-cell 9,8,6 --json
+  STDOUT "\"kind\":\"npy\".*\"nz\":8" JSON_KEYS length_m)
+set_tests_properties(cli.volume_npy_out PROPERTIES FIXTURES_SETUP volume_npy)
+set_tests_properties(cli.volume_npy_map PROPERTIES FIXTURES_REQUIRED volume_npy)
+ghpf_cli_test(volume_start_2d EXIT 2 ARGS plan --map ${box} --start 1.5,1.5 --goal 10.5,8.5,6.5
+  STDERR "--start: expected X,Y,Z")
+ghpf_cli_test(volume_cell_2d EXIT 2 ARGS plan --map ${box} --start-cell 1,1 --goal-cell 10,8,6
+  STDERR "--start-cell: expected I,J,K")
+ghpf_cli_test(volume_bad_output EXIT 2 ARGS plan --map ${box} ${box_ends} --potential V.png
+  STDERR "--potential: 'V.png' must end in .vtk or .npy" ABSENT V.png)
+ghpf_cli_test(volume_start_outside EXIT 6 ARGS plan --map ${box} --start 1.5,1.5,8.5
+  --goal 10.5,8.5,6.5 --path p.json STDERR "start \\(1.5, 1.5, 8.5\\) m is outside the volume"
+  ABSENT p.json)
+ghpf_cli_test(volume_cell_outside EXIT 6 ARGS plan --map ${box} --start-cell 1,1,8
+  --goal-cell 10,8,6 STDERR "start voxel \\(1, 1, 8\\) is outside the volume")
+ghpf_cli_test(volume_start_in_wall EXIT 6 ARGS plan --map ${box} --start-cell 6,3,3
+  --goal-cell 10,8,6 STDERR "start voxel \\(6, 3, 3\\) is forbidden")
+ghpf_cli_test(volume_scen_outside EXIT 6
+  ARGS plan --map ${box} --scen ${gen}/box.3dscen --scen-index 1 STDERR "goal voxel.*outside")
+ghpf_cli_test(volume_no_path EXIT 7 ARGS plan --map ${gen}/pocket.3dmap --start-cell 0,0,0
+  --goal-cell 3,3,3 --png p.png ABSENT p.png STDERR "not connected")
+ghpf_cli_test(volume_garbage EXIT 4 ARGS plan --map ${gen}/garbage.3dmap ${box_ends}
+  STDERR "garbage.3dmap:1")
+ghpf_cli_test(volume_too_large EXIT 8 ARGS plan --map ${gen}/huge.3dmap ${box_ends}
+  STDERR "huge.3dmap")

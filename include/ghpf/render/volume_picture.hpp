@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: Apache-2.0
+// A picture of a plan in a volume: slices through the path and a projection, as one image.
+#pragma once
+
+#include <vector>
+
+#include "ghpf/io/image.hpp"
+#include "ghpf/render/plan_picture.hpp"
+#include "ghpf/volume.hpp"
+#include "ghpf/volume_potential.hpp"
+
+namespace ghpf::render {
+
+struct VolumeScene {
+  const FitnessVolume* fitness = nullptr;      ///< required
+  const VolumePotential* potential = nullptr;  ///< optional: colour and contours in the slices
+  std::vector<Vec3> path;                      ///< world metres
+  Vec3 start{};
+  Vec3 goal{};
+};
+
+/// Four panels in a 2 x 2 grid, each drawn by draw_plan: top left the horizontal (x-y) slice
+/// through the path's middle point, top right the projection along z (P the smallest over each
+/// column: any wall in it shows), bottom left the x-z slice and bottom right the y-z slice
+/// through the same point. Every panel shows the whole path projected onto its plane, the
+/// start and the goal; the slices show P and V in that plane. `options.max_side_px` is the
+/// longest side of one panel; arrows are not drawn.
+io::RgbImage draw_volume_plan(const VolumeScene& scene, const PictureOptions& options = {});
+
+}  // namespace ghpf::render

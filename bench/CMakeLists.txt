@@ -12,3 +12,11 @@ target_link_libraries(ghpf_bench PRIVATE ghpf::core ghpf::io benchmark::benchmar
 target_compile_definitions(ghpf_bench PRIVATE
   GHPF_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   GHPF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Whole-map plans of MovingAI 3D problems (a harness: one plan of the 89M-voxel map takes
+# minutes). Run: build/release/bench/ghpf_bench_movingai3d MAP.3dmap SCEN.3dscen --count N;
+# see docs/solver.md, "Volumes".
+find_package(nlohmann_json CONFIG REQUIRED)
+add_executable(ghpf_bench_movingai3d movingai3d.cpp)
+target_link_libraries(ghpf_bench_movingai3d PRIVATE
+  ghpf::core ghpf::io nlohmann_json::nlohmann_json ghpf_build_flags)

@@ -24,9 +24,9 @@ void check_grid_size(std::int64_t nx, std::int64_t ny, std::string_view what);
 
 /// Bytes of working memory a volume plan needs per voxel at its peak (the mg solve: P, states,
 /// the 7-point system, the solution and the solver's vectors and hierarchy), used to refuse
-/// volumes before allocating. Measured on the MovingAI A1 map (docs/solver.md, "Volumes"); this
-/// adds a margin.
-inline constexpr std::uint64_t kVolumePlanBytesPerVoxel = 200;
+/// volumes before allocating. Measured peak: 262 bytes per voxel for a 200^3 plan with the mg
+/// solver (docs/solver.md, "Volumes"); this adds a margin.
+inline constexpr std::uint64_t kVolumePlanBytesPerVoxel = 280;
 
 /// Largest number of voxels ghpf accepts for a volume plan on this machine.
 std::uint64_t max_plan_voxels();

@@ -24,3 +24,6 @@ ghpf_add_test(drift_tests
 
 # Planning in volumes: the 7-point solve, the 3D policy, tracer and scores.
 ghpf_add_test(volume_tests test_volume_potential.cpp test_volume_path.cpp LIBS ghpf::core)
+
+# The 3D path guarantees on a window of the MovingAI Warframe map in ../shared/data.
+ghpf_add_test(volume_movingai_tests test_volume_path_movingai.cpp LIBS ghpf::core ghpf::io)

@@ -24,6 +24,8 @@ if(GHPF_SANITIZE)
   target_link_options(ghpf_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(cmake/GhpfHypre.cmake)
+
 add_subdirectory(src)
 if(GHPF_BUILD_APPS)
   add_subdirectory(apps)

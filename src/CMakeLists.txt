@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# ghpf::core: grid, operator, solvers, policy, tracing, metrics. No third-party dependency.
+# ghpf::core: grid, operator, solvers, policy, tracing, metrics. No third-party dependency but
+# the optional hypre backend (cmake/GhpfHypre.cmake).
 add_library(ghpf_core
   error.cpp
   grid.cpp
@@ -40,6 +41,17 @@ if(GHPF_OPENMP)
   if(OpenMP_CXX_FOUND)
     target_link_libraries(ghpf_core PRIVATE OpenMP::OpenMP_CXX)
   endif()
+endif()
+
+if(GHPF_HAVE_HYPRE)
+  target_sources(ghpf_core PRIVATE
+    hypre/hypre_runtime.cpp
+    hypre/hypre_monitor.cpp
+    hypre/pfmg_solver.cpp
+    hypre/boomeramg_solver.cpp)
+  target_include_directories(ghpf_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(ghpf_core PRIVATE ghpf_hypre_deps)
+  target_compile_definitions(ghpf_core PRIVATE GHPF_HAVE_HYPRE=1)
 endif()
 
 add_subdirectory(io)

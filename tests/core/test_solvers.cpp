@@ -2,6 +2,7 @@
 // One test body run against every solver behind make_solver (AMGCL's test_solver pattern).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <random>
 #include <stop_token>
@@ -124,7 +125,11 @@ TEST_P(EverySolver, MaxIterationsReportsNotConverged) {
 
 INSTANTIATE_TEST_SUITE_P(Solvers, EverySolver, ::testing::ValuesIn(solver_names()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
-                           return info.param;
+                           std::string name = info.param;  // gtest names: [A-Za-z0-9_]
+                           for (char& ch : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           }
+                           return name;
                          });
 
 TEST(Operator, SymmetricAndPositiveDefinite) {

@@ -20,3 +20,17 @@ find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(ghpf_bench_movingai3d movingai3d.cpp)
 target_link_libraries(ghpf_bench_movingai3d PRIVATE
   ghpf::core ghpf::io nlohmann_json::nlohmann_json ghpf_build_flags)
+
+# The solver table of issue 3 (docs/solver.md, "Benchmark table"): a harness of its own, each case
+# in a child process so its peak memory can be measured. Run: build/release/bench/ghpf_solver_table
+# --help; a quick subset: --sizes 256 --kinds noise,maze --repeats 1.
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(ghpf_solver_table
+  solver_table.cpp
+  table_case.cpp
+  table_maps.cpp
+  bench_maps.cpp
+)
+target_link_libraries(ghpf_solver_table PRIVATE ghpf::core ghpf::io CLI11::CLI11 ghpf_build_flags)
+target_compile_definitions(ghpf_solver_table PRIVATE
+  GHPF_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

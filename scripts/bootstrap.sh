@@ -14,6 +14,7 @@ readonly PACKAGES=(
   cmake ninja-build g++ pkg-config
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  libhypre-dev
 )
 readonly JOBS=${GHPF_JOBS:-2}
 readonly RELEASE_DIR=build/release

@@ -7,9 +7,10 @@ include(GoogleTest)
 set(GHPF_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 get_filename_component(GHPF_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 
-# ghpf_add_test(NAME src.cpp... LIBS lib...): one GoogleTest executable, tests discovered by ctest.
+# ghpf_add_test(NAME src.cpp... LIBS lib... [ENV VAR=value...]): one GoogleTest executable, tests
+# discovered by ctest, run with the environment given.
 function(ghpf_add_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LIBS;ENV" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main ghpf_build_flags)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -17,7 +18,11 @@ function(ghpf_add_test name)
     GHPF_TEST_DATA_DIR="${GHPF_TEST_DATA_DIR}"
     GHPF_SHARED_DATA_DIR="${GHPF_SHARED_DATA_DIR}")
   # Prefixed with the executable ("core_tests.Path.Smooth...") so `ctest -R core` selects a suite.
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(properties TIMEOUT 600)
+  if(ARG_ENV)
+    list(APPEND properties ENVIRONMENT "${ARG_ENV}")
+  endif()
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 add_subdirectory(core)

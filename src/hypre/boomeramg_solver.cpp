@@ -78,22 +78,26 @@ void assemble(IjObjects& h, MPI_Comm comm, const StencilSystem& a, std::span<con
   check_hypre(HYPRE_IJMatrixCreate(comm, 0, rows - 1, 0, rows - 1, &h.matrix), "IJMatrixCreate");
   check_hypre(HYPRE_IJMatrixSetObjectType(h.matrix, HYPRE_PARCSR), "IJMatrixSetObjectType");
   {
-    std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(rows), 5);
+    std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(rows), a.has_up() ? 7 : 5);
     check_hypre(HYPRE_IJMatrixSetRowSizes(h.matrix, sizes.data()), "IJMatrixSetRowSizes");
   }
   check_hypre(HYPRE_IJMatrixInitialize(h.matrix), "IJMatrixInitialize");
 
-  // One grid row of cells at a time: up to 5 entries per matrix row.
+  // One grid row of cells at a time: up to 5 (7 in 3D) entries per matrix row.
   const std::size_t n = static_cast<std::size_t>(a.nx);
+  const std::size_t s = a.layer();
+  const bool up = a.has_up();
   std::vector<HYPRE_Int> ncols, rows_here, cols;
   std::vector<double> values;
-  for (int j = 0; j < a.ny; ++j) {
+  for (int row_jk = 0; row_jk < a.ny * a.nz; ++row_jk) {
+    const int j = row_jk % a.ny;
+    const int k = row_jk / a.ny;
     ncols.clear();
     rows_here.clear();
     cols.clear();
     values.clear();
     for (int i = 0; i < a.nx; ++i) {
-      const std::size_t c = static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i);
+      const std::size_t c = static_cast<std::size_t>(row_jk) * n + static_cast<std::size_t>(i);
       if (row[c] < 0) continue;
       HYPRE_Int count = 1;
       cols.push_back(row[c]);
@@ -109,6 +113,8 @@ void assemble(IjObjects& h, MPI_Comm comm, const StencilSystem& a, std::span<con
       if (i + 1 < a.nx) couple(c + 1, a.east[c]);
       if (j > 0) couple(c - n, a.north[c - n]);
       if (j + 1 < a.ny) couple(c + n, a.north[c]);
+      if (up && k > 0) couple(c - s, a.up[c - s]);
+      if (up && k + 1 < a.nz) couple(c + s, a.up[c]);
       rows_here.push_back(row[c]);
       ncols.push_back(count);
     }

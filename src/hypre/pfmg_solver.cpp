@@ -3,6 +3,7 @@
 #include <HYPRE_struct_ls.h>
 #include <_hypre_struct_mv.h>  // hypre_StructInnerProd, for the progress residual
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -16,10 +17,11 @@ namespace ghpf::detail {
 
 namespace {
 
-// Stencil entries in the order the values are passed: centre, west, east, south, north.
-constexpr int kEntries = 5;
-constexpr std::array<std::array<HYPRE_Int, 2>, kEntries> kOffsets{
-    {{0, 0}, {-1, 0}, {1, 0}, {0, -1}, {0, 1}}};
+// Stencil entries in the order the values are passed: centre, west, east, south, north, and in
+// 3D down, up. The grid is 2D when nz == 1, so PFMG never sees a trivial third direction.
+constexpr int kMaxEntries = 7;
+constexpr std::array<std::array<HYPRE_Int, 3>, kMaxEntries> kOffsets{
+    {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
 
 // The hypre objects of one solve, destroyed in reverse order of creation.
 struct StructObjects {
@@ -64,18 +66,34 @@ HYPRE_Int monitored_pfmg_setup(HYPRE_StructSolver self, HYPRE_StructMatrix a, HY
   return HYPRE_StructPFMGSetup(reinterpret_cast<MonitoredPfmg*>(self)->pfmg, a, b, x);
 }
 
+int dimension(const StencilSystem& a) {
+  return a.nz > 1 ? 3 : 2;
+}
+
+// Calls f(j, k, lower, upper) for every grid row of cells: the box hypre's Set/GetBoxValues take.
+template <class F>
+void for_each_row(const StencilSystem& a, F&& f) {
+  for (int k = 0; k < a.nz; ++k) {
+    for (int j = 0; j < a.ny; ++j) {
+      HYPRE_Int lower[3] = {0, j, k};
+      HYPRE_Int upper[3] = {a.nx - 1, j, k};
+      f(j, k, lower, upper);
+    }
+  }
+}
+
 void assemble(StructObjects& h, MPI_Comm comm, const StencilSystem& a, std::span<const double> b,
               std::span<const double> x) {
-  const HYPRE_Int lower[2] = {0, 0};
-  const HYPRE_Int upper[2] = {a.nx - 1, a.ny - 1};
-  check_hypre(HYPRE_StructGridCreate(comm, 2, &h.grid), "StructGridCreate");
-  check_hypre(HYPRE_StructGridSetExtents(h.grid, const_cast<HYPRE_Int*>(lower),
-                                         const_cast<HYPRE_Int*>(upper)),
-              "StructGridSetExtents");
+  const int dim = dimension(a);
+  const int entries = 2 * dim + 1;
+  HYPRE_Int lower[3] = {0, 0, 0};
+  HYPRE_Int upper[3] = {a.nx - 1, a.ny - 1, a.nz - 1};
+  check_hypre(HYPRE_StructGridCreate(comm, dim, &h.grid), "StructGridCreate");
+  check_hypre(HYPRE_StructGridSetExtents(h.grid, lower, upper), "StructGridSetExtents");
   check_hypre(HYPRE_StructGridAssemble(h.grid), "StructGridAssemble");
-  check_hypre(HYPRE_StructStencilCreate(2, kEntries, &h.stencil), "StructStencilCreate");
-  for (int e = 0; e < kEntries; ++e) {
-    HYPRE_Int offset[2] = {kOffsets[e][0], kOffsets[e][1]};
+  check_hypre(HYPRE_StructStencilCreate(dim, entries, &h.stencil), "StructStencilCreate");
+  for (int e = 0; e < entries; ++e) {
+    HYPRE_Int offset[3] = {kOffsets[e][0], kOffsets[e][1], kOffsets[e][2]};
     check_hypre(HYPRE_StructStencilSetElement(h.stencil, e, offset), "StructStencilSetElement");
   }
   check_hypre(HYPRE_StructMatrixCreate(comm, h.grid, h.stencil, &h.matrix), "StructMatrixCreate");
@@ -86,17 +104,21 @@ void assemble(StructObjects& h, MPI_Comm comm, const StencilSystem& a, std::span
   check_hypre(HYPRE_StructVectorInitialize(h.x), "StructVectorInitialize");
 
   // One grid row at a time, so the staging buffers stay small.
-  HYPRE_Int entries[kEntries] = {0, 1, 2, 3, 4};
-  std::vector<double> values(static_cast<std::size_t>(kEntries) * a.nx);
+  HYPRE_Int entry_index[kMaxEntries] = {0, 1, 2, 3, 4, 5, 6};
+  const auto e_count = static_cast<std::size_t>(entries);
+  std::vector<double> values(e_count * static_cast<std::size_t>(a.nx));
   std::vector<double> b_row(a.nx), x_row(a.nx);
   const std::size_t n = static_cast<std::size_t>(a.nx);
-  for (int j = 0; j < a.ny; ++j) {
+  const std::size_t s = a.layer();
+  const bool up = a.has_up();
+  for_each_row(a, [&](int j, int k, HYPRE_Int* lo, HYPRE_Int* hi) {
+    const std::size_t base = (static_cast<std::size_t>(k) * a.ny + j) * n;
     for (int i = 0; i < a.nx; ++i) {
-      const std::size_t c = static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i);
-      double* v = &values[static_cast<std::size_t>(kEntries) * i];
+      const std::size_t c = base + static_cast<std::size_t>(i);
+      double* v = &values[e_count * static_cast<std::size_t>(i)];
+      std::fill(v, v + entries, 0.0);
       if (!a.unknown[c]) {  // identity row, decoupled: every face of c is 0
         v[0] = 1.0;
-        v[1] = v[2] = v[3] = v[4] = 0.0;
         b_row[i] = x_row[i] = 0.0;
         continue;
       }
@@ -105,18 +127,21 @@ void assemble(StructObjects& h, MPI_Comm comm, const StencilSystem& a, std::span
       v[2] = -a.east[c];
       v[3] = j > 0 ? -a.north[c - n] : 0.0;
       v[4] = -a.north[c];
+      if (dim == 3 && up) {
+        v[5] = k > 0 ? -a.up[c - s] : 0.0;
+        v[6] = -a.up[c];
+      }
       b_row[i] = b[c];
       x_row[i] = x[c];
     }
-    HYPRE_Int lo[2] = {0, j};
-    HYPRE_Int hi[2] = {a.nx - 1, j};
-    check_hypre(HYPRE_StructMatrixSetBoxValues(h.matrix, lo, hi, kEntries, entries, values.data()),
-                "StructMatrixSetBoxValues");
+    check_hypre(
+        HYPRE_StructMatrixSetBoxValues(h.matrix, lo, hi, entries, entry_index, values.data()),
+        "StructMatrixSetBoxValues");
     check_hypre(HYPRE_StructVectorSetBoxValues(h.b, lo, hi, b_row.data()),
                 "StructVectorSetBoxValues");
     check_hypre(HYPRE_StructVectorSetBoxValues(h.x, lo, hi, x_row.data()),
                 "StructVectorSetBoxValues");
-  }
+  });
   check_hypre(HYPRE_StructMatrixAssemble(h.matrix), "StructMatrixAssemble");
   check_hypre(HYPRE_StructVectorAssemble(h.b), "StructVectorAssemble");
   check_hypre(HYPRE_StructVectorAssemble(h.x), "StructVectorAssemble");
@@ -125,16 +150,14 @@ void assemble(StructObjects& h, MPI_Comm comm, const StencilSystem& a, std::span
 void copy_solution(const StructObjects& h, const StencilSystem& a, std::span<double> x) {
   std::vector<double> row(a.nx);
   const std::size_t n = static_cast<std::size_t>(a.nx);
-  for (int j = 0; j < a.ny; ++j) {
-    HYPRE_Int lo[2] = {0, j};
-    HYPRE_Int hi[2] = {a.nx - 1, j};
+  for_each_row(a, [&](int j, int k, HYPRE_Int* lo, HYPRE_Int* hi) {
     check_hypre(HYPRE_StructVectorGetBoxValues(h.x, lo, hi, row.data()),
                 "StructVectorGetBoxValues");
+    const std::size_t base = (static_cast<std::size_t>(k) * a.ny + j) * n;
     for (int i = 0; i < a.nx; ++i) {
-      const std::size_t c = static_cast<std::size_t>(j) * n + static_cast<std::size_t>(i);
-      if (a.unknown[c]) x[c] = row[i];
+      if (a.unknown[base + i]) x[base + i] = row[i];
     }
-  }
+  });
 }
 
 }  // namespace

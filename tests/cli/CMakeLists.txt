@@ -108,6 +108,18 @@ ghpf_cli_test(map_format_any_case EXIT 0 ARGS plan --map ${data}/wall_gap.pgm --
 ghpf_cli_test(npy_map EXIT 0 ARGS plan --map ${data}/open_4x6.npy --start-cell 0,0 --goal-cell 5,3)
 ghpf_cli_test(solver_cg EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --solver cg --tol 1e-8
   STDOUT "iterations \\(cg\\)")
+if(GHPF_HAVE_HYPRE)
+  # The hypre backend through the CLI. OpenMPI never frees its start-up allocations: leak checks
+  # off under ASan for these two cases only (as for hypre_solver_tests).
+  foreach(backend pfmg boomeramg)
+    ghpf_cli_test(solver_hypre_${backend} EXIT 0 ARGS plan --map ${yaml} ${ok_ends}
+      --solver hypre-${backend} --tol 1e-8 STDOUT "iterations \\(hypre-${backend}\\)")
+    if(GHPF_SANITIZE)
+      set_tests_properties(cli.solver_hypre_${backend} PROPERTIES
+                           ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    endif()
+  endforeach()
+endif()
 ghpf_cli_test(floor EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --floor 0.01)
 ghpf_cli_test(quiet EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --quiet STDOUT "^$")
 ghpf_cli_test(progress_json_lines EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --progress

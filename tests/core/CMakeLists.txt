@@ -12,6 +12,19 @@ ghpf_add_test(core_tests
   test_planner.cpp
   LIBS ghpf::core)
 
+# The same solver test bodies on the hypre backend (when built), in an executable of its own: it
+# starts MPI, whose start-up allocations OpenMPI never frees, so under ASan (GHPF_SANITIZE) leak
+# detection is off for these tests only; every other ASan/UBSan check stays on.
+if(GHPF_HAVE_HYPRE)
+  set(hypre_test_env "")
+  if(GHPF_SANITIZE)
+    set(hypre_test_env ENV "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  ghpf_add_test(hypre_solver_tests test_solvers.cpp test_solvers_3d.cpp LIBS ghpf::core
+                ${hypre_test_env})
+  target_compile_definitions(hypre_solver_tests PRIVATE GHPF_TEST_HYPRE_SOLVERS=1)
+endif()
+
 # The path guarantees on the MovingAI maps in ../shared/data (needs the map reader).
 ghpf_add_test(path_movingai_tests test_path_movingai.cpp LIBS ghpf::core ghpf::io)
 

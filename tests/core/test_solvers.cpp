@@ -2,7 +2,6 @@
 // One test body run against every solver behind make_solver (AMGCL's test_solver pattern).
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <cmath>
 #include <random>
 #include <stop_token>
@@ -12,6 +11,7 @@
 #include "ghpf/potential.hpp"
 #include "ghpf/solver.hpp"
 #include "problems.hpp"
+#include "solvers_under_test.hpp"
 
 namespace ghpf {
 namespace {
@@ -123,14 +123,11 @@ TEST_P(EverySolver, MaxIterationsReportsNotConverged) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, EverySolver, ::testing::ValuesIn(solver_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;  // gtest names: [A-Za-z0-9_]
-                           for (char& ch : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           }
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Solvers, EverySolver, ::testing::ValuesIn(testing::solvers_under_test()),
+                         testing::solver_test_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(EverySolver);
+
+#ifndef GHPF_TEST_HYPRE_SOLVERS  // solver-independent: once, in core_tests
 
 TEST(Operator, SymmetricAndPositiveDefinite) {
   const FitnessMap p = testing::obstacle_map(30, 20, 3, 0.2);
@@ -169,6 +166,7 @@ TEST(Operator, UnknownSolverIsAUsageError) {
     EXPECT_EQ(e.code(), ErrorCode::kUsage);
   }
 }
+#endif
 
 }  // namespace
 }  // namespace ghpf

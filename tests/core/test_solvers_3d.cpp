@@ -9,6 +9,7 @@
 #include "ghpf/error.hpp"
 #include "ghpf/solver.hpp"
 #include "problems_3d.hpp"
+#include "solvers_under_test.hpp"
 
 namespace ghpf {
 namespace {
@@ -131,10 +132,11 @@ TEST_P(EverySolver3d, CellsLeftOutAreUntouchedAndFinite) {
   EXPECT_LE(testing::independent_relative_residual_3d(q, x), 2e-10);
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, EverySolver3d, ::testing::ValuesIn(solver_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           return info.param;
-                         });
+INSTANTIATE_TEST_SUITE_P(Solvers, EverySolver3d, ::testing::ValuesIn(testing::solvers_under_test()),
+                         testing::solver_test_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(EverySolver3d);
+
+#ifndef GHPF_TEST_HYPRE_SOLVERS  // solver-independent: once, in core_tests
 
 TEST(Operator3d, SymmetricAndPositiveDefinite) {
   const Problem3d q = testing::random_problem_3d(10, 10, 0.2);
@@ -183,6 +185,8 @@ TEST(Operator3d, ApplyMatchesTheFluxBalance) {
     }
   }
 }
+
+#endif
 
 }  // namespace
 }  // namespace ghpf

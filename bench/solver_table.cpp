@@ -32,12 +32,14 @@ namespace {
 
 struct Options {
   std::vector<int> sizes{256, 512, 1024, 2048, 4096};
-  std::vector<std::string> kinds;    // empty: all
-  std::vector<std::string> solvers;  // empty: all that make_solver knows
+  std::vector<int> sizes_3d{64, 128, 256};  // n^3 volumes of the generated kinds
+  std::vector<std::string> kinds;           // empty: all
+  std::vector<std::string> solvers;         // empty: all that make_solver knows
   int repeats = 3;
   double tol = 1e-8;
   int max_iterations = 300;
   int cg_max_size = 1024;
+  int cg_max_size_3d = 128;
   int timeout_seconds = 900;
   std::string data_dir = GHPF_SHARED_DATA_DIR;
   // Internal: run one case in this process and print its result line.
@@ -60,8 +62,11 @@ int run_child(const Options& o) {
   try {
     const auto kind = parse_table_kind(o.child.at(0));
     if (!kind) throw Error(ErrorCode::kUsage, "unknown kind " + o.child.at(0));
-    const CaseResult r = run_case(*kind, std::stoi(o.child.at(1)), o.child.at(2), params_of(o),
-                                  sources_in(o.data_dir));
+    const int n = std::stoi(o.child.at(1));
+    const CaseResult r =
+        o.child.at(3) == "3"
+            ? run_volume_case(*kind, n, o.child.at(2), params_of(o))
+            : run_case(*kind, n, o.child.at(2), params_of(o), sources_in(o.data_dir));
     std::printf("ok %d %d %.9g %.9g %.6g %.6g %zu %.9g\n", r.iterations, r.converged ? 1 : 0,
                 r.setup_seconds, r.solve_seconds, r.solver_residual, r.independent_residual,
                 r.cells, r.solver_bytes);
@@ -87,22 +92,18 @@ std::string exact_text(double v) {
   return text;
 }
 
-Measured spawn_case(const Options& o, const std::string& kind, int n, const std::string& solver) {
+Measured spawn_case(const Options& o, const std::string& kind, int n, int dim,
+                    const std::string& solver) {
   Measured m;
   int fds[2];
   if (pipe(fds) != 0) throw Error(ErrorCode::kIo, "pipe failed");
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-  const std::vector<std::string> args{self,
-                                      "--child",
-                                      kind,
-                                      std::to_string(n),
-                                      solver,
-                                      "--tol",
-                                      exact_text(o.tol),
-                                      "--max-iter",
-                                      std::to_string(o.max_iterations),
-                                      "--data",
-                                      o.data_dir};
+  const std::vector<std::string> args{self,         "--child",
+                                      kind,         std::to_string(n),
+                                      solver,       std::to_string(dim),
+                                      "--tol",      exact_text(o.tol),
+                                      "--max-iter", std::to_string(o.max_iterations),
+                                      "--data",     o.data_dir};
   const pid_t pid = fork();
   if (pid < 0) throw Error(ErrorCode::kIo, "fork failed");
   if (pid == 0) {
@@ -180,17 +181,17 @@ void print_header(const Options& o) {
       load_average().c_str());
   std::printf(
       "relative residual %.0e from x0 = 0, at most %d iterations, median of %d run(s) per "
-      "row, each in a fresh process; CG only up to %d^2\n\n",
-      o.tol, o.max_iterations, o.repeats, o.cg_max_size);
+      "row, each in a fresh process; CG only up to %d^2 and %d^3\n\n",
+      o.tol, o.max_iterations, o.repeats, o.cg_max_size, o.cg_max_size_3d);
   std::printf(
       "| map | n | solver | its | setup s | solve s | total s | ns/cell | rel. residual | "
       "peak B/cell | solve B/cell |\n");
   std::printf("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
 }
 
-void print_row(const std::string& kind, int n, const std::string& solver,
+void print_row(const std::string& kind, int n, int dim, const std::string& solver,
                const std::vector<Measured>& runs) {
-  std::printf("| %s | %d^2 | %s | ", kind.c_str(), n, solver.c_str());
+  std::printf("| %s | %d^%d | %s | ", kind.c_str(), n, dim, solver.c_str());
   for (const Measured& m : runs) {
     if (!m.failure.empty()) {
       std::printf("%s | | | | | | | |\n", m.failure.c_str());
@@ -224,21 +225,26 @@ int run_table(const Options& o) {
   std::vector<std::string> solvers = o.solvers.empty() ? solver_names() : o.solvers;
   for (const std::string& s : solvers) make_solver(s);  // an unknown name fails here, once
   print_header(o);
-  for (const std::string& kind : kinds) {
-    for (int n : o.sizes) {
-      for (const std::string& solver : solvers) {
-        if (solver == "cg" && n > o.cg_max_size) {
-          std::printf("| %s | %d^2 | cg | skipped: above --cg-max-size %d | | | | | | | |\n",
-                      kind.c_str(), n, o.cg_max_size);
-          continue;
+  for (int dim : {2, 3}) {
+    for (const std::string& kind : kinds) {
+      if (dim == 3 && !has_volume(*parse_table_kind(kind))) continue;
+      for (int n : dim == 2 ? o.sizes : o.sizes_3d) {
+        if (n <= 0) continue;
+        for (const std::string& solver : solvers) {
+          const int cg_limit = dim == 2 ? o.cg_max_size : o.cg_max_size_3d;
+          if (solver == "cg" && n > cg_limit) {
+            std::printf("| %s | %d^%d | cg | skipped: above --cg-max-size%s %d | | | | | | | |\n",
+                        kind.c_str(), n, dim, dim == 2 ? "" : "-3d", cg_limit);
+            continue;
+          }
+          std::vector<Measured> runs;
+          for (int r = 0; r < o.repeats; ++r) {
+            runs.push_back(spawn_case(o, kind, n, dim, solver));
+            if (!runs.back().failure.empty()) break;
+          }
+          print_row(kind, n, dim, solver, runs);
+          std::fflush(stdout);
         }
-        std::vector<Measured> runs;
-        for (int r = 0; r < o.repeats; ++r) {
-          runs.push_back(spawn_case(o, kind, n, solver));
-          if (!runs.back().failure.empty()) break;
-        }
-        print_row(kind, n, solver, runs);
-        std::fflush(stdout);
       }
     }
   }
@@ -252,7 +258,9 @@ int run_table(const Options& o) {
 int main(int argc, char** argv) {
   ghpf::bench::Options o;
   CLI::App app{"The solver table of docs/solver.md: every solver on every map kind and size"};
-  app.add_option("--sizes", o.sizes, "Map sides n (n x n cells)")->delimiter(',');
+  app.add_option("--sizes", o.sizes, "Map sides n (n x n cells); 0 for none")->delimiter(',');
+  app.add_option("--sizes-3d", o.sizes_3d, "Volume sides n (n^3 voxels); 0 for none")
+      ->delimiter(',');
   app.add_option("--kinds", o.kinds,
                  "Map kinds: uniform, noise, obstacles_1e-6, obstacles_0, maze, terrain (all)")
       ->delimiter(',');
@@ -261,11 +269,12 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--tol", o.tol, "Relative residual to reach from x0 = 0");
   app.add_option("--max-iter", o.max_iterations, "Iteration limit per solve");
-  app.add_option("--cg-max-size", o.cg_max_size, "Largest n for the plain CG solver");
+  app.add_option("--cg-max-size", o.cg_max_size, "Largest n for the plain CG solver (2D)");
+  app.add_option("--cg-max-size-3d", o.cg_max_size_3d, "Largest n for the plain CG solver (3D)");
   app.add_option("--timeout", o.timeout_seconds, "Seconds before one run is killed")
       ->check(CLI::PositiveNumber);
   app.add_option("--data", o.data_dir, "The public data folder (maze and terrain maps)");
-  app.add_option("--child", o.child, "internal: run one case")->expected(3)->group("");
+  app.add_option("--child", o.child, "internal: run one case")->expected(4)->group("");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

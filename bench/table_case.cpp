@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ghpf/potential.hpp"
+#include "ghpf/volume_potential.hpp"
 
 namespace ghpf::bench {
 
@@ -102,6 +103,58 @@ double independent_relative_residual(const FitnessMap& p, const Field<CellState>
   return b2 > 0.0 ? std::sqrt(r2 / b2) : std::sqrt(r2);
 }
 
+// The 3D counterpart: the 7-point flux imbalance from P and V alone.
+double independent_relative_residual(const FitnessVolume& p, const VolumeField<CellState>& state,
+                                     const std::vector<double>& x) {
+  const VolumeGeometry& g = p.geometry();
+  auto v = [&](int i, int j, int k) {
+    const CellState s = state(i, j, k);
+    return s == CellState::kSource ? 1.0 : s == CellState::kSink ? 0.0 : x[g.index(i, j, k)];
+  };
+  auto conductance = [](double a, double b) { return a > 0 && b > 0 ? 2 * a * b / (a + b) : 0.0; };
+  const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  double r2 = 0.0;
+  double b2 = 0.0;
+  for (int k = 0; k < g.nz; ++k) {
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        if (state(i, j, k) != CellState::kActive) continue;
+        double imbalance = 0.0;
+        double injected = 0.0;
+        for (const auto& e : d) {
+          const VoxelIndex o{i + e[0], j + e[1], k + e[2]};
+          if (!g.contains(o)) continue;
+          const double c = conductance(p(i, j, k), p[o]);
+          imbalance += c * (v(o.i, o.j, o.k) - v(i, j, k));
+          if (state[o] == CellState::kSource) injected += c;
+        }
+        r2 += imbalance * imbalance;
+        b2 += injected * injected;
+      }
+    }
+  }
+  return b2 > 0.0 ? std::sqrt(r2 / b2) : std::sqrt(r2);
+}
+
+// Solves `sys` from x0 = 0, measuring the memory the solve adds (CaseResult::solver_bytes).
+CaseResult measured_solve(LinearSolver& solver, const AssembledSystem& sys,
+                          const SolverParams& params, std::vector<double>& x) {
+  CaseResult out;
+  x.assign(sys.system.size(), 0.0);
+  out.cells = sys.system.size();
+  const double rss_before = status_bytes("VmRSS");
+  const bool peak_reset = reset_peak_rss();
+  const SolveReport report = solver.solve(sys.system, sys.rhs, x, params, {});
+  const double peak = status_bytes("VmHWM");
+  if (peak_reset && rss_before >= 0.0 && peak >= 0.0) out.solver_bytes = peak - rss_before;
+  out.iterations = report.iterations;
+  out.converged = report.converged;
+  out.setup_seconds = report.setup_seconds;
+  out.solve_seconds = report.solve_seconds;
+  out.solver_residual = report.relative_residual;
+  return out;
+}
+
 void warm_up(const std::string& solver) {
   const FitnessMap p(GridGeometry{8, 8, 1.0, {0.0, 0.0}}, 1.0);
   PotentialOptions o;
@@ -114,27 +167,28 @@ void warm_up(const std::string& solver) {
 CaseResult run_case(TableKind kind, int n, const std::string& solver, const SolverParams& params,
                     const MapSources& sources) {
   warm_up(solver);
-  CaseResult out;
   std::unique_ptr<LinearSolver> linear = make_solver(solver);
   const TableProblem t = make_table_problem(kind, n, sources);
   const FaceConductances faces = face_conductances(t.p);
   const Field<CellState> state = cell_states(t.p, faces, t.start, t.goal);
   const AssembledSystem sys = assemble_system(faces, state);
-  std::vector<double> x(sys.system.size(), 0.0);
-  out.cells = sys.system.size();
-
-  const double rss_before = status_bytes("VmRSS");
-  const bool peak_reset = reset_peak_rss();
-  const SolveReport report = linear->solve(sys.system, sys.rhs, x, params, {});
-  const double peak = status_bytes("VmHWM");
-  if (peak_reset && rss_before >= 0.0 && peak >= 0.0) out.solver_bytes = peak - rss_before;
-
-  out.iterations = report.iterations;
-  out.converged = report.converged;
-  out.setup_seconds = report.setup_seconds;
-  out.solve_seconds = report.solve_seconds;
-  out.solver_residual = report.relative_residual;
+  std::vector<double> x;
+  CaseResult out = measured_solve(*linear, sys, params, x);
   out.independent_residual = independent_relative_residual(t.p, state, x);
+  return out;
+}
+
+CaseResult run_volume_case(TableKind kind, int n, const std::string& solver,
+                           const SolverParams& params) {
+  warm_up(solver);
+  std::unique_ptr<LinearSolver> linear = make_solver(solver);
+  const VolumeProblem t = make_volume_problem(kind, n);
+  VolumePotential roles;
+  classify_voxels(t.p, t.start, t.goal, 0.0, roles);
+  const AssembledSystem sys = assemble_volume_system(t.p, roles.state, 0.0);
+  std::vector<double> x;
+  CaseResult out = measured_solve(*linear, sys, params, x);
+  out.independent_residual = independent_relative_residual(t.p, roles.state, x);
   return out;
 }
 

@@ -31,4 +31,8 @@ struct CaseResult {
 CaseResult run_case(TableKind kind, int n, const std::string& solver, const SolverParams& params,
                     const MapSources& sources);
 
+/// The same on an n^3 volume (make_volume_problem), assembled as the volume solve_potential does.
+CaseResult run_volume_case(TableKind kind, int n, const std::string& solver,
+                           const SolverParams& params);
+
 }  // namespace ghpf::bench

@@ -6,11 +6,14 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
+#include <random>
+#include <string>
 
 #include "bench_maps.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/movingai.hpp"
 #include "ghpf/io/npy.hpp"
+#include "ghpf/volume_potential.hpp"
 
 namespace ghpf::bench {
 
@@ -137,7 +140,46 @@ FitnessMap make_map(TableKind kind, int n, const MapSources& sources) {
   throw Error(ErrorCode::kInternal, "unknown table kind");
 }
 
+FitnessVolume draw_volume(TableKind kind, int n, std::uint32_t seed) {
+  FitnessVolume p(VolumeGeometry{n, n, n, 1.0, {0.0, 0.0, 0.0}}, 1.0);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double& v : p.storage()) {
+    if (kind == TableKind::kNoise) v = 0.01 + 0.99 * u(rng);
+    if (kind == TableKind::kObstaclesFloor) v = u(rng) < 0.3 ? 1e-6 : 1.0;
+    if (kind == TableKind::kObstaclesZero) v = u(rng) < 0.3 ? 0.0 : 1.0;
+  }
+  return p;
+}
+
 }  // namespace
+
+bool has_volume(TableKind kind) {
+  return kind != TableKind::kMaze && kind != TableKind::kTerrain;
+}
+
+VolumeProblem make_volume_problem(TableKind kind, int n) {
+  if (!has_volume(kind)) {
+    throw Error(ErrorCode::kUsage, std::string(table_kind_name(kind)) + " has no 3D form");
+  }
+  const int a = n / 8;
+  const int b = n - n / 8 - 1;
+  for (std::uint32_t seed = 12345;; ++seed) {
+    VolumeProblem t{draw_volume(kind, n, seed), {a, a, a}, {b, b, b}};
+    t.p[t.start] = 1.0;
+    t.p[t.goal] = 1.0;
+    if (kind != TableKind::kObstaclesFloor && kind != TableKind::kObstaclesZero) return t;
+    FitnessVolume zeros = draw_volume(TableKind::kObstaclesZero, n, seed);
+    zeros[t.start] = zeros[t.goal] = 1.0;
+    VolumePotential roles;
+    try {
+      classify_voxels(zeros, t.start, t.goal, 0.0, roles);
+      return t;
+    } catch (const Error& e) {
+      if (e.code() != ErrorCode::kNoPath) throw;
+    }
+  }
+}
 
 std::string_view table_kind_name(TableKind kind) {
   switch (kind) {

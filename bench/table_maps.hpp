@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ghpf/grid.hpp"
+#include "ghpf/volume.hpp"
 
 namespace ghpf::bench {
 
@@ -40,5 +41,19 @@ struct TableProblem {
 ///  - terrain: the Jacksboro DEM resampled bilinearly to n x n over its own extent, P = 0.01 +
 ///    0.99 exp(-(slope / 0.25)^2): smooth, contrast 100.
 TableProblem make_table_problem(TableKind kind, int n, const MapSources& sources);
+
+/// Whether the kind exists as a volume (the generated ones; maze and terrain are 2D maps).
+bool has_volume(TableKind kind);
+
+struct VolumeProblem {
+  FitnessVolume p;
+  VoxelIndex start;
+  VoxelIndex goal;
+};
+
+/// An n^3 volume of a generated kind, the 3D counterpart of make_table_problem: P per voxel drawn
+/// as in 2D, start (n/8, n/8, n/8) and goal (n - n/8 - 1, ...) set to P = 1; for obstacles the
+/// first seed whose start and goal are connected (through P > 0, the same voxels for 1e-6 and 0).
+VolumeProblem make_volume_problem(TableKind kind, int n);
 
 }  // namespace ghpf::bench

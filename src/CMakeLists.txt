@@ -56,3 +56,4 @@ endif()
 
 add_subdirectory(io)
 add_subdirectory(render)
+add_subdirectory(maptools)

@@ -6,12 +6,14 @@ find_package(nlohmann_json CONFIG REQUIRED)
 
 add_library(ghpf_io
   atomic_file.cpp
+  dem.cpp
   grid_sidecar.cpp
   image.cpp
   image_pgm.cpp
   image_png.cpp
   io_error.cpp
   map_loader.cpp
+  map_writer.cpp
   movingai_map.cpp
   movingai_scen.cpp
   movingai_3d.cpp
@@ -21,6 +23,7 @@ add_library(ghpf_io
   npy_read.cpp
   npy_write.cpp
   path_io.cpp
+  path_read.cpp
   text_parse.cpp
   volume_loader.cpp
   vtk_image.cpp

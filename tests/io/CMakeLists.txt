@@ -10,4 +10,7 @@ ghpf_add_test(io_tests
   test_npy.cpp
   test_path_io.cpp
   test_volume_io.cpp
+  test_path_read.cpp
+  test_map_writer.cpp
+  test_dem.cpp
   LIBS ghpf::io nlohmann_json::nlohmann_json)

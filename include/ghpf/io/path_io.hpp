@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "ghpf/grid.hpp"
 #include "ghpf/volume.hpp"
@@ -36,5 +37,11 @@ void write_path_csv(const std::filesystem::path& path, std::span<const Vec3> poi
 /// By extension: .json or .csv; Error(kUsage) otherwise.
 void write_path(const std::filesystem::path& path, std::span<const Vec3> points,
                 const std::string& frame_id = "map");
+
+/// Reads a path written by write_path (or any file of the same shape), by extension: .json
+/// (schema "ghpf.path/1" or none; poses[].pose.position.{x, y}) or .csv (an optional "x,y"
+/// header, then "x,y" lines). World metres. Error(kFormat) naming the file and the pose or line
+/// for anything else, Error(kIo) if it cannot be read.
+std::vector<Vec2> read_path(const std::filesystem::path& path);
 
 }  // namespace ghpf::io

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "ghpf/io/dem.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "ghpf/io/atomic_file.hpp"
+#include "ghpf/io/npy.hpp"
+#include "ghpf/limits.hpp"
+#include "grid_sidecar.hpp"
+#include "io_error.hpp"
+
+namespace ghpf::io {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+double number(const json& doc, const char* key, const fs::path& file) {
+  const auto it = doc.find(key);
+  if (it == doc.end() || !it->is_number() || !std::isfinite(it->get<double>())) {
+    detail::fail(ErrorCode::kFormat, file, std::string("key '") + key + "' must be a number");
+  }
+  return it->get<double>();
+}
+
+// WGS84 lengths of one degree of latitude and of longitude at latitude lat_deg (the series of
+// the usual geodesy tables), metres.
+void metres_per_degree(double lat_deg, double& m_lat, double& m_lon) {
+  const double phi = lat_deg * (std::numbers::pi / 180.0);  // as Python's math.radians
+  m_lat = 111132.954 - 559.822 * std::cos(2 * phi) + 1.175 * std::cos(4 * phi);
+  m_lon = 111412.84 * std::cos(phi) - 93.5 * std::cos(3 * phi);
+}
+
+}  // namespace
+
+Dem read_dem(const fs::path& npy, const std::optional<fs::path>& georef,
+             std::optional<double> resolution) {
+  const NpyArray a = read_npy(npy);
+  if (a.shape.size() != 2) {
+    detail::fail(ErrorCode::kFormat, npy, "an elevation model must be a 2-D (rows, cols) array");
+  }
+  const auto rows = static_cast<std::int64_t>(a.shape[0]);
+  const auto cols = static_cast<std::int64_t>(a.shape[1]);
+  check_grid_size(cols, rows, npy.string());
+  for (std::size_t k = 0; k < a.data.size(); ++k) {
+    if (!std::isfinite(a.data[k])) {
+      detail::fail(ErrorCode::kInvalidMap, npy,
+                   "elevation " + std::to_string(k) + " (C order) is not finite");
+    }
+  }
+  Dem dem;
+  GridGeometry g;
+  g.nx = static_cast<int>(cols);
+  g.ny = static_cast<int>(rows);
+  dem.z = Field<double>(g);
+  if (georef) {
+    json doc;
+    try {
+      doc = json::parse(read_file(*georef));
+    } catch (const json::parse_error& e) {
+      detail::fail(ErrorCode::kFormat, *georef, std::string("invalid JSON: ") + e.what());
+    }
+    if (!doc.is_object()) detail::fail(ErrorCode::kFormat, *georef, "expected a JSON object");
+    const auto shape = doc.find("shape_rows_cols");
+    if (shape == doc.end() || *shape != json::array({rows, cols})) {
+      detail::fail(ErrorCode::kFormat, *georef,
+                   "'shape_rows_cols' does not match " + npy.string() + " (" +
+                       std::to_string(rows) + " x " + std::to_string(cols) + ")");
+    }
+    // Matplotlib's naming: "ymin" is the latitude of row 0, the NORTH edge.
+    const double lat_north = number(doc, "ymin", *georef);
+    const double lat_south = number(doc, "ymax", *georef);
+    double m_lat = 0.0, m_lon = 0.0;
+    metres_per_degree(0.5 * (lat_north + lat_south), m_lat, m_lon);
+    dem.dx = number(doc, "dx", *georef) * m_lon;
+    dem.dy = number(doc, "dy", *georef) * m_lat;
+    if (!(dem.dx > 0.0 && dem.dy > 0.0)) {
+      detail::fail(ErrorCode::kFormat, *georef, "'dx' and 'dy' must be positive degrees");
+    }
+    for (std::int64_t r = 0; r < rows; ++r) {  // row 0 north in the file, south in memory
+      for (std::int64_t c = 0; c < cols; ++c) {
+        dem.z(static_cast<int>(c), static_cast<int>(rows - 1 - r)) =
+            a.data[static_cast<std::size_t>(r * cols + c)];
+      }
+    }
+    return dem;
+  }
+  dem.z.storage() = a.data;  // a ghpf .npy: row 0 south already
+  const auto placement = detail::read_grid_sidecar(npy, a.shape);
+  if (resolution) {
+    dem.dx = dem.dy = *resolution;
+  } else if (placement) {
+    dem.dx = dem.dy = placement->resolution;
+  } else {
+    detail::fail(ErrorCode::kUsage, npy,
+                 "no sidecar places this elevation model: give its cell size (--dem-resolution) "
+                 "or a georeference (--georef)");
+  }
+  if (placement) dem.origin = placement->origin;
+  return dem;
+}
+
+}  // namespace ghpf::io

@@ -8,6 +8,16 @@ add_executable(ghpf
   cli_error.cpp
   cli_values.cpp
   interrupt.cpp
+  map_blur.cpp
+  map_combine.cpp
+  map_command.cpp
+  map_convert.cpp
+  map_noise.cpp
+  map_options.cpp
+  map_quantise.cpp
+  map_risk.cpp
+  map_show.cpp
+  map_terrain.cpp
   plan_command.cpp
   plan_report.cpp
   progress.cpp
@@ -18,6 +28,6 @@ set_target_properties(ghpf PROPERTIES OUTPUT_NAME ghpf)
 # The version shown by `ghpf --version` comes from project(VERSION ...), never from a header.
 target_compile_definitions(ghpf PRIVATE GHPF_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ghpf PRIVATE
-  ghpf::core ghpf::io ghpf::render
+  ghpf::core ghpf::io ghpf::render ghpf::maptools
   CLI11::CLI11 nlohmann_json::nlohmann_json
   ghpf_build_flags)

@@ -11,6 +11,7 @@
 #include "cli_error.hpp"
 #include "ghpf/error.hpp"
 #include "interrupt.hpp"
+#include "map_tool.hpp"
 #include "plan_command.hpp"
 
 #ifndef GHPF_VERSION
@@ -34,6 +35,7 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", std::string("ghpf ") + GHPF_VERSION);
   app.require_subcommand(1);
   ghpf::cli::PlanCommand plan(app);
+  ghpf::cli::MapCommand map(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -42,6 +44,7 @@ int run(int argc, char** argv) {
     return ghpf::cli::report_error(ghpf::ErrorCode::kUsage, e.what(), wants_json(argc, argv));
   }
   if (plan.selected()) return plan.run(interrupt.token());
+  if (map.selected()) return map.run();
   return ghpf::cli::report_error(ghpf::ErrorCode::kInternal, "no subcommand ran", false);
 }
 

@@ -81,7 +81,9 @@ std::vector<double> path_share(const RiskLevels& levels, std::span<const Vec2> p
     if (!std::isfinite(m.risk)) {
       throw Error(ErrorCode::kInvalidProblem, "risk: the path leaves the map");
     }
-    shares.push_back(m.length > 0.0 ? (m.risk - m.length) / m.length : 0.0);
+    // The two sums round differently: a share at rounding level is no share at all.
+    const double share = m.length > 0.0 ? (m.risk - m.length) / m.length : 0.0;
+    shares.push_back(share < 1e-12 ? 0.0 : std::min(share, 1.0));
   }
   return shares;
 }

@@ -28,16 +28,17 @@ file(WRITE ${gen}/open_600.map "type octile\nheight 600\nwidth 600\nmap\n${rows}
 
 # ghpf_cli_test(NAME EXIT code ARGS args... [STDERR regex] [STDOUT regex] [CREATES files...]
 #   [ABSENT files...] [JSON_KEYS keys...] [FILE_JSON file key...] [MAGIC file hex...]
-#   [FILE_REGEX file regex...] [WRAP command...] [ALLOW_STDERR] [ALLOW_STDOUT])
+#   [FILE_REGEX file regex...] [SAME file reference...] [WRAP command...] [ALLOW_STDERR]
+#   [ALLOW_STDOUT])
 # Output file names are relative to a fresh folder that is also the working directory.
 # Every failing case also checks that stderr is exactly one `ghpf: error:` line and (without
 # --json) stdout is empty; every passing case that stderr is empty unless ALLOW_STDERR.
 function(ghpf_cli_test name)
   cmake_parse_arguments(T "ALLOW_STDERR;ALLOW_STDOUT" "EXIT;STDERR;STDOUT"
-                        "ARGS;CREATES;ABSENT;JSON_KEYS;FILE_JSON;MAGIC;FILE_REGEX;WRAP" ${ARGN})
+                        "ARGS;CREATES;ABSENT;JSON_KEYS;FILE_JSON;MAGIC;FILE_REGEX;SAME;WRAP" ${ARGN})
   set(defs -DGHPF=$<TARGET_FILE:ghpf> -DEXIT=${T_EXIT}
            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/out/${name})
-  foreach(var ARGS CREATES ABSENT JSON_KEYS FILE_JSON MAGIC FILE_REGEX WRAP)
+  foreach(var ARGS CREATES ABSENT JSON_KEYS FILE_JSON MAGIC FILE_REGEX SAME WRAP)
     list(JOIN T_${var} "|" joined)
     list(APPEND defs "-D${var}=${joined}")
   endforeach()
@@ -296,3 +297,6 @@ ghpf_cli_test(volume_garbage EXIT 4 ARGS plan --map ${gen}/garbage.3dmap ${box_e
   STDERR "garbage.3dmap:1")
 ghpf_cli_test(volume_too_large EXIT 8 ARGS plan --map ${gen}/huge.3dmap ${box_ends}
   STDERR "huge.3dmap")
+
+# ---- ghpf map: the map tools --------------------------------------------------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/map_tools.cmake)

@@ -5,7 +5,7 @@
 # Lists arrive joined with "|" because ";" would be split by add_test itself.
 cmake_minimum_required(VERSION 3.25)
 
-foreach(var ARGS WRAP CREATES ABSENT JSON_KEYS FILE_JSON MAGIC FILE_REGEX)
+foreach(var ARGS WRAP CREATES ABSENT JSON_KEYS FILE_JSON MAGIC FILE_REGEX SAME)
   string(REPLACE "|" ";" ${var} "${${var}}")
 endforeach()
 
@@ -87,7 +87,8 @@ foreach(file IN LISTS present)
   endif()
 endforeach()
 
-# Pairs: FILE_JSON file key, MAGIC file hex-prefix, FILE_REGEX file regex (a line matches).
+# Pairs: FILE_JSON file key, MAGIC file hex-prefix, FILE_REGEX file regex (a line matches),
+# SAME file reference.
 macro(for_pairs list body)
   list(LENGTH ${list} n)
   if(n GREATER 0)
@@ -133,6 +134,17 @@ endfunction()
 for_pairs(FILE_JSON check_json_key)
 for_pairs(MAGIC check_magic)
 for_pairs(FILE_REGEX check_file_regex)
+# SAME file reference: the output is byte for byte the reference (an absolute path).
+function(check_same file reference)
+  if(EXISTS "${file}")
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${file}" "${reference}"
+                    RESULT_VARIABLE differ)
+    if(differ)
+      set(failures "${failures}  - ${file} differs from ${reference}\n" PARENT_SCOPE)
+    endif()
+  endif()
+endfunction()
+for_pairs(SAME check_same)
 
 if(failures)
   string(REPLACE ";" " " shown "${ARGS}")

@@ -138,12 +138,13 @@ const ScalarType& scalar_type(VtkReader& in, std::string_view name) {
 }
 
 std::array<double, 3> three_numbers(VtkReader& in, const std::vector<std::string_view>& f) {
-  if (f.size() != 4) in.fail("'" + std::string(f[0]) + "' needs three numbers");
+  const std::string keyword(f[0]);
+  if (f.size() != 4) in.fail(keyword + " needs three numbers");
   std::array<double, 3> out{};
-  for (int a = 0; a < 3; ++a) {
-    const auto v = detail::parse_double(f[static_cast<std::size_t>(a + 1)]);
-    if (!v) in.fail("'" + std::string(f[0]) + "': bad number '" + std::string(f[a + 1]) + "'");
-    out[static_cast<std::size_t>(a)] = *v;
+  for (std::size_t a = 0; a < 3; ++a) {
+    const auto v = detail::parse_double(f[a + 1]);
+    if (!v) in.fail(keyword + ": bad number '" + std::string(f[a + 1]) + "'");
+    out[a] = *v;
   }
   return out;
 }

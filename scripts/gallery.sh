@@ -23,25 +23,12 @@ run() {
 }
 px=480
 
-# ---- Fig. 7: the four HPF settings on a rectangular room with a box in it ---------------------
-# A 40 x 30 room of 1 m cells (P = 1) with a 10 x 8 box (P = 0), written as an ASCII PGM.
-{
-  echo "P2"; echo "40 30"; echo "255"
-  for ((r = 0; r < 30; ++r)); do
-    row=""
-    for ((c = 0; c < 40; ++c)); do
-      if ((c >= 15 && c < 25 && r >= 11 && r < 19)); then row+="0 "; else row+="255 "; fi
-    done
-    echo "$row"
-  done
-} > "$work/room.pgm"
-if "$ghpf" plan --help | grep -q -- "--setting"; then
-  for setting in neumann neumann-inflow dirichlet biharmonic; do
-    run plan --map "$work/room.pgm" --setting "$setting" --start-cell 3,15 --goal-cell 36,15 \
-      --png "$out/fig07_$setting.png" --png-size 360 --contours 12 --quiet
-  done
+# ---- Fig. 7: the four HPF settings (docs/settings.md makes and shows them) ------------------
+if [ -x "$root/scripts/make_setting_pictures.sh" ] && "$ghpf" plan --help | grep -q -- "--setting"; then
+  echo "+ bash scripts/make_setting_pictures.sh  (docs/img/setting_*.png)"
+  bash "$root/scripts/make_setting_pictures.sh" "$ghpf" "$root/docs/img" > /dev/null
 else
-  echo "gallery: this ghpf has no 'plan --setting' yet; Fig. 7 skipped" >&2
+  echo "gallery: this checkout has no 'plan --setting' yet; Fig. 7 skipped" >&2
 fi
 
 # ---- Fig. 8-9: a binary (deterministic) map, and GHPF's policy on it ---------------------------
@@ -90,5 +77,35 @@ run map risk --map "$work/n17.npy" --path "$work/p17.json" --levels 0.85,0.95 --
 printf 'x,y\n3.5,3.5\n96.5,71.5\n' > "$work/line17.csv"
 run map risk --map "$work/n17.npy" --path "$work/line17.csv" --levels 0.85,0.95
 run map risk --map "$work/n17.npy" --path "$work/line17.csv" --levels 0.85,0.95 --measure complement
+
+# How much of a path lies in the risky cells, against their share of the area and against the
+# straight line between the same ends, over 12 noise maps (seeds 1..12): docs/gallery.md.
+echo "seed measure level area_share path_share line_share"
+for seed in $(seq 1 12); do
+  "$ghpf" map noise --size 100,75 --seed "$seed" --low 0.05 --high 1 --out "$work/s.npy" > /dev/null
+  "$ghpf" plan --map "$work/s.npy" --start-cell 3,3 --goal-cell 96,71 --path "$work/s.json" --quiet
+  for measure in inverse complement; do
+    path_json=$("$ghpf" map risk --map "$work/s.npy" --path "$work/s.json" --levels 0.85,0.95 \
+      --measure $measure --json)
+    line_json=$("$ghpf" map risk --map "$work/s.npy" --path "$work/line17.csv" --levels 0.85,0.95 \
+      --measure $measure --json)
+    python3 -c 'import json, sys
+a, b = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+for la, lb in zip(a["levels"], b["levels"]):
+    print(sys.argv[3], sys.argv[4], la["fraction"], la["area_share"], la["path_share"], lb["path_share"])' \
+      "$path_json" "$line_json" "$seed" "$measure"
+  done
+done | tee "$work/exposure.txt"
+python3 - "$work/exposure.txt" <<'PY'
+import sys, statistics as st
+rows = [l.split() for l in open(sys.argv[1])]
+for measure in ("inverse", "complement"):
+    for level in ("0.85", "0.95"):
+        r = [x for x in rows if x[1] == measure and x[2] == level]
+        area, path, line = (st.mean(float(x[k]) for x in r) for k in (3, 4, 5))
+        below = sum(float(x[4]) < float(x[3]) for x in r)
+        print(f"{measure:10s} >= {level}: area {100*area:.2f}%  path {100*path:.2f}%  "
+              f"straight line {100*line:.2f}%  (path below area on {below} of {len(r)} maps)")
+PY
 
 du -ch "$out"/*.png | tail -1

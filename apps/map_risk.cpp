@@ -11,8 +11,8 @@
 #include "cli_values.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/image.hpp"
-#include "ghpf/io/map_loader.hpp"
 #include "ghpf/io/path_io.hpp"
+#include "ghpf/maptools/layer.hpp"
 #include "ghpf/maptools/risk.hpp"
 #include "ghpf/render/plan_picture.hpp"
 #include "map_options.hpp"
@@ -47,6 +47,10 @@ class RiskTool final : public MapTool {
         ->needs(png)
         ->type_name("PX");
     command_->add_flag("--json", json_, "Print the figures as one JSON object");
+    command_->add_option("--unknown", unknown_, "P of unknown cells (as ghpf plan --unknown)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str()
+        ->type_name("P");
     add_layer_options(command_, input_);
   }
 
@@ -55,7 +59,7 @@ class RiskTool final : public MapTool {
       check_output_file(png_, "--png", {".png"});
       check_map_output(png_, {map_, path_}, "--png");
     }
-    const FitnessMap p = io::load_map(map_, load_options()).fitness;
+    const FitnessMap p = maptools::fill_unknown(load_layer(map_, input_), unknown_, map_);
     std::vector<Vec2> path;
     if (!path_.empty()) path = io::read_path(path_);
     const auto measure = measure_ == "complement" ? maptools::RiskMeasure::kComplement
@@ -81,18 +85,6 @@ class RiskTool final : public MapTool {
   }
 
  private:
-  io::MapLoadOptions load_options() const {
-    if (input_.as != "fitness") {
-      throw Error(ErrorCode::kUsage, "risk: --as " + input_.as +
-                                         ": convert the map first (ghpf map convert), the risk "
-                                         "needs P");
-    }
-    io::MapLoadOptions options;
-    if (input_.resolution > 0.0) options.resolution = input_.resolution;
-    if (!input_.origin.empty()) options.origin = parse_point(input_.origin, "--origin");
-    return options;
-  }
-
   void report(const maptools::RiskLevels& levels, const std::vector<double>& shares) const {
     if (json_) {
       nlohmann::ordered_json doc = {
@@ -130,6 +122,7 @@ class RiskTool final : public MapTool {
   std::string png_;
   int png_size_ = 1024;
   bool json_ = false;
+  double unknown_ = 0.5;
   LayerInput input_;
 };
 

@@ -60,6 +60,11 @@ ghpf_cli_test(map_risk_json EXIT 0
   CREATES r.png MAGIC r.png 89504e470d0a1a0a
   STDOUT "\"max_risk\":2\\.0,.*\"area_share\":0\\.0391304347826087[0-9]*,\"path_share\":0\\.0}"
   JSON_KEYS levels.1.threshold levels.0.area_share png)
+# Costs 0, 100, 254, 255 -> P 1, 0.605, 0, unknown -> 0.5: risks 1, 1.65, inf, 2; the cell of
+# risk 2 is the one admissible cell of the three at or above 0.95 * 2.
+ghpf_cli_test(map_risk_costmap EXIT 0
+  ARGS map risk --map ${gen}/costmap_strip.pgm --as costmap --levels 0.95 --json
+  STDOUT "\"max_risk\":2\\.0,.*\"area_share\":0\\.3333333333333333[0-9]*}")
 ghpf_cli_test(map_show EXIT 0 ARGS map show --map ${data}/wall_gap.yaml --path ${gen}/through_gap.csv
   --png s.png --png-size 64 CREATES s.png MAGIC s.png 89504e470d0a1a0a)
 

@@ -50,18 +50,23 @@ Kernel folded(const std::vector<double>& w, long n) {
 }
 
 // One 1D pass along rows (stride 1, count nx, lines ny) or columns (stride nx, count ny, lines nx).
+// Each line is first copied into a buffer extended by the kernel radius on both sides with its
+// mirror image, so the inner loop is a plain dot product (no index folding per tap).
 void pass(std::vector<double>& data, std::size_t count, std::size_t stride, std::size_t lines,
           std::size_t line_step, const Kernel& kernel) {
-  std::vector<double> in(count);
   const long n = static_cast<long>(count);
+  const long r = kernel.radius;
+  std::vector<double> padded(count + 2 * static_cast<std::size_t>(r));
   for (std::size_t line = 0; line < lines; ++line) {
     const std::size_t base = line * line_step;
-    for (std::size_t i = 0; i < count; ++i) in[i] = data[base + i * stride];
+    for (long m = -r; m < n + r; ++m) {
+      padded[static_cast<std::size_t>(m + r)] = data[base + mirror(m, n) * stride];
+    }
     for (long i = 0; i < n; ++i) {
+      // out_i = sum_d w[d] in[i - d]: with k = d + r, in[i - d] = padded[i + 2r - k].
+      const double* window = padded.data() + i + 2 * r;
       double sum = 0.0;
-      for (long d = -kernel.radius; d <= kernel.radius; ++d) {
-        sum += kernel.w[static_cast<std::size_t>(d + kernel.radius)] * in[mirror(i - d, n)];
-      }
+      for (long k = 0; k <= 2 * r; ++k) sum += kernel.w[static_cast<std::size_t>(k)] * window[-k];
       data[base + static_cast<std::size_t>(i) * stride] = sum;
     }
   }

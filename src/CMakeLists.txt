@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# ghpf::core: grid, operator, solvers, policy, tracing, metrics. No third-party dependency but
-# the optional hypre backend (cmake/GhpfHypre.cmake).
+# ghpf::core: grid, operator, solvers, policy, tracing, metrics, baselines (A*, D* Lite, fast
+# marching). No third-party dependency but the optional hypre backend (cmake/GhpfHypre.cmake).
 add_library(ghpf_core
   error.cpp
   grid.cpp
@@ -29,6 +29,11 @@ add_library(ghpf_core
   volume_path.cpp
   volume_metrics.cpp
   volume_planner.cpp
+  baselines/grid_graph.cpp
+  baselines/astar.cpp
+  baselines/dstar_lite.cpp
+  baselines/fast_marching.cpp
+  baselines/geodesic.cpp
 )
 add_library(ghpf::core ALIAS ghpf_core)
 target_include_directories(ghpf_core PUBLIC

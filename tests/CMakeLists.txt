@@ -26,6 +26,7 @@ function(ghpf_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(baselines)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(maptools)

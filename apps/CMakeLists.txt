@@ -5,8 +5,13 @@ find_package(nlohmann_json CONFIG REQUIRED)
 
 add_executable(ghpf
   main.cpp
+  bench_command.cpp
+  bench_movingai.cpp
+  bench_records.cpp
   cli_error.cpp
   cli_values.cpp
+  compare_command.cpp
+  compare_report.cpp
   interrupt.cpp
   map_blur.cpp
   map_combine.cpp
@@ -19,6 +24,7 @@ add_executable(ghpf
   map_show.cpp
   map_terrain.cpp
   plan_command.cpp
+  problem_options.cpp
   plan_report.cpp
   progress.cpp
   volume_plan.cpp

@@ -8,7 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench_command.hpp"
 #include "cli_error.hpp"
+#include "compare_command.hpp"
 #include "ghpf/error.hpp"
 #include "interrupt.hpp"
 #include "map_tool.hpp"
@@ -36,6 +38,8 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   ghpf::cli::PlanCommand plan(app);
   ghpf::cli::MapCommand map(app);
+  ghpf::cli::CompareCommand compare(app);
+  ghpf::cli::BenchCommand bench(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,6 +49,8 @@ int run(int argc, char** argv) {
   }
   if (plan.selected()) return plan.run(interrupt.token());
   if (map.selected()) return map.run();
+  if (compare.selected()) return compare.run(interrupt.token());
+  if (bench.selected()) return bench.run(interrupt.token());
   return ghpf::cli::report_error(ghpf::ErrorCode::kInternal, "no subcommand ran", false);
 }
 

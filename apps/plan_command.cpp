@@ -2,7 +2,6 @@
 #include "plan_command.hpp"
 
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -13,7 +12,6 @@
 #include "cli_values.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/image.hpp"
-#include "ghpf/io/movingai.hpp"
 #include "ghpf/io/npy.hpp"
 #include "ghpf/io/path_io.hpp"
 #include "ghpf/io/volume_loader.hpp"
@@ -31,40 +29,11 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-// CLI11's PositiveNumber reports "not in range 0 to 1.79769e+308"; say it plainly instead.
-const CLI::Validator kPositive(
-    [](const std::string& text) {
-      double value = 0.0;
-      const bool ok = CLI::detail::lexical_cast(text, value) && value > 0.0 && std::isfinite(value);
-      return ok ? std::string() : "must be a positive number, got '" + text + "'";
-    },
-    "POSITIVE");
-
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 // ---- before any work: the command line on its own ----------------------------------------
-
-/// Start and goal as typed: a world point, a cell, or neither (then the scenario gives them).
-struct EndSpec {
-  std::optional<Vec2> point;
-  std::optional<CellIndex> cell;
-};
-
-EndSpec parse_end(const std::string& point, const std::string& cell, const char* name) {
-  EndSpec spec;
-  if (!point.empty()) spec.point = parse_point(point, std::string("--") + name);
-  if (!cell.empty()) spec.cell = parse_cell(cell, std::string("--") + name + "-cell");
-  return spec;
-}
-
-void require_one(const EndSpec& spec, const char* name) {
-  if (!spec.point && !spec.cell) {
-    throw Error(ErrorCode::kUsage, std::string("plan: give --") + name + " X,Y or --" + name +
-                                       "-cell I,J (or --scen FILE)");
-  }
-}
 
 /// Every output file with the option that names it, sidecars included, so that two outputs
 /// can never overwrite each other.
@@ -108,108 +77,7 @@ void check_outputs(const PlanArgs& a) {
   check_distinct(a);
 }
 
-io::MapFormat map_format(const std::string& name) {
-  static const std::map<std::string, io::MapFormat> kFormats = {
-      {"auto", io::MapFormat::kAuto},
-      {"nav2", io::MapFormat::kNav2Yaml},
-      {"image", io::MapFormat::kImage},
-      {"movingai", io::MapFormat::kMovingAi},
-      {"npy", io::MapFormat::kNpy}};
-  const auto it = kFormats.find(name);  // CLI11 has already folded the case and checked the name
-  if (it == kFormats.end()) throw Error(ErrorCode::kUsage, "--map-format: unknown '" + name + "'");
-  return it->second;
-}
-
-io::MapLoadOptions load_options(const PlanArgs& a) {
-  io::MapLoadOptions options;
-  options.format = map_format(a.map_format);
-  options.unknown_fitness = a.unknown_fitness;
-  if (a.resolution > 0.0) options.resolution = a.resolution;
-  if (!a.origin.empty()) options.origin = parse_point(a.origin, "--origin");
-  return options;
-}
-
-/// The command line, checked: what it says about start, goal and map, outputs validated.
-struct Request {
-  EndSpec start;
-  EndSpec goal;
-  io::MapLoadOptions map_options;
-};
-
-Request check_request(const PlanArgs& a) {
-  Request r{parse_end(a.start, a.start_cell, "start"), parse_end(a.goal, a.goal_cell, "goal"),
-            load_options(a)};
-  if (a.scen.empty()) {
-    require_one(r.start, "start");
-    require_one(r.goal, "goal");
-  }
-  check_outputs(a);
-  return r;
-}
-
-/// nav2 YAML and MovingAI files place themselves; an override the loader would ignore is a
-/// mistake worth saying so.
-void check_overrides_apply(const PlanArgs& a, const io::LoadedMap& map) {
-  if (map.kind != "nav2" && map.kind != "movingai") return;
-  const char* option = a.resolution > 0.0  ? "--resolution"
-                       : !a.origin.empty() ? "--origin"
-                                           : nullptr;
-  if (option == nullptr) return;
-  throw Error(ErrorCode::kUsage, std::string(option) + " applies to image and .npy maps; '" +
-                                     a.map + "' (" + map.kind + ") places itself");
-}
-
-// ---- start and goal on the loaded map ---------------------------------------------------------
-
-Endpoint at_cell(const GridGeometry& g, CellIndex cell, const char* name) {
-  if (!g.contains(cell)) {
-    throw Error(ErrorCode::kInvalidProblem, std::string(name) + " cell (" + std::to_string(cell.i) +
-                                                ", " + std::to_string(cell.j) +
-                                                ") is outside the map (" + std::to_string(g.nx) +
-                                                " x " + std::to_string(g.ny) + " cells)");
-  }
-  return {g.cell_center(cell), cell};
-}
-
-Endpoint resolve(const GridGeometry& g, const EndSpec& spec, const char* name) {
-  if (spec.cell) return at_cell(g, *spec.cell, name);
-  return {*spec.point, locate(g, *spec.point, name)};
-}
-
-std::pair<Endpoint, Endpoint> from_scenario(const PlanArgs& a, const GridGeometry& g) {
-  const auto entries = io::read_movingai_scen(a.scen);
-  if (a.scen_index < 0 || static_cast<std::size_t>(a.scen_index) >= entries.size()) {
-    throw Error(ErrorCode::kUsage, "--scen-index " + std::to_string(a.scen_index) + ": '" + a.scen +
-                                       "' has problems 0.." +
-                                       std::to_string(static_cast<long>(entries.size()) - 1));
-  }
-  const io::ScenarioEntry& e = entries[static_cast<std::size_t>(a.scen_index)];
-  if (e.width != g.nx || e.height != g.ny) {
-    throw Error(ErrorCode::kInvalidProblem, "'" + a.scen + "' is for a " + std::to_string(e.width) +
-                                                " x " + std::to_string(e.height) + " map, but '" +
-                                                a.map + "' is " + std::to_string(g.nx) + " x " +
-                                                std::to_string(g.ny));
-  }
-  return {at_cell(g, io::scenario_start_cell(e), "start"),
-          at_cell(g, io::scenario_goal_cell(e), "goal")};
-}
-
-std::pair<Endpoint, Endpoint> endpoints(const PlanArgs& a, const Request& r,
-                                        const GridGeometry& g) {
-  if (!a.scen.empty()) return from_scenario(a, g);
-  return {resolve(g, r.start, "start"), resolve(g, r.goal, "goal")};
-}
-
 // ---- the solve ------------------------------------------------------------------------------
-
-PlanOptions plan_options(const PlanArgs& a) {
-  PlanOptions options;
-  options.potential.floor = a.floor;
-  options.potential.solver = a.solver;
-  options.potential.solver_params.rel_tol = a.tolerance;
-  options.potential.solver_params.max_iterations = a.max_iterations;
-  return options;
-}
 
 void require_reached(const TracedPath& path) {
   // trace_path guarantees arrival from any admissible start; failing that is a bug of ghpf.
@@ -224,7 +92,8 @@ PlanResult solve(const PlanArgs& a, const FitnessMap& p, const Endpoint& start,
   SolveControl control;
   control.progress = [&progress](int it, double residual) { progress.iteration(it, residual); };
   control.stop = std::move(stop);
-  PlanResult result = plan(p, start.point, goal.point, plan_options(a), control);
+  PlanResult result =
+      plan(p, start.point, goal.point, plan_options(static_cast<const SolverArgs&>(a)), control);
   progress.solved(result.potential.report);
   require_reached(result.path);
   return result;
@@ -320,79 +189,10 @@ void print_report(const PlanArgs& a, const PlanReport& report) {
 PlanCommand::PlanCommand(CLI::App& app) {
   command_ = app.add_subcommand("plan", "Plan a path on a map with the gamma-harmonic potential");
   command_->footer("Exit codes and output formats: docs/cli.md");
-  add_map_options();
-  add_problem_options();
-  add_solver_options();
+  add_map_options(*command_, args_, /*volumes=*/true);
+  add_problem_options(*command_, args_);
+  add_solver_options(*command_, args_);
   add_output_options();
-}
-
-void PlanCommand::add_map_options() {
-  command_
-      ->add_option("--map", args_.map,
-                   "Map: nav2 .yaml, image .pgm/.png, MovingAI .map, .npy; volume: MovingAI "
-                   ".3dmap, VTK .vtk, 3-D .npy")
-      ->required()
-      ->type_name("MAP");
-  command_->add_option("--map-format", args_.map_format, "Map kind; auto = by extension")
-      ->transform(CLI::IsMember({"auto", "nav2", "image", "movingai", "npy", "movingai3d", "vtk"},
-                                CLI::ignore_case))
-      ->capture_default_str()
-      ->type_name("FORMAT");
-  command_->add_option("--resolution", args_.resolution, "Metres per cell (images and .npy)")
-      ->check(kPositive)
-      ->type_name("R");
-  command_->add_option("--origin", args_.origin, "Lower-left corner of cell (0,0), metres")
-      ->type_name("X,Y");
-  command_->add_option("--unknown", args_.unknown_fitness, "P of nav2 unknown cells")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str()
-      ->type_name("P");
-}
-
-void PlanCommand::add_problem_options() {
-  auto* start =
-      command_->add_option("--start", args_.start, "Start in world metres")->type_name("X,Y");
-  auto* start_cell = command_
-                         ->add_option("--start-cell", args_.start_cell,
-                                      "Start cell: column I, row J from the south edge")
-                         ->type_name("I,J");
-  auto* goal = command_->add_option("--goal", args_.goal, "Goal in world metres")->type_name("X,Y");
-  auto* goal_cell = command_
-                        ->add_option("--goal-cell", args_.goal_cell,
-                                     "Goal cell: column I, row J from the south edge")
-                        ->type_name("I,J");
-  start->excludes(start_cell);
-  goal->excludes(goal_cell);
-  auto* scen =
-      command_
-          ->add_option("--scen", args_.scen, "MovingAI .scen file: start and goal from problem K")
-          ->type_name("FILE")
-          ->excludes(start)
-          ->excludes(start_cell)
-          ->excludes(goal)
-          ->excludes(goal_cell);
-  command_->add_option("--scen-index", args_.scen_index, "Problem of --scen, from 0")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str()
-      ->type_name("K")
-      ->needs(scen);
-}
-
-void PlanCommand::add_solver_options() {
-  command_->add_option("--floor", args_.floor, "Solve with max(P, EPS): a field inside P = 0")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str()
-      ->type_name("EPS");
-  command_->add_option("--solver", args_.solver, "Linear solver")
-      ->check(CLI::IsMember(solver_names()))
-      ->capture_default_str();
-  command_->add_option("--tol", args_.tolerance, "Relative residual tolerance")
-      ->check(kPositive)
-      ->capture_default_str();
-  command_->add_option("--max-iter", args_.max_iterations, "Iteration limit; 0 = solver default")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str()
-      ->type_name("N");
 }
 
 void PlanCommand::add_output_options() {
@@ -430,15 +230,15 @@ int PlanCommand::run(std::stop_token stop) const {
   // Volumes (.3dmap, .vtk, a 3-D .npy) take the same options in three dimensions.
   if (io::is_volume_map(args_.map, args_.map_format)) return run_volume_plan(args_, stop);
   const auto began = Clock::now();
-  const Request request = check_request(args_);  // every usage error before any work
+  check_problem_args(args_, "plan");  // every usage error before any work
+  check_outputs(args_);
 
   ProgressReporter progress = ProgressReporter::for_stderr(args_.progress);
   progress.stage("load");
-  const auto load_began = Clock::now();
-  const io::LoadedMap map = io::load_map(args_.map, request.map_options);
-  const double load_seconds = seconds_since(load_began);
-  check_overrides_apply(args_, map);
-  const auto [start, goal] = endpoints(args_, request, map.fitness.geometry());
+  const LoadedProblem problem = load_problem(args_);
+  const io::LoadedMap& map = problem.map;
+  const Endpoint& start = problem.start;
+  const Endpoint& goal = problem.goal;
 
   progress.stage("solve");
   const PlanResult result = solve(args_, map.fitness, start, goal, progress, std::move(stop));
@@ -453,7 +253,7 @@ int PlanCommand::run(std::stop_token stop) const {
   report.start = start;
   report.goal = goal;
   report.tolerance = args_.tolerance;
-  report.load_seconds = load_seconds;
+  report.load_seconds = problem.load_seconds;
   report.total_seconds = seconds_since(began);
   print_report(args_, report);
   return 0;

@@ -7,27 +7,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include "ghpf/io/map_loader.hpp"
+#include "problem_options.hpp"
 
 namespace ghpf::cli {
 
-/// The options of `ghpf plan` as typed; empty strings are options not given.
-struct PlanArgs {
-  std::string map;
-  std::string map_format = "auto";  ///< auto, nav2, image, movingai, npy
-  double resolution = 0.0;          ///< 0 = not given (the validator refuses 0 from the user)
-  std::string origin;
-  double unknown_fitness = 0.5;
-
-  std::string start, start_cell, goal, goal_cell;
-  std::string scen;
-  int scen_index = 0;
-
-  double floor = 0.0;
-  std::string solver = "mg";
-  double tolerance = 1e-10;
-  int max_iterations = 0;
-
+/// The options of `ghpf plan` as typed (map, problem and solver shared with `ghpf compare`);
+/// empty strings are options not given.
+struct PlanArgs : ProblemArgs, SolverArgs {
   std::string path_file;
   std::string frame_id = "map";
   std::string potential_file;
@@ -54,9 +40,6 @@ class PlanCommand {
   int run(std::stop_token stop) const;
 
  private:
-  void add_map_options();
-  void add_problem_options();
-  void add_solver_options();
   void add_output_options();
 
   CLI::App* command_ = nullptr;

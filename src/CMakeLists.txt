@@ -34,6 +34,7 @@ add_library(ghpf_core
   baselines/dstar_lite.cpp
   baselines/fast_marching.cpp
   baselines/geodesic.cpp
+  baselines/comparison.cpp
 )
 add_library(ghpf::core ALIAS ghpf_core)
 target_include_directories(ghpf_core PUBLIC

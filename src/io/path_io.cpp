@@ -58,8 +58,7 @@ std::string lower_extension(const std::filesystem::path& path) {
 
 }  // namespace
 
-void write_path_json(const std::filesystem::path& path, std::span<const Vec2> points,
-                     const std::string& frame_id) {
+std::string path_json(std::span<const Vec2> points, const std::string& frame_id, int indent) {
   const std::vector<double> yaw = headings(points);
   json poses = json::array();
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -77,7 +76,12 @@ void write_path_json(const std::filesystem::path& path, std::span<const Vec2> po
       {"header", {{"frame_id", frame_id}}},
       {"poses", std::move(poses)},
   };
-  write_file_atomically(path, doc.dump(2) + "\n");
+  return doc.dump(indent);
+}
+
+void write_path_json(const std::filesystem::path& path, std::span<const Vec2> points,
+                     const std::string& frame_id) {
+  write_file_atomically(path, path_json(points, frame_id, 2) + "\n");
 }
 
 void write_path_csv(const std::filesystem::path& path, std::span<const Vec2> points) {

@@ -300,3 +300,69 @@ ghpf_cli_test(volume_too_large EXIT 8 ARGS plan --map ${gen}/huge.3dmap ${box_en
 
 # ---- ghpf map: the map tools --------------------------------------------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/map_tools.cmake)
+
+# ---- ghpf compare -----------------------------------------------------------------------------
+set(planner_rows "ghpf +[0-9.]+ .*\nastar +[0-9.]+ .*\ndstar_lite +[0-9.]+ .*\nfmm1 +[0-9.]+ .*\nfmm2 +[0-9.]+ ")
+ghpf_cli_test(compare_table EXIT 0 ARGS compare --map ${yaml} ${ok_ends}
+  STDOUT "^ghpf compare: .*wall_gap.yaml \\(20 x 12 cells, 0.1 m\\).*\nplanner +length m +risk m +risk/opt +min P +turning rad +max curv 1/m +time ms\n${planner_rows}.*optimum \\(least risk of A\\*, D\\* Lite, FMM\\): [0-9.]+ m\n$")
+ghpf_cli_test(compare_json EXIT 0 ARGS compare --map ${yaml} ${ok_ends} --json
+  STDOUT "^{[^\n]*}\n$"
+  JSON_KEYS schema optimum.risk planners.0.planner planners.0.length planners.0.risk
+            planners.0.risk_ratio planners.0.time_s planners.0.poses.0.pose.position.x
+            planners.1.poses.0.pose.orientation.w planners.4.planner planners.4.min_fitness)
+ghpf_cli_test(compare_png EXIT 0 ARGS compare --map ${yaml} ${ok_ends} --png cmp.png --png-size 200
+  CREATES cmp.png MAGIC cmp.png 89504e470d0a1a0a STDOUT "fmm2")
+ghpf_cli_test(compare_obstruct EXIT 0 ARGS compare --map ${data}/wall_gap.map --start-cell 2,2
+  --goal-cell 17,2 --obstruct --obstruct-size 3
+  STDOUT "after blocking [0-9]+ cells.*ghpf \\(warm\\).*ghpf \\(cold\\).*dstar_lite \\(incremental\\).*replan: D\\* Lite [0-9.]+ ms incremental.*GHPF [0-9.]+ ms warm-started")
+ghpf_cli_test(compare_obstruct_json EXIT 0 ARGS compare --map ${data}/wall_gap.map --start-cell 2,2
+  --goal-cell 17,2 --obstruct --json
+  JSON_KEYS obstruct.side obstruct.cells.0 obstruct.optimum.risk obstruct.planners.0.time_s
+            obstruct.planners.3.mode obstruct.planners.3.expanded)
+ghpf_cli_test(compare_scen EXIT 0 ARGS compare --map ${data}/wall_gap.map --scen ${data}/wall_gap.scen
+  --scen-index 1 --json JSON_KEYS planners.1.length)
+ghpf_cli_test(compare_usage_no_goal EXIT 2 ARGS compare --map ${yaml} --start-cell 1,1
+  STDERR "compare: give --goal")
+ghpf_cli_test(compare_usage_png_extension EXIT 2 ARGS compare --map ${yaml} ${ok_ends} --png x.jpg
+  STDERR "--png" ABSENT x.jpg)
+ghpf_cli_test(compare_usage_obstruct_size EXIT 2 ARGS compare --map ${yaml} ${ok_ends}
+  --obstruct-size 3 STDERR "--obstruct")
+ghpf_cli_test(compare_missing_map EXIT 3 ARGS compare --map no_such.yaml ${ok_ends}
+  STDERR "no_such.yaml")
+ghpf_cli_test(compare_start_forbidden EXIT 6 ARGS compare --map ${yaml} --start-cell 10,0
+  --goal-cell 17,2 STDERR "start")
+ghpf_cli_test(compare_no_path EXIT 7 ARGS compare --map ${data}/two_rooms.map --start-cell 2,2
+  --goal-cell 17,2 --png p.png ABSENT p.png STDERR "no path")
+ghpf_cli_test(compare_no_path_json EXIT 7 ARGS compare --map ${data}/two_rooms.map --start-cell 2,2
+  --goal-cell 17,2 --json ALLOW_STDOUT STDOUT "\"error\":\"no_path\"")
+
+# ---- ghpf bench -------------------------------------------------------------------------------
+file(WRITE ${gen}/two_rooms.scen "version 1\n0\ttwo_rooms.map\t20\t12\t2\t9\t17\t9\t19.97056275\n"
+     "0\ttwo_rooms.map\t20\t12\t1\t1\t4\t10\t10.24264069\n")
+file(WRITE ${gen}/small.scen "version 1\n0\tsmall.map\t4\t4\t0\t0\t1\t1\t1.41421356\n")
+ghpf_cli_test(bench_table EXIT 0 ARGS bench movingai ${data}/wall_gap.map ${data}/wall_gap.scen
+  STDOUT "^planner +success +risk/opt +p95 +len/opt +p95 +turning rad +median ms +total s\nghpf +2/2 .*\nastar +2/2 .*\nfmm2 +2/2 [^\n]*\nrisk/opt")
+ghpf_cli_test(bench_jsonl EXIT 0 ARGS bench movingai ${data}/wall_gap.map ${data}/wall_gap.scen
+  --count 1 --jsonl runs.jsonl --json
+  CREATES runs.jsonl FILE_REGEX runs.jsonl "^{\"suite\":\"movingai\",.*\"planner\":\"astar\",\"ok\":true,.*\"scen_optimal\":20.72792206"
+  JSON_KEYS schema planners.0.success_rate planners.0.risk_ratio_median planners.4.time_s_total
+            outputs.jsonl)
+ghpf_cli_test(bench_blur EXIT 0 ARGS bench movingai ${data}/wall_gap.map ${data}/wall_gap.scen
+  --blur 1.5 --json STDOUT "\"successes\":2" JSON_KEYS planners.1.length_ratio_p95)
+ghpf_cli_test(bench_progress EXIT 0 ARGS bench movingai ${data}/wall_gap.map ${data}/wall_gap.scen
+  --progress ALLOW_STDERR STDERR "{\"event\":\"problem\",\"done\":2,\"of\":2")
+# Problems without a path are failures of every planner, not an error of the run.
+ghpf_cli_test(bench_no_path EXIT 0 ARGS bench movingai ${data}/two_rooms.map ${gen}/two_rooms.scen
+  --json STDOUT "\"planner\":\"ghpf\",\"problems\":2,\"successes\":1")
+ghpf_cli_test(bench_usage_no_suite EXIT 2 ARGS bench STDERR "subcommand")
+ghpf_cli_test(bench_usage_no_scen EXIT 2 ARGS bench movingai ${data}/wall_gap.map STDERR "scen")
+ghpf_cli_test(bench_usage_count EXIT 2 ARGS bench movingai ${data}/wall_gap.map
+  ${data}/wall_gap.scen --count 0 STDERR "--count")
+ghpf_cli_test(bench_usage_jsonl_extension EXIT 2 ARGS bench movingai ${data}/wall_gap.map
+  ${data}/wall_gap.scen --jsonl runs.txt STDERR "--jsonl" ABSENT runs.txt)
+ghpf_cli_test(bench_missing_scen EXIT 3 ARGS bench movingai ${data}/wall_gap.map no_such.scen
+  STDERR "no_such.scen")
+ghpf_cli_test(bench_garbage_scen EXIT 4 ARGS bench movingai ${data}/wall_gap.map ${gen}/garbage.scen
+  --jsonl runs.jsonl ABSENT runs.jsonl STDERR "garbage.scen")
+ghpf_cli_test(bench_scen_other_map EXIT 6 ARGS bench movingai ${data}/wall_gap.map ${gen}/small.scen
+  STDERR "4 x 4 map")

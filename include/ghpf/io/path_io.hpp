@@ -18,6 +18,10 @@ namespace ghpf::io {
 void write_path_json(const std::filesystem::path& path, std::span<const Vec2> points,
                      const std::string& frame_id = "map");
 
+/// The same document as text (indent -1: one line), for tools that embed it.
+std::string path_json(std::span<const Vec2> points, const std::string& frame_id = "map",
+                      int indent = -1);
+
 /// "x,y" header then one line per point, metres. Written atomically.
 void write_path_csv(const std::filesystem::path& path, std::span<const Vec2> points);
 

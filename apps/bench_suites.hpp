@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: Apache-2.0
+// The suites of `ghpf bench`, each registered as a subcommand of `bench`.
+#pragma once
+
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "bench_command.hpp"
+
+namespace ghpf::cli {
+
+/// `ghpf bench movingai MAP SCEN [--count N] [--blur SIGMA]`: 2D MovingAI problems.
+std::unique_ptr<BenchSuite> make_movingai_suite(CLI::App& bench);
+
+}  // namespace ghpf::cli

@@ -1,0 +1,221 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "problem_options.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "cli_values.hpp"
+#include "ghpf/error.hpp"
+#include "ghpf/io/movingai.hpp"
+#include "ghpf/solver.hpp"
+
+namespace ghpf::cli {
+
+const CLI::Validator kPositive(
+    [](const std::string& text) {
+      double value = 0.0;
+      const bool ok = CLI::detail::lexical_cast(text, value) && value > 0.0 && std::isfinite(value);
+      return ok ? std::string() : "must be a positive number, got '" + text + "'";
+    },
+    "POSITIVE");
+
+namespace {
+
+/// Start and goal as typed: a world point, a cell, or neither (then the scenario gives them).
+struct EndSpec {
+  std::optional<Vec2> point;
+  std::optional<CellIndex> cell;
+};
+
+EndSpec parse_end(const std::string& point, const std::string& cell, const char* name) {
+  EndSpec spec;
+  if (!point.empty()) spec.point = parse_point(point, std::string("--") + name);
+  if (!cell.empty()) spec.cell = parse_cell(cell, std::string("--") + name + "-cell");
+  return spec;
+}
+
+void require_one(const EndSpec& spec, const char* name, std::string_view command) {
+  if (!spec.point && !spec.cell) {
+    throw Error(ErrorCode::kUsage, std::string(command) + ": give --" + name + " X,Y or --" + name +
+                                       "-cell I,J (or --scen FILE)");
+  }
+}
+
+io::MapFormat map_format(const std::string& name) {
+  static const std::map<std::string, io::MapFormat> kFormats = {
+      {"auto", io::MapFormat::kAuto},
+      {"nav2", io::MapFormat::kNav2Yaml},
+      {"image", io::MapFormat::kImage},
+      {"movingai", io::MapFormat::kMovingAi},
+      {"npy", io::MapFormat::kNpy}};
+  const auto it = kFormats.find(name);  // CLI11 has already folded the case and checked the name
+  if (it == kFormats.end()) throw Error(ErrorCode::kUsage, "--map-format: unknown '" + name + "'");
+  return it->second;
+}
+
+/// nav2 YAML and MovingAI files place themselves; an override the loader would ignore is a
+/// mistake worth saying so.
+void check_overrides_apply(const ProblemArgs& a, const io::LoadedMap& map) {
+  if (map.kind != "nav2" && map.kind != "movingai") return;
+  const char* option = a.resolution > 0.0  ? "--resolution"
+                       : !a.origin.empty() ? "--origin"
+                                           : nullptr;
+  if (option == nullptr) return;
+  throw Error(ErrorCode::kUsage, std::string(option) + " applies to image and .npy maps; '" +
+                                     a.map + "' (" + map.kind + ") places itself");
+}
+
+Endpoint at_cell(const GridGeometry& g, CellIndex cell, const char* name) {
+  if (!g.contains(cell)) {
+    throw Error(ErrorCode::kInvalidProblem, std::string(name) + " cell (" + std::to_string(cell.i) +
+                                                ", " + std::to_string(cell.j) +
+                                                ") is outside the map (" + std::to_string(g.nx) +
+                                                " x " + std::to_string(g.ny) + " cells)");
+  }
+  return {g.cell_center(cell), cell};
+}
+
+Endpoint resolve(const GridGeometry& g, const EndSpec& spec, const char* name) {
+  if (spec.cell) return at_cell(g, *spec.cell, name);
+  return {*spec.point, locate(g, *spec.point, name)};
+}
+
+std::pair<Endpoint, Endpoint> from_scenario(const ProblemArgs& a, const GridGeometry& g) {
+  const auto entries = io::read_movingai_scen(a.scen);
+  if (a.scen_index < 0 || static_cast<std::size_t>(a.scen_index) >= entries.size()) {
+    throw Error(ErrorCode::kUsage, "--scen-index " + std::to_string(a.scen_index) + ": '" + a.scen +
+                                       "' has problems 0.." +
+                                       std::to_string(static_cast<long>(entries.size()) - 1));
+  }
+  const io::ScenarioEntry& e = entries[static_cast<std::size_t>(a.scen_index)];
+  if (e.width != g.nx || e.height != g.ny) {
+    throw Error(ErrorCode::kInvalidProblem, "'" + a.scen + "' is for a " + std::to_string(e.width) +
+                                                " x " + std::to_string(e.height) + " map, but '" +
+                                                a.map + "' is " + std::to_string(g.nx) + " x " +
+                                                std::to_string(g.ny));
+  }
+  return {at_cell(g, io::scenario_start_cell(e), "start"),
+          at_cell(g, io::scenario_goal_cell(e), "goal")};
+}
+
+}  // namespace
+
+void add_map_options(CLI::App& command, ProblemArgs& args, bool volumes) {
+  command
+      .add_option("--map", args.map,
+                  volumes ? "Map: nav2 .yaml, image .pgm/.png, MovingAI .map, .npy; volume: "
+                            "MovingAI .3dmap, VTK .vtk, 3-D .npy"
+                          : "Map: nav2 .yaml, image .pgm/.png, MovingAI .map, .npy")
+      ->required()
+      ->type_name("MAP");
+  std::vector<std::string> formats{"auto", "nav2", "image", "movingai", "npy"};
+  if (volumes) formats.insert(formats.end(), {"movingai3d", "vtk"});
+  command.add_option("--map-format", args.map_format, "Map kind; auto = by extension")
+      ->transform(CLI::IsMember(formats, CLI::ignore_case))
+      ->capture_default_str()
+      ->type_name("FORMAT");
+  command.add_option("--resolution", args.resolution, "Metres per cell (images and .npy)")
+      ->check(kPositive)
+      ->type_name("R");
+  command.add_option("--origin", args.origin, "Lower-left corner of cell (0,0), metres")
+      ->type_name("X,Y");
+  command.add_option("--unknown", args.unknown_fitness, "P of nav2 unknown cells")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str()
+      ->type_name("P");
+}
+
+void add_problem_options(CLI::App& command, ProblemArgs& args) {
+  auto* start =
+      command.add_option("--start", args.start, "Start in world metres")->type_name("X,Y");
+  auto* start_cell = command
+                         .add_option("--start-cell", args.start_cell,
+                                     "Start cell: column I, row J from the south edge")
+                         ->type_name("I,J");
+  auto* goal = command.add_option("--goal", args.goal, "Goal in world metres")->type_name("X,Y");
+  auto* goal_cell = command
+                        .add_option("--goal-cell", args.goal_cell,
+                                    "Goal cell: column I, row J from the south edge")
+                        ->type_name("I,J");
+  start->excludes(start_cell);
+  goal->excludes(goal_cell);
+  auto* scen =
+      command.add_option("--scen", args.scen, "MovingAI .scen file: start and goal from problem K")
+          ->type_name("FILE")
+          ->excludes(start)
+          ->excludes(start_cell)
+          ->excludes(goal)
+          ->excludes(goal_cell);
+  command.add_option("--scen-index", args.scen_index, "Problem of --scen, from 0")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str()
+      ->type_name("K")
+      ->needs(scen);
+}
+
+void add_solver_options(CLI::App& command, SolverArgs& args) {
+  command.add_option("--floor", args.floor, "Solve with max(P, EPS): a field inside P = 0")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str()
+      ->type_name("EPS");
+  command.add_option("--solver", args.solver, "Linear solver")
+      ->check(CLI::IsMember(solver_names()))
+      ->capture_default_str();
+  command.add_option("--tol", args.tolerance, "Relative residual tolerance")
+      ->check(kPositive)
+      ->capture_default_str();
+  command.add_option("--max-iter", args.max_iterations, "Iteration limit; 0 = solver default")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str()
+      ->type_name("N");
+}
+
+io::MapLoadOptions map_load_options(const ProblemArgs& a) {
+  io::MapLoadOptions options;
+  options.format = map_format(a.map_format);
+  options.unknown_fitness = a.unknown_fitness;
+  if (a.resolution > 0.0) options.resolution = a.resolution;
+  if (!a.origin.empty()) options.origin = parse_point(a.origin, "--origin");
+  return options;
+}
+
+void check_problem_args(const ProblemArgs& a, std::string_view command) {
+  const EndSpec start = parse_end(a.start, a.start_cell, "start");
+  const EndSpec goal = parse_end(a.goal, a.goal_cell, "goal");
+  if (a.scen.empty()) {
+    require_one(start, "start", command);
+    require_one(goal, "goal", command);
+  }
+  map_load_options(a);
+}
+
+LoadedProblem load_problem(const ProblemArgs& a) {
+  const auto began = std::chrono::steady_clock::now();
+  LoadedProblem out;
+  out.map = io::load_map(a.map, map_load_options(a));
+  out.load_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  check_overrides_apply(a, out.map);
+  const GridGeometry& g = out.map.fitness.geometry();
+  if (!a.scen.empty()) {
+    std::tie(out.start, out.goal) = from_scenario(a, g);
+  } else {
+    out.start = resolve(g, parse_end(a.start, a.start_cell, "start"), "start");
+    out.goal = resolve(g, parse_end(a.goal, a.goal_cell, "goal"), "goal");
+  }
+  return out;
+}
+
+PlanOptions plan_options(const SolverArgs& a) {
+  PlanOptions options;
+  options.potential.floor = a.floor;
+  options.potential.solver = a.solver;
+  options.potential.solver_params.rel_tol = a.tolerance;
+  options.potential.solver_params.max_iterations = a.max_iterations;
+  return options;
+}
+
+}  // namespace ghpf::cli

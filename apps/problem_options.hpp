@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: Apache-2.0
+// The map, start/goal and solver options that `ghpf plan` and `ghpf compare` share, and the
+// loading of the problem they describe (docs/cli.md).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include <CLI/CLI.hpp>
+
+#include "ghpf/io/map_loader.hpp"
+#include "ghpf/planner.hpp"
+#include "plan_report.hpp"
+
+namespace ghpf::cli {
+
+/// CLI11's PositiveNumber reports "not in range 0 to 1.79769e+308"; this says it plainly.
+extern const CLI::Validator kPositive;
+
+/// --map, --map-format, --resolution, --origin, --unknown; --start, --goal, their -cell forms,
+/// --scen, --scen-index. Empty strings are options not given.
+struct ProblemArgs {
+  std::string map;
+  std::string map_format = "auto";  ///< auto, nav2, image, movingai, npy
+  double resolution = 0.0;          ///< 0 = not given (the validator refuses 0 from the user)
+  std::string origin;
+  double unknown_fitness = 0.5;
+
+  std::string start, start_cell, goal, goal_cell;
+  std::string scen;
+  int scen_index = 0;
+};
+
+/// --floor, --solver, --tol, --max-iter.
+struct SolverArgs {
+  double floor = 0.0;
+  std::string solver = "mg";
+  double tolerance = 1e-10;
+  int max_iterations = 0;
+};
+
+/// `volumes`: also offer the 3D map kinds (movingai3d, vtk) that `ghpf plan` takes.
+void add_map_options(CLI::App& command, ProblemArgs& args, bool volumes = false);
+void add_problem_options(CLI::App& command, ProblemArgs& args);
+void add_solver_options(CLI::App& command, SolverArgs& args);
+
+/// The map load options of the command line; Error(kUsage) for a bad --origin.
+io::MapLoadOptions map_load_options(const ProblemArgs& args);
+
+/// Checks what can be checked before loading anything (start/goal given and well-formed);
+/// `command` names the subcommand in messages. Error(kUsage).
+void check_problem_args(const ProblemArgs& args, std::string_view command);
+
+/// The loaded map with the start and goal placed on it.
+struct LoadedProblem {
+  io::LoadedMap map;
+  Endpoint start;
+  Endpoint goal;
+  double load_seconds = 0.0;
+};
+
+/// Loads the map and places start and goal (from the options or the scenario). Errors: those of
+/// load_map, Error(kUsage) for overrides that do not apply or a bad --scen-index,
+/// Error(kInvalidProblem) for ends outside the map or a scenario for another map size.
+LoadedProblem load_problem(const ProblemArgs& args);
+
+/// The GHPF plan options of the solver flags.
+PlanOptions plan_options(const SolverArgs& args);
+
+}  // namespace ghpf::cli

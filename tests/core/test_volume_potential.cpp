@@ -8,6 +8,7 @@
 #include "ghpf/error.hpp"
 #include "ghpf/solver.hpp"
 #include "ghpf/volume_potential.hpp"
+#include "solvers_under_test.hpp"
 #include "volumes.hpp"
 
 namespace ghpf {
@@ -62,8 +63,11 @@ TEST_P(EverySolverVolume, SolutionMinimisesDirichletEnergy) {
   EXPECT_GT(e0, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, EverySolverVolume, ::testing::ValuesIn(solver_names()),
-                         [](const auto& info) { return info.param; });
+// The built-in solvers (hypre runs these bodies in hypre_solver_tests, with the environment it
+// needs); names sanitised because gtest allows only [A-Za-z0-9_].
+INSTANTIATE_TEST_SUITE_P(Solvers, EverySolverVolume,
+                         ::testing::ValuesIn(testing::solvers_under_test()),
+                         testing::solver_test_name);
 
 TEST(VolumePotential, LayeredSlabIsPiecewiseLinear) {
   // P constant per layer across z: the exact solution between source and sink layers is

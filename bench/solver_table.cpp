@@ -51,10 +51,12 @@ MapSources sources_in(const std::string& data_dir) {
           std::filesystem::path(data_dir) / "terrain/jacksboro_elevation_m.npy"};
 }
 
-SolverParams params_of(const Options& o) {
+// --max-iter bounds the multigrid solvers (PFMG stalls on obstacle maps); plain CG needs O(n)
+// iterations and keeps its own default limit (20 (nx + ny) + 1000).
+SolverParams params_of(const Options& o, const std::string& solver) {
   SolverParams p;
   p.rel_tol = o.tol;
-  p.max_iterations = o.max_iterations;
+  p.max_iterations = solver == "cg" ? 0 : o.max_iterations;
   return p;
 }
 
@@ -63,10 +65,10 @@ int run_child(const Options& o) {
     const auto kind = parse_table_kind(o.child.at(0));
     if (!kind) throw Error(ErrorCode::kUsage, "unknown kind " + o.child.at(0));
     const int n = std::stoi(o.child.at(1));
-    const CaseResult r =
-        o.child.at(3) == "3"
-            ? run_volume_case(*kind, n, o.child.at(2), params_of(o))
-            : run_case(*kind, n, o.child.at(2), params_of(o), sources_in(o.data_dir));
+    const CaseResult r = o.child.at(3) == "3"
+                             ? run_volume_case(*kind, n, o.child.at(2), params_of(o, o.child.at(2)))
+                             : run_case(*kind, n, o.child.at(2), params_of(o, o.child.at(2)),
+                                        sources_in(o.data_dir));
     std::printf("ok %d %d %.9g %.9g %.6g %.6g %zu %.9g\n", r.iterations, r.converged ? 1 : 0,
                 r.setup_seconds, r.solve_seconds, r.solver_residual, r.independent_residual,
                 r.cells, r.solver_bytes);
@@ -180,7 +182,8 @@ void print_header(const Options& o) {
       when, cpu_model().c_str(), std::thread::hardware_concurrency(), threads ? threads : "(unset)",
       load_average().c_str());
   std::printf(
-      "relative residual %.0e from x0 = 0, at most %d iterations, median of %d run(s) per "
+      "relative residual %.0e from x0 = 0, at most %d iterations (cg: its own limit), median of %d "
+      "run(s) per "
       "row, each in a fresh process; CG only up to %d^2 and %d^3\n\n",
       o.tol, o.max_iterations, o.repeats, o.cg_max_size, o.cg_max_size_3d);
   std::printf(

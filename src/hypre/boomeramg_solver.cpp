@@ -187,7 +187,7 @@ SolveReport HypreBoomerAmgCgSolver::solve(const StencilSystem& a, std::span<cons
   check_hypre(HYPRE_ParCSRPCGSetup(h.pcg, par_a, par_b, par_x), "ParCSRPCGSetup");
   const auto t1 = std::chrono::steady_clock::now();
 
-  check_hypre(HYPRE_ParCSRPCGSolve(h.pcg, par_a, par_b, par_x), "ParCSRPCGSolve");
+  check_hypre_solve(HYPRE_ParCSRPCGSolve(h.pcg, par_a, par_b, par_x), "ParCSRPCGSolve");
   run_monitor.rethrow_if_stopped();
   HYPRE_Int iterations = 0;
   HYPRE_ParCSRPCGGetNumIterations(h.pcg, &iterations);

@@ -53,4 +53,9 @@ void check_hypre(HYPRE_Int status, const char* what) {
                                         " failed (hypre error " + std::to_string(status) + ")");
 }
 
+void check_hypre_solve(HYPRE_Int status, const char* what) {
+  check_hypre(status & ~(HYPRE_ERROR_GENERIC | HYPRE_ERROR_CONV), what);
+  HYPRE_ClearAllErrors();
+}
+
 }  // namespace ghpf::detail

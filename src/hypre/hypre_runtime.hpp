@@ -18,4 +18,9 @@ MPI_Comm hypre_communicator();
 /// checks the residual itself.
 void check_hypre(HYPRE_Int status, const char* what);
 
+/// The same for a PCG solve, which also tolerates HYPRE_ERROR_GENERIC: hypre's PCG returns it when
+/// its vectors hold NaN or infinity (a preconditioner that broke down). The caller's own residual
+/// check then reports the solve as not converged (exit 9) instead of an internal error.
+void check_hypre_solve(HYPRE_Int status, const char* what);
+
 }  // namespace ghpf::detail

@@ -202,7 +202,7 @@ SolveReport HyprePfmgCgSolver::solve(const StencilSystem& a, std::span<const dou
   check_hypre(HYPRE_StructPCGSetup(h.pcg, h.matrix, h.b, h.x), "StructPCGSetup");
   const auto t1 = std::chrono::steady_clock::now();
 
-  check_hypre(HYPRE_StructPCGSolve(h.pcg, h.matrix, h.b, h.x), "StructPCGSolve");
+  check_hypre_solve(HYPRE_StructPCGSolve(h.pcg, h.matrix, h.b, h.x), "StructPCGSolve");
   run_monitor.rethrow_if_stopped();
   HYPRE_Int iterations = 0;
   HYPRE_StructPCGGetNumIterations(h.pcg, &iterations);

@@ -12,6 +12,7 @@ add_executable(ghpf
   cli_values.cpp
   compare_command.cpp
   compare_report.cpp
+  drift_plan.cpp
   interrupt.cpp
   map_blur.cpp
   map_combine.cpp

@@ -49,6 +49,7 @@ std::vector<std::pair<std::string, fs::path>> planned_files(const PlanArgs& a) {
     files.emplace_back("--policy (sidecar)", io::sidecar_path(a.policy_file));
   }
   if (!a.png_file.empty()) files.emplace_back("--png", a.png_file);
+  for (auto& file : drift_output_files(a.drift)) files.push_back(std::move(file));
   return files;
 }
 
@@ -87,15 +88,20 @@ void require_reached(const TracedPath& path) {
   }
 }
 
-PlanResult solve(const PlanArgs& a, const FitnessMap& p, const Endpoint& start,
-                 const Endpoint& goal, ProgressReporter& progress, std::stop_token stop) {
+PlanResult solve(const PlanArgs& a, const io::DriftLoadOptions& drift_load, const FitnessMap& p,
+                 const Endpoint& start, const Endpoint& goal, ProgressReporter& progress,
+                 std::stop_token stop, DriftOutcome& drift) {
   SolveControl control;
   control.progress = [&progress](int it, double residual) { progress.iteration(it, residual); };
   control.stop = std::move(stop);
-  PlanResult result =
-      plan(p, start.point, goal.point, plan_options(static_cast<const SolverArgs&>(a)), control);
+  const PlanOptions options = plan_options(static_cast<const SolverArgs&>(a));
+  PlanResult result = a.drift.given()
+                          ? plan_with_drift_args(a.drift, drift_load, p, start.point, goal.point,
+                                                 options, control, progress, drift)
+                          : plan(p, start.point, goal.point, options, control);
   progress.solved(result.potential.report);
   require_reached(result.path);
+  if (a.drift.given()) require_reached(drift.blind.path);
   return result;
 }
 
@@ -107,16 +113,22 @@ struct Products {
 };
 
 Products make_products(const PlanArgs& a, const FitnessMap& p, const PlanResult& r,
-                       const Endpoint& start, const Endpoint& goal) {
+                       const Endpoint& start, const Endpoint& goal, const DriftOutcome& drift) {
   Products out;
   const bool arrows = !a.png_file.empty() && !a.no_arrows;
-  if (!a.policy_file.empty() || arrows) out.policy = PolicyField(r.potential).at_cell_centres();
+  const bool drift_arrows = arrows && a.drift.given() && !a.drift.policy_arrows;
+  if (!a.policy_file.empty() || (arrows && !drift_arrows)) {
+    out.policy = PolicyField(r.potential).at_cell_centres();
+  }
   if (a.png_file.empty()) return out;
   render::PlanScene scene;
   scene.fitness = &p;
   scene.potential = &r.potential;
-  scene.policy = arrows ? &*out.policy : nullptr;
+  scene.policy = arrows && out.policy ? &*out.policy : nullptr;
+  scene.drift = drift_arrows ? &drift.drift.field : nullptr;
   scene.paths.push_back(r.path.points);
+  // The drift-blind path beside the drift-aware one (drawn second, thinner).
+  if (a.drift.given()) scene.paths.push_back(drift.blind.path.points);
   scene.starts.push_back(start.point);
   scene.goals.push_back(goal.point);
   render::PictureOptions options;
@@ -160,8 +172,10 @@ void write_fields(const PlanArgs& a, const PlanResult& r, const Products& produc
   }
 }
 
-Written write_outputs(const PlanArgs& a, const PlanResult& r, const Products& products) {
+Written write_outputs(const PlanArgs& a, const PlanResult& r, const Products& products,
+                      const DriftOutcome& drift) {
   Written written;
+  if (a.drift.given()) write_drift_outputs(a.drift, drift, written);
   if (!a.path_file.empty()) {
     io::write_path(a.path_file, r.path.points, a.frame_id);
     written.emplace_back("path", a.path_file);
@@ -193,6 +207,7 @@ PlanCommand::PlanCommand(CLI::App& app) {
   add_problem_options(*command_, args_);
   add_solver_options(*command_, args_);
   add_output_options();
+  add_drift_options(*command_, args_.drift);
 }
 
 void PlanCommand::add_output_options() {
@@ -228,9 +243,16 @@ void PlanCommand::add_output_options() {
 
 int PlanCommand::run(std::stop_token stop) const {
   // Volumes (.3dmap, .vtk, a 3-D .npy) take the same options in three dimensions.
-  if (io::is_volume_map(args_.map, args_.map_format)) return run_volume_plan(args_, stop);
+  if (io::is_volume_map(args_.map, args_.map_format)) {
+    if (args_.drift.given()) {
+      throw Error(ErrorCode::kUsage,
+                  "--drift: drift-aware planning is for 2D maps; '" + args_.map + "' is a volume");
+    }
+    return run_volume_plan(args_, stop);
+  }
   const auto began = Clock::now();
   check_problem_args(args_, "plan");  // every usage error before any work
+  const io::DriftLoadOptions drift_load = check_drift_request(args_.drift);
   check_outputs(args_);
 
   ProgressReporter progress = ProgressReporter::for_stderr(args_.progress);
@@ -241,18 +263,21 @@ int PlanCommand::run(std::stop_token stop) const {
   const Endpoint& goal = problem.goal;
 
   progress.stage("solve");
-  const PlanResult result = solve(args_, map.fitness, start, goal, progress, std::move(stop));
+  DriftOutcome drift;
+  const PlanResult result =
+      solve(args_, drift_load, map.fitness, start, goal, progress, std::move(stop), drift);
 
   progress.stage("write");
   PlanReport report;
-  report.outputs =
-      write_outputs(args_, result, make_products(args_, map.fitness, result, start, goal));
+  report.outputs = write_outputs(
+      args_, result, make_products(args_, map.fitness, result, start, goal, drift), drift);
+  report.drift = args_.drift.given() ? &drift : nullptr;
   report.map_file = args_.map;
   report.map = &map;
   report.result = &result;
   report.start = start;
   report.goal = goal;
-  report.tolerance = args_.tolerance;
+  report.tolerance = args_.drift.given() ? args_.drift.tolerance : args_.tolerance;
   report.load_seconds = problem.load_seconds;
   report.total_seconds = seconds_since(began);
   print_report(args_, report);

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "drift_plan.hpp"
 #include "problem_options.hpp"
 
 namespace ghpf::cli {
@@ -26,6 +27,8 @@ struct PlanArgs : ProblemArgs, SolverArgs {
   bool json = false;
   bool quiet = false;
   bool progress = false;
+
+  DriftArgs drift;  ///< --drift and its companions (docs/drift.md)
 };
 
 /// Registers `plan` on the top-level app; run() does the work once the command line is parsed.

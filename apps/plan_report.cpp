@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "drift_plan.hpp"
+
 namespace ghpf::cli {
 namespace {
 
@@ -61,14 +63,15 @@ std::string summary_line(const PlanReport& r) {
          format(", min P %.2f, %d iterations (%s), residual %.1e, %zu cells excluded",
                 m.min_fitness, v.report.iterations, v.report.solver.c_str(),
                 v.report.relative_residual, v.excluded_cells) +
-         format(", solve %.2f s, trace %.2f s, total %.2f s", t.solve, t.trace, r.total_seconds);
+         format(", solve %.2f s, trace %.2f s, total %.2f s", t.solve, t.trace, r.total_seconds) +
+         (r.drift != nullptr ? drift_summary(*r.drift) : std::string());
 }
 
 std::string summary_json(const PlanReport& r) {
   const PathMetrics& m = r.result->metrics;
   const Potential& v = r.result->potential;
   const TracedPath& path = r.result->path;
-  const Json doc = {
+  Json doc = {
       {"schema", "ghpf.plan_summary/1"},
       {"length_m", number(m.length)},
       {"risk", number(m.risk)},
@@ -93,6 +96,7 @@ std::string summary_json(const PlanReport& r) {
       {"goal", endpoint_json(r.goal)},
       {"outputs", outputs_json(r)},
   };
+  if (r.drift != nullptr) doc["drift"] = drift_json(*r.drift);
   return doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 

@@ -12,6 +12,8 @@
 
 namespace ghpf::cli {
 
+struct DriftOutcome;
+
 /// A start or goal as the user will want to see it: the world point and its cell.
 struct Endpoint {
   Vec2 point{};  ///< metres
@@ -29,6 +31,7 @@ struct PlanReport {
   double load_seconds = 0.0;
   double total_seconds = 0.0;  ///< the whole command: load, plan, render and write
   std::vector<std::pair<std::string, std::string>> outputs;  ///< (kind, file) actually written
+  const DriftOutcome* drift = nullptr;  ///< with --drift: what the drift run adds
 };
 
 /// `ghpf: path 123.4 m, risk 140.2 m, min P 0.62, 57 iterations (mg), residual 8.1e-11, ...`

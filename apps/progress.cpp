@@ -66,4 +66,17 @@ void ProgressReporter::solved(const SolveReport& report) {
   line_open_ = false;
 }
 
+void ProgressReporter::drift_iteration(int iteration, double residual, double change) {
+  if (style_ == Style::kJsonLines) {
+    json_line({{"event", "drift_iteration"},
+               {"iteration", iteration},
+               {"residual", residual},
+               {"change", change}});
+  } else if (style_ == Style::kTerminal) {
+    std::fprintf(stderr, "\rghpf: drift: outer iteration %d, residual %.2e, change %.2e\x1b[K",
+                 iteration, residual, change);
+    line_open_ = true;
+  }
+}
+
 }  // namespace ghpf::cli

@@ -27,6 +27,8 @@ class ProgressReporter {
   void iteration(int iteration, double relative_residual);
   /// The solve ended (ends the terminal line).
   void solved(const SolveReport& report);
+  /// One outer iteration of the drift solve (docs/drift.md): residual of eq. (17), change in V.
+  void drift_iteration(int iteration, double residual, double change);
 
  private:
   using Clock = std::chrono::steady_clock;

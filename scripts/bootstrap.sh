@@ -15,6 +15,7 @@ readonly PACKAGES=(
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libhypre-dev
+  libnetcdf-dev
 )
 readonly JOBS=${GHPF_JOBS:-2}
 readonly RELEASE_DIR=build/release

@@ -18,7 +18,7 @@ enum class ErrorCode : int {
   kInvalidProblem = 6,  ///< start/goal outside the map, in a forbidden cell, or equal
   kNoPath = 7,          ///< start and goal are not connected through P > 0
   kTooLarge = 8,        ///< the grid would not fit in memory; refused before allocating
-  kNotConverged = 9,    ///< the linear solver did not reach its tolerance
+  kNotConverged = 9,    ///< the linear solver, or the drift iteration, did not reach its tolerance
   kCancelled = 10,      ///< stopped through the stop token
 };
 

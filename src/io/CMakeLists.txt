@@ -3,10 +3,16 @@
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+# NetCDF drift fields (docs/drift.md): Debian's libnetcdf-dev ships a CMake package.
+find_package(netCDF CONFIG REQUIRED)
 
 add_library(ghpf_io
   atomic_file.cpp
   dem.cpp
+  drift_csv.cpp
+  drift_netcdf.cpp
+  drift_npy.cpp
+  drift_spec.cpp
   grid_sidecar.cpp
   image.cpp
   image_pgm.cpp
@@ -31,4 +37,4 @@ add_library(ghpf_io
 add_library(ghpf::io ALIAS ghpf_io)
 target_link_libraries(ghpf_io
   PUBLIC ghpf_core
-  PRIVATE ghpf_build_flags yaml-cpp PNG::PNG nlohmann_json::nlohmann_json)
+  PRIVATE ghpf_build_flags yaml-cpp PNG::PNG nlohmann_json::nlohmann_json netCDF::netcdf)

@@ -29,11 +29,10 @@ std::vector<float> arrow_ground(const MapSamples& samples, bool has_potential) {
 
 void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fitness,
                  const Potential* potential, const MapSamples& samples, const Field<Vec2>& policy,
-                 int spacing_px) {
+                 int spacing_px, bool scale_by_magnitude) {
   const std::vector<float> ground = arrow_ground(samples, potential != nullptr);
   const int stride = std::max(1, static_cast<int>(std::ceil(spacing_px / frame.scale() - 1e-9)));
-  const double length = 0.62 * spacing_px;
-  const double head = std::max(3.0, 0.38 * length);
+  const double full_length = 0.62 * spacing_px;
   const double shaft = std::clamp(0.05 * spacing_px, 1.0, 2.5);
   const GridGeometry& g = frame.geometry();
   // Where V is flat (regions reached only through the start or the goal, whose exact V is
@@ -53,6 +52,10 @@ void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fi
       const Vec2 u = policy(i, j);
       const double n = norm(u);
       if (!std::isfinite(n) || n == 0.0 || n < noise) continue;
+      // Drift arrows show speed by length (down to a visible stub); policy arrows direction only.
+      const double length =
+          scale_by_magnitude ? std::max(0.25, n / largest) * full_length : full_length;
+      const double head = std::max(3.0, 0.38 * length);
       // World y is north, picture y is down: flip the y component.
       const Vec2 dir{u.x / n, -u.y / n};
       const Vec2 centre = frame.grid_to_pixel({i + 0.5, j + 0.5});
@@ -62,8 +65,8 @@ void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fi
       paint_clipped(canvas,
                     arrow_mask(canvas, tail - dir, tip + 1.5 * dir, shaft + 2.0, head + 3.0),
                     kArrowHalo, kArrowHaloOpacity, ground);
-      paint_clipped(canvas, arrow_mask(canvas, tail, tip, shaft, head), kArrow, kArrowOpacity,
-                    ground);
+      paint_clipped(canvas, arrow_mask(canvas, tail, tip, shaft, head),
+                    scale_by_magnitude ? kDriftArrow : kArrow, kArrowOpacity, ground);
     }
   }
 }

@@ -14,8 +14,10 @@ namespace ghpf::render::detail {
 /// smallest stride that puts arrows at least spacing_px apart, all of one length. Cells with
 /// u = 0 or non-finite, forbidden or excluded cells (P = 0 cells without a potential) get none,
 /// and arrows near a wall are clipped at it, so forbidden ground stays untouched.
+/// With `scale_by_magnitude` (drift arrows) each arrow's length is proportional to |v| over the
+/// largest |v|, and they are drawn in the drift colour.
 void draw_arrows(Canvas& canvas, const PictureFrame& frame, const FitnessMap& fitness,
                  const Potential* potential, const MapSamples& samples, const Field<Vec2>& policy,
-                 int spacing_px);
+                 int spacing_px, bool scale_by_magnitude = false);
 
 }  // namespace ghpf::render::detail

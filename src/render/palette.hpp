@@ -24,6 +24,8 @@ inline constexpr Rgb kArrow = rgb8(20, 20, 20);
 inline constexpr Rgb kArrowHalo = rgb8(255, 255, 255);
 inline constexpr float kArrowHaloOpacity = 0.45f;
 inline constexpr float kArrowOpacity = 0.8f;
+/// Drift arrows: a deep blue, apart from the dark policy arrows and from every path colour.
+inline constexpr Rgb kDriftArrow = rgb8(20, 40, 160);
 
 inline constexpr Rgb kOutline = rgb8(15, 15, 15);
 /// The first path is red: it reads against grey, viridis and white alike.

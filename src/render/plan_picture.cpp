@@ -61,6 +61,7 @@ void validate(const PlanScene& scene, const PictureOptions& options) {
     check_matches(scene.potential->state, map, "potential state");
   }
   if (scene.policy != nullptr) check_matches(*scene.policy, map, "policy");
+  if (scene.drift != nullptr) check_matches(*scene.drift, map, "drift");
 }
 
 }  // namespace
@@ -75,7 +76,10 @@ io::RgbImage draw_plan(const PlanScene& scene, const PictureOptions& options) {
   const detail::MapSamples samples = detail::sample_map(frame, fitness, scene.potential);
   detail::draw_shading(canvas, samples, options.potential_colour && scene.potential != nullptr);
   if (scene.potential != nullptr) detail::draw_contours(canvas, samples, options.contour_count);
-  if (options.arrows && scene.policy != nullptr) {
+  if (options.arrows && scene.drift != nullptr) {
+    detail::draw_arrows(canvas, frame, fitness, scene.potential, samples, *scene.drift,
+                        options.arrow_spacing_px, true);
+  } else if (options.arrows && scene.policy != nullptr) {
     detail::draw_arrows(canvas, frame, fitness, scene.potential, samples, *scene.policy,
                         options.arrow_spacing_px);
   }

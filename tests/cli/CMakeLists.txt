@@ -366,3 +366,55 @@ ghpf_cli_test(bench_garbage_scen EXIT 4 ARGS bench movingai ${data}/wall_gap.map
   --jsonl runs.jsonl ABSENT runs.jsonl STDERR "garbage.scen")
 ghpf_cli_test(bench_scen_other_map EXIT 6 ARGS bench movingai ${data}/wall_gap.map ${gen}/small.scen
   STDERR "4 x 4 map")
+
+# ---- --drift (docs/drift.md) --------------------------------------------------------------------
+file(WRITE ${gen}/drift_east.csv "x,y,u,v\n-1,-0.6,1,0\n1,-0.6,1,0\n-1,0.6,1,0.5\n1,0.6,1,0.5\n")
+file(WRITE ${gen}/drift_far.csv "x,y,u,v\n5,5,1,0\n6,5,1,0\n5,6,1,0\n6,6,1,0\n")
+file(WRITE ${gen}/drift_garbage.csv "x,y,u,v\n0,0,1,zero\n")
+ghpf_cli_test(drift_summary EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --drift vortex:ccw
+  STDOUT "^ghpf: path .*, drift: [0-9]+ outer iterations, residual [-+.e0-9]+, harvesting [0-9.]+ \\(blind [0-9.]+\\), U/length [0-9.]+ \\(blind [0-9.]+\\), time [-+.e0-9]+ s \\(blind [-+.e0-9]+ s\\) at 2 m/s\n$")
+ghpf_cli_test(drift_outputs EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --drift random:7:0.3 --json
+  --drift-out d.npy --drift-profile p.csv --png d.png --png-size 200 --path p.json
+  CREATES d.npy d.npy.json p.csv d.png p.json
+  JSON_KEYS drift.outer_iterations drift.residual drift.change drift.converged drift.history
+            drift.aware.harvesting_fraction drift.aware.cost_u_m drift.aware.time_s
+            drift.blind.harvesting_fraction drift.blind.energy_j drift.vehicle.speed_mps
+            outputs.drift outputs.drift_profile
+  MAGIC d.npy 934e554d5059 d.png 89504e47
+  FILE_JSON d.npy.json units
+  FILE_REGEX p.csv "^path,s_m,x_m,y_m,heading_rad,drift_rad,difference_rad,drift_speed_mps" p.csv
+             "aware,[-+.e0-9]+,[-+.e0-9]+" p.csv "blind,[-+.e0-9]+,")
+ghpf_cli_test(drift_csv EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --drift ${gen}/drift_east.csv
+  --vehicle-speed 3 --policy-arrows --png d.png --png-size 100 CREATES d.png)
+ghpf_cli_test(drift_zero EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --drift uniform:0,0 --json
+  STDOUT "\"outer_iterations\":0,")
+ghpf_cli_test(drift_progress EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --drift vortex:cw --progress
+  --quiet ALLOW_STDERR STDERR "\"event\":\"drift_iteration\",\"iteration\":0,")
+if(EXISTS ${GHPF_SHARED_DATA_DIR}/drift/ncar_uv300_wind/uv300.nc)
+  ghpf_cli_test(drift_netcdf EXIT 0 ARGS plan --map ${data}/open_4x6.npy --start-cell 0,1
+    --goal-cell 5,2 --drift ${GHPF_SHARED_DATA_DIR}/drift/ncar_uv300_wind/uv300.nc
+    --drift-region -80,20,10,70 --drift-time 0 --vehicle-speed 100 --json STDOUT "\"kind\":\"netcdf\"")
+endif()
+ghpf_cli_test(usage_drift_generator EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --drift vortex:up
+  STDERR "--drift 'vortex:up': expected vortex:ccw")
+ghpf_cli_test(usage_drift_needs_drift EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --drift-out d.npy
+  STDERR "--drift")
+ghpf_cli_test(usage_drift_out_extension EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --drift
+  vortex:ccw --drift-out d.txt STDERR "--drift-out: 'd.txt' must end in .npy")
+ghpf_cli_test(usage_drift_region EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --drift vortex:ccw
+  --drift-region 1,2,3 STDERR "--drift-region")
+ghpf_cli_test(usage_drift_region_metres EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --drift
+  ${gen}/drift_east.csv --drift-region 0,0,1,1 STDERR "applies to lon/lat sources")
+ghpf_cli_test(io_drift_missing EXIT 3 ARGS plan --map ${yaml} ${ok_ends} --drift no_such.npy
+  STDERR "no_such.npy")
+ghpf_cli_test(format_drift_csv EXIT 4 ARGS plan --map ${yaml} ${ok_ends} --drift
+  ${gen}/drift_garbage.csv STDERR "drift_garbage.csv:2: v is not a finite number: 'zero'")
+ghpf_cli_test(format_drift_npy_shape EXIT 4 ARGS plan --map ${data}/open_4x6.npy --start-cell 0,0
+  --goal-cell 5,3 --drift ${data}/open_4x6.npy STDERR "\\(ny, nx, 2\\)")
+ghpf_cli_test(invalid_map_drift_nan EXIT 5 ARGS plan --map ${data}/open_4x6.npy --start-cell 0,0
+  --goal-cell 5,3 --drift ${data}/nan.npy,${data}/open_4x6.npy STDERR "not finite")
+ghpf_cli_test(problem_drift_uncovered EXIT 6 ARGS plan --map ${yaml} ${ok_ends} --drift
+  ${gen}/drift_far.csv --path p.json ABSENT p.json STDERR "does not cover the map")
+ghpf_cli_test(not_converged_drift EXIT 9 ARGS plan --map ${yaml} ${ok_ends} --drift vortex:ccw
+  --drift-max-iter 1 --drift-out d.npy ABSENT d.npy d.npy.json
+  STDERR "drift iteration did not converge: .* after 1 outer iterations")

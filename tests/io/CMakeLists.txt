@@ -14,3 +14,7 @@ ghpf_add_test(io_tests
   test_map_writer.cpp
   test_dem.cpp
   LIBS ghpf::io nlohmann_json::nlohmann_json)
+
+# Drift readers; the tests write tiny NetCDF files with the netCDF C API themselves.
+find_package(netCDF CONFIG REQUIRED)
+ghpf_add_test(drift_io_tests test_drift_io.cpp LIBS ghpf::io netCDF::netcdf)

@@ -23,6 +23,8 @@ struct PlanScene {
   const FitnessMap* fitness = nullptr;   ///< required
   const Potential* potential = nullptr;  ///< optional: colour, contours, arrows
   const Field<Vec2>* policy = nullptr;   ///< optional: arrows (u at cell centres, world units)
+  /// optional: drift arrows (m/s at cell centres), drawn instead of the policy's, length by speed
+  const Field<Vec2>* drift = nullptr;
   std::vector<std::vector<Vec2>> paths;  ///< world metres; the first is drawn most prominently
   std::vector<Vec2> starts;              ///< world metres
   std::vector<Vec2> goals;               ///< world metres

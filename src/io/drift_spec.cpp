@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: Apache-2.0
+// `--drift SPEC`: a generator or a file, onto the map's grid; and writing the drift used.
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "drift_sources.hpp"
+#include "ghpf/error.hpp"
+#include "ghpf/io/drift_io.hpp"
+#include "ghpf/io/npy.hpp"
+#include "text_parse.hpp"
+
+namespace ghpf::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void bad_spec(std::string_view spec, const std::string& why) {
+  throw Error(ErrorCode::kUsage, "--drift '" + std::string(spec) + "': " + why);
+}
+
+double number(std::string_view spec, std::string_view text, const char* what) {
+  const auto v = detail::parse_double(detail::trim(text));
+  if (!v) bad_spec(spec, std::string(what) + " must be a number, got '" + std::string(text) + "'");
+  return *v;
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+LoadedDrift uniform(std::string_view spec, std::string_view args, const GridGeometry& map) {
+  const auto parts = detail::split_on(args, ',');
+  if (parts.size() != 2) bad_spec(spec, "expected uniform:U,V (m/s east, north)");
+  const Vec2 v{number(spec, parts[0], "U"), number(spec, parts[1], "V")};
+  return {uniform_drift(map, v), "uniform", "uniform (" + fmt(v.x) + ", " + fmt(v.y) + ") m/s"};
+}
+
+LoadedDrift vortex(std::string_view spec, std::string_view args, const GridGeometry& map) {
+  const auto parts = detail::split_on(args, ':');
+  if (parts.empty() || parts.size() > 2 || (parts[0] != "ccw" && parts[0] != "cw")) {
+    bad_spec(spec, "expected vortex:ccw[:STRENGTH] or vortex:cw[:STRENGTH]");
+  }
+  const double strength = parts.size() == 2 ? number(spec, parts[1], "STRENGTH") : 1.0;
+  if (!(strength > 0.0)) bad_spec(spec, "STRENGTH must be positive (m/s)");
+  const Rotation r = parts[0] == "ccw" ? Rotation::kCounterClockwise : Rotation::kClockwise;
+  return {vortex_drift(map, r, strength), "vortex",
+          "vortex " + std::string(parts[0]) + " " + fmt(strength) + " m/s"};
+}
+
+LoadedDrift random(std::string_view spec, std::string_view args, const GridGeometry& map) {
+  const auto parts = detail::split_on(args, ':');
+  if (parts.empty() || parts.size() > 2) bad_spec(spec, "expected random:SEED[:CORRELATION_M]");
+  const auto seed = detail::parse_int(detail::trim(parts[0]));
+  if (!seed || *seed < 0) bad_spec(spec, "SEED must be a non-negative integer");
+  double length = 0.0;
+  if (parts.size() == 2) {
+    length = number(spec, parts[1], "CORRELATION_M");
+    if (!(length > 0.0)) bad_spec(spec, "CORRELATION_M must be positive (metres)");
+  } else {
+    length = default_correlation_length(map);
+  }
+  return {random_drift(map, static_cast<std::uint64_t>(*seed), length), "random",
+          "random seed " + std::to_string(*seed) + ", correlation " + fmt(length) + " m"};
+}
+
+std::string lower_extension(const fs::path& p) {
+  std::string e = p.extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+LoadedDrift from_file(std::string_view spec, const GridGeometry& map,
+                      const DriftLoadOptions& options) {
+  const std::string text(spec);
+  const auto comma = text.find(',');
+  detail::DriftSource source;
+  std::string kind;
+  if (comma != std::string::npos) {
+    const fs::path u = text.substr(0, comma);
+    const fs::path v = text.substr(comma + 1);
+    if (lower_extension(u) != ".npy" || lower_extension(v) != ".npy") {
+      bad_spec(spec, "two files must be U.npy,V.npy");
+    }
+    source = detail::read_drift_npy(u, &v, map);
+    kind = "npy";
+  } else {
+    const fs::path file = text;
+    const std::string ext = lower_extension(file);
+    if (ext == ".npy") {
+      source = detail::read_drift_npy(file, nullptr, map);
+      kind = "npy";
+    } else if (ext == ".csv") {
+      source = detail::read_drift_csv(file);
+      kind = "csv";
+    } else if (ext == ".nc" || ext == ".nc4" || ext == ".cdf") {
+      source = detail::read_drift_netcdf(file, options);
+      kind = "netcdf";
+    } else {
+      bad_spec(spec, "not a generator (uniform:, vortex:, random:) nor a .npy, .csv or .nc file");
+    }
+  }
+  DriftField field = detail::place_on_map(source, map, options, text);
+  validate_drift(field, text);
+  return {std::move(field), kind, text};
+}
+
+}  // namespace
+
+LoadedDrift load_drift(std::string_view spec, const GridGeometry& map,
+                       const DriftLoadOptions& options) {
+  const auto colon = spec.find(':');
+  const std::string_view head = spec.substr(0, colon);
+  if (colon != std::string_view::npos) {
+    const std::string_view args = spec.substr(colon + 1);
+    if (head == "uniform") return uniform(spec, args, map);
+    if (head == "vortex") return vortex(spec, args, map);
+    if (head == "random") return random(spec, args, map);
+  }
+  return from_file(spec, map, options);
+}
+
+void write_drift_npy(const fs::path& path, const DriftField& drift) {
+  const GridGeometry& g = drift.geometry();
+  std::vector<double> data;
+  data.reserve(2 * drift.size());
+  for (const Vec2 v : drift.values()) {
+    data.push_back(v.x);
+    data.push_back(v.y);
+  }
+  const std::vector<std::size_t> shape = {static_cast<std::size_t>(g.ny),
+                                          static_cast<std::size_t>(g.nx), 2};
+  write_npy(path, data, shape);
+  write_grid_sidecar(path, g, shape, "drift Psi at cell centres, [u_east, v_north]", "m/s");
+}
+
+namespace detail {
+
+DriftField place_on_map(const DriftSource& source, const GridGeometry& map,
+                        const DriftLoadOptions& options, const std::string& what) {
+  if (source.frame == SourceFrame::kWorld) {
+    if (options.region) {
+      throw Error(ErrorCode::kUsage,
+                  "--drift-region applies to lon/lat sources; '" + what + "' is in metres");
+    }
+    return resample_drift(source.grid, map, {}, {}, what);
+  }
+  // Lon/lat: the map's extent spans the region linearly (plate carree); by default the whole
+  // source (all 360 degrees of a periodic longitude).
+  const SampledDrift& s = source.grid;
+  std::array<double, 4> box{s.xs.front(), s.ys.front(),
+                            s.x_period > 0.0 ? s.xs.front() + s.x_period : s.xs.back(),
+                            s.ys.back()};
+  if (options.region) box = *options.region;
+  if (!(box[2] > box[0]) || !(box[3] > box[1])) {
+    throw Error(ErrorCode::kUsage,
+                "--drift-region: expected LON0,LAT0,LON1,LAT1 with LON1 > "
+                "LON0 and LAT1 > LAT0");
+  }
+  const Vec2 lo = map.lower_left();
+  const Vec2 hi = map.upper_right();
+  const double sx = (box[2] - box[0]) / (hi.x - lo.x);
+  const double sy = (box[3] - box[1]) / (hi.y - lo.y);
+  return resample_drift(s, map, {box[0] - sx * lo.x, sx}, {box[1] - sy * lo.y, sy}, what);
+}
+
+}  // namespace detail
+}  // namespace ghpf::io

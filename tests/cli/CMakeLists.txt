@@ -405,6 +405,8 @@ ghpf_cli_test(usage_drift_region EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --dri
   --drift-region 1,2,3 STDERR "--drift-region")
 ghpf_cli_test(usage_drift_region_metres EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --drift
   ${gen}/drift_east.csv --drift-region 0,0,1,1 STDERR "applies to lon/lat sources")
+ghpf_cli_test(usage_drift_volume EXIT 2 ARGS plan --map ${box} ${box_ends} --drift vortex:ccw
+  STDERR "--drift: drift-aware planning is for 2D maps")
 ghpf_cli_test(io_drift_missing EXIT 3 ARGS plan --map ${yaml} ${ok_ends} --drift no_such.npy
   STDERR "no_such.npy")
 ghpf_cli_test(format_drift_csv EXIT 4 ARGS plan --map ${yaml} ${ok_ends} --drift

@@ -35,3 +35,9 @@ add_executable(ghpf_solver_table
 target_link_libraries(ghpf_solver_table PRIVATE ghpf::core ghpf::io CLI11::CLI11 ghpf_build_flags)
 target_compile_definitions(ghpf_solver_table PRIVATE
   GHPF_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Quick side-by-side harness (no Google Benchmark): ghpf_mg_compare KIND SIZE SOLVER...
+add_executable(ghpf_mg_compare mg_compare.cpp)
+target_link_libraries(ghpf_mg_compare PRIVATE ghpf::core ghpf::io ghpf_build_flags)
+target_compile_definitions(ghpf_mg_compare PRIVATE
+  GHPF_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

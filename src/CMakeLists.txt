@@ -9,7 +9,10 @@ add_library(ghpf_core
   stencil.cpp
   pcg.cpp
   cg_solver.cpp
+  mg_levels.cpp
+  mg_fine_level.cpp
   mg_solver.cpp
+  mg_csr_solver.cpp
   solver_registry.cpp
   potential.cpp
   policy.cpp

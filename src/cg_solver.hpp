@@ -13,6 +13,13 @@ class JacobiCgSolver final : public LinearSolver {
                     const SolverParams& params, const SolveControl& control) override;
 };
 
+class CsrMultigridCgSolver final : public LinearSolver {
+ public:
+  std::string_view name() const override { return "mg-csr"; }
+  SolveReport solve(const StencilSystem& a, std::span<const double> b, std::span<double> x,
+                    const SolverParams& params, const SolveControl& control) override;
+};
+
 class MultigridCgSolver final : public LinearSolver {
  public:
   std::string_view name() const override { return "mg"; }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Aggregation multigrid preconditioned flexible CG for the GHPF operator.
+// The first aggregation multigrid ("mg-csr"): CSR on every level, double precision, sequential
+// Gauss-Seidel. Kept as the baseline the fast solver (mg_solver.cpp) is measured against.
 //
 // Aggregates are grown inside a geometric 2 x 2 (2 x 2 x 2 in 3D) block of the level below (so they
 // stay compact and the hierarchy is about log4 N deep), but a cell joins an aggregate only across a
@@ -407,9 +408,9 @@ class AggregationMultigrid final : public Preconditioner {
 
 }  // namespace
 
-SolveReport MultigridCgSolver::solve(const StencilSystem& a, std::span<const double> b,
-                                     std::span<double> x, const SolverParams& params,
-                                     const SolveControl& control) {
+SolveReport CsrMultigridCgSolver::solve(const StencilSystem& a, std::span<const double> b,
+                                        std::span<double> x, const SolverParams& params,
+                                        const SolveControl& control) {
   // Grid-independent: 15-20 iterations on every map kind in docs/solver.md; 500 is a wide margin.
   return solve_preconditioned<AggregationMultigrid>(a, b, x, params, control, name(), 500);
 }

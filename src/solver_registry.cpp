@@ -13,14 +13,15 @@ namespace ghpf {
 
 std::vector<std::string> solver_names() {
 #ifdef GHPF_HAVE_HYPRE
-  return {"mg", "cg", "hypre-pfmg", "hypre-boomeramg"};
+  return {"mg", "mg-csr", "cg", "hypre-pfmg", "hypre-boomeramg"};
 #else
-  return {"mg", "cg"};
+  return {"mg", "mg-csr", "cg"};
 #endif
 }
 
 std::unique_ptr<LinearSolver> make_solver(std::string_view name) {
   if (name == "mg") return std::make_unique<detail::MultigridCgSolver>();
+  if (name == "mg-csr") return std::make_unique<detail::CsrMultigridCgSolver>();
   if (name == "cg") return std::make_unique<detail::JacobiCgSolver>();
 #ifdef GHPF_HAVE_HYPRE
   if (name == "hypre-pfmg") return std::make_unique<detail::HyprePfmgCgSolver>();

@@ -49,8 +49,10 @@ class LinearSolver {
                             const SolverParams& params, const SolveControl& control) = 0;
 };
 
-/// Solver by name: "mg" (aggregation-multigrid preconditioned CG, the default) or "cg" (Jacobi
-/// preconditioned CG, the simple reference). Throws Error(kUsage) for an unknown name.
+/// Solver by name: "mg" (aggregation-multigrid preconditioned CG, the default), "mg-csr" (the
+/// first, slower multigrid, kept as the benchmark baseline) or "cg" (Jacobi preconditioned CG,
+/// the simple reference). All take 2D (nz == 1) and 3D systems. Throws Error(kUsage) for an
+/// unknown name.
 std::unique_ptr<LinearSolver> make_solver(std::string_view name);
 
 /// Names accepted by make_solver.

@@ -2,6 +2,7 @@
 // One test body run against every solver behind make_solver (AMGCL's test_solver pattern).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <random>
 #include <stop_token>

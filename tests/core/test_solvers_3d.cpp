@@ -2,6 +2,7 @@
 // The solver test body on 3D 7-point systems (nz > 1), run against every solver.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <random>
 #include <stop_token>

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "mg_levels.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "ghpf/error.hpp"
+#include "mg_galerkin.hpp"
+
+namespace ghpf::detail::mg {
+
+namespace {
+
+// Below this many nodes a loop runs on one thread: the K-cycle visits the small coarse levels
+// thousands of times per iteration, and each parallel region costs a fork and a barrier.
+constexpr std::size_t kParallelMin = 32768;
+
+// A CSR level seen through the graph interface of mg_galerkin.hpp.
+struct CsrGraph {
+  const Level& l;
+  std::size_t size() const { return l.n; }
+  bool active(std::size_t) const { return true; }
+  double extra(std::size_t i) const { return l.extra[i]; }
+  template <class F>
+  void couplings(std::size_t i, F&& f) const {
+    for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) {
+      if (l.val[k] < 0.0f) f(l.col[k], -static_cast<double>(l.val[k]));
+    }
+  }
+  std::array<std::int32_t, 3> block(std::size_t i) const { return {l.bx[i], l.by[i], l.bz[i]}; }
+};
+
+}  // namespace
+
+void Level::prepare() {
+  inv_diag.resize(n);
+  diag.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double d = extra[i];
+    for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) d -= val[k];
+    if (!(d > 0.0)) throw Error(ErrorCode::kInternal, "mg: a coarse level has a zero diagonal");
+    diag[i] = static_cast<float>(d);
+    inv_diag[i] = static_cast<float>(1.0 / d);
+  }
+  for (auto* v : {&rhs, &sol, &r, &c1, &v1, &c2, &v2, &rt}) v->assign(n, 0.0f);
+}
+
+std::size_t aggregate(Level& l, bool similar_scale) {
+  return aggregate_nodes(CsrGraph{l}, similar_scale, l.aggregate);
+}
+
+Level coarsen(const Level& f, std::size_t nc) {
+  return galerkin(CsrGraph{f}, f.aggregate, nc);
+}
+
+void multiply(const Level& l, std::span<const float> x, std::span<float> y) {
+  const std::size_t n = l.n;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    // Flux form: sum g (x_i - x_j) is exact for a constant x, where d x_i - sum g x_j in single
+    // precision would leave the rounding of d (a pocket sealed by P = 1e-6 walls has
+    // d = 4 + 4e-6: the leak is below float resolution of d).
+    const float xi = x[i];
+    float s = l.extra[i] * xi;
+    for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) s -= l.val[k] * (xi - x[l.col[k]]);
+    y[i] = s;
+  }
+}
+
+void gauss_seidel(const Level& l, std::span<const float> b, std::span<float> x, bool forward) {
+  const std::size_t n = l.n;
+  for (std::size_t step = 0; step < n; ++step) {
+    const std::size_t i = forward ? step : n - 1 - step;
+    float s = b[i];
+    for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) s -= l.val[k] * x[l.col[k]];
+    x[i] = s * l.inv_diag[i];
+  }
+}
+
+void restrict_to(const Level& f, std::span<const float> r, std::span<float> rc) {
+  std::fill(rc.begin(), rc.end(), 0.0f);
+  for (std::size_t i = 0; i < f.n; ++i) {
+    const Index a = f.aggregate[i];
+    if (a != kNoAggregate) {
+      rc[a] += r[i];
+      continue;
+    }
+    // An eliminated node passes r_i g_ij / d_i to each neighbour's aggregate (P^T).
+    const float w = r[i] * f.inv_diag[i];
+    for (std::uint32_t k = f.row[i]; k < f.row[i + 1]; ++k) {
+      const Index aj = f.aggregate[f.col[k]];
+      if (aj != kNoAggregate) rc[aj] -= f.val[k] * w;
+    }
+  }
+}
+
+void prolong_add(const Level& f, std::span<const float> e, std::span<float> x) {
+  const std::size_t n = f.n;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Index a = f.aggregate[i];
+    if (a != kNoAggregate) {
+      x[i] += e[a];
+      continue;
+    }
+    float s = 0.0f;
+    for (std::uint32_t k = f.row[i]; k < f.row[i + 1]; ++k) {
+      const Index aj = f.aggregate[f.col[k]];
+      if (aj != kNoAggregate) s -= f.val[k] * e[aj];
+    }
+    x[i] += s * f.inv_diag[i];
+  }
+}
+
+void DenseCholesky::factor(const Level& a) {
+  m_ = a.n;
+  l_.assign(m_ * m_, 0.0);
+  for (std::size_t i = 0; i < m_; ++i) {
+    l_[i * m_ + i] = a.diag[i];
+    for (std::uint32_t k = a.row[i]; k < a.row[i + 1]; ++k) l_[i * m_ + a.col[k]] += a.val[k];
+  }
+  for (std::size_t k = 0; k < m_; ++k) {
+    double d = l_[k * m_ + k];
+    for (std::size_t p = 0; p < k; ++p) d -= l_[k * m_ + p] * l_[k * m_ + p];
+    if (!(d > 0.0)) {
+      throw Error(ErrorCode::kInternal, "mg: coarsest operator is not positive definite");
+    }
+    d = std::sqrt(d);
+    l_[k * m_ + k] = d;
+    for (std::size_t r = k + 1; r < m_; ++r) {
+      double s = l_[r * m_ + k];
+      for (std::size_t p = 0; p < k; ++p) s -= l_[r * m_ + p] * l_[k * m_ + p];
+      l_[r * m_ + k] = s / d;
+    }
+  }
+}
+
+void DenseCholesky::solve(std::span<const float> b, std::span<float> x) const {
+  std::vector<double> y(m_);
+  for (std::size_t k = 0; k < m_; ++k) {
+    double s = b[k];
+    for (std::size_t p = 0; p < k; ++p) s -= l_[k * m_ + p] * y[p];
+    y[k] = s / l_[k * m_ + k];
+  }
+  for (std::size_t k = m_; k-- > 0;) {
+    double s = y[k];
+    for (std::size_t r = k + 1; r < m_; ++r) s -= l_[r * m_ + k] * y[r];
+    y[k] = s / l_[k * m_ + k];
+  }
+  for (std::size_t k = 0; k < m_; ++k) x[k] = static_cast<float>(y[k]);
+}
+
+}  // namespace ghpf::detail::mg

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: Apache-2.0
+// The coarse levels of the aggregation multigrid (internal header): CSR operators in single
+// precision, aggregation by both-sided strength inside geometric blocks, elimination of weak
+// nodes, Galerkin coarsening, Gauss-Seidel, and the dense solve of the coarsest level.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace ghpf::detail::mg {
+
+using Index = std::uint32_t;
+/// aggregate[] of a node that has no coarse node: eliminated (interpolated from its neighbours)
+/// or not an unknown.
+constexpr Index kNoAggregate = static_cast<Index>(-1);
+
+constexpr double kStrength = 0.25;  ///< both-sided strength of connection
+/// A node whose every coupling is below this fraction of the neighbour's strongest coupling is
+/// eliminated instead of aggregated (a P = 1e-6 cell among free ones, a sealed pocket).
+constexpr double kWeak = 0.01;
+
+/// One level: off-diagonal couplings in CSR (values are the negative conductances) and each
+/// row's sum `extra` (its coupling to eliminated Dirichlet data, >= 0). The diagonal is
+/// extra + the couplings, summed from positive terms so that a tiny extra survives rounding.
+struct Level {
+  std::size_t n = 0;
+  std::vector<std::uint32_t> row{0};
+  std::vector<Index> col;
+  std::vector<float> val;
+  std::vector<float> extra;
+  std::vector<float> diag, inv_diag;
+  std::vector<std::int32_t> bx, by, bz;  ///< geometric block of each node
+  std::vector<Index> aggregate;          ///< node -> node of the next level, or kNoAggregate
+  /// rhs/sol hold this level's coarse problem; the rest is K-cycle scratch.
+  std::vector<float> rhs, sol, r, c1, v1, c2, v2, rt;
+
+  /// Sets inv_diag from the couplings and extra, and sizes the vectors.
+  void prepare();
+};
+
+/// Groups the nodes of `l` into aggregates (fills l.aggregate); returns the aggregate count.
+/// `similar_scale` additionally joins coupled nodes of diagonals within a factor 10 (used only
+/// where strength alone leaves a level that barely shrinks).
+std::size_t aggregate(Level& l, bool similar_scale);
+
+/// The Galerkin operator P^T A P of the next level: piecewise-constant on aggregates, and the
+/// exact elimination (Schur complement) of every node without an aggregate.
+Level coarsen(const Level& f, std::size_t nc);
+
+/// y = A x.
+void multiply(const Level& l, std::span<const float> x, std::span<float> y);
+
+/// One Gauss-Seidel sweep for A x = b, forward or backward.
+void gauss_seidel(const Level& l, std::span<const float> b, std::span<float> x, bool forward);
+
+/// rc = P^T r: r of each node to its aggregate; an eliminated node's share to its neighbours'.
+void restrict_to(const Level& f, std::span<const float> r, std::span<float> rc);
+
+/// x += P e.
+void prolong_add(const Level& f, std::span<const float> e, std::span<float> x);
+
+/// Dense Cholesky factor of a small level (the coarsest).
+class DenseCholesky {
+ public:
+  void factor(const Level& a);
+  void solve(std::span<const float> b, std::span<float> x) const;
+
+ private:
+  std::size_t m_ = 0;
+  std::vector<double> l_;
+};
+
+}  // namespace ghpf::detail::mg

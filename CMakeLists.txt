@@ -8,6 +8,7 @@ option(GHPF_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(GHPF_BUILD_APPS "Build the ghpf command-line tool" ON)
 option(GHPF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GHPF_OPENMP "Use OpenMP in the solver" ON)
+option(GHPF_PYTHON "Build the Python module if pybind11 and a python3 with NumPy are found" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -25,10 +26,18 @@ if(GHPF_SANITIZE)
 endif()
 
 include(cmake/GhpfHypre.cmake)
+include(GNUInstallDirs)
 
 add_subdirectory(src)
 if(GHPF_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+# An ASan-instrumented extension cannot be loaded by an uninstrumented python3 (the ASan runtime
+# must come first), so the sanitizer tree builds and tests no Python module.
+if(GHPF_PYTHON AND GHPF_SANITIZE)
+  message(STATUS "ghpf: Python module not built in a GHPF_SANITIZE tree")
+elseif(GHPF_PYTHON)
+  add_subdirectory(python)
 endif()
 if(GHPF_BUILD_TESTS)
   enable_testing()

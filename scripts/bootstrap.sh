@@ -16,6 +16,7 @@ readonly PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libhypre-dev
   libnetcdf-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 readonly JOBS=${GHPF_JOBS:-2}
 readonly RELEASE_DIR=build/release

@@ -1,0 +1,214 @@
+# SPDX-License-Identifier: Apache-2.0
+"""Type stubs of the ghpf module (python/src/*.cpp). Units: world metres (x east, y north,
+origin at the lower-left corner of cell (0, 0)); arrays indexed [row j, column i], row 0 the
+SOUTH edge; V dimensionless; u = -grad V in 1/m."""
+
+from os import PathLike
+from typing import Callable, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+Point = Union[Tuple[float, float], Sequence[float], npt.ArrayLike]
+FitnessLike = Union["Map", npt.ArrayLike]
+Progress = Optional[Callable[[int, float], None]]
+
+class Error(Exception):
+    """Base of every ghpf failure; str(e) is the message `ghpf` prints after 'ghpf: error: '."""
+    code: int  # the CLI's exit code (docs/cli.md)
+    name: str  # short name, e.g. 'no_path'
+
+class InternalError(Error): ...  # 1
+class UsageError(Error, ValueError): ...  # 2: an invalid option value
+class IoError(Error, OSError): ...  # 3: a file could not be opened, read or written
+class FormatError(Error, ValueError): ...  # 4: a malformed file or array
+class InvalidMapError(Error, ValueError): ...  # 5: P not in [0, 1], bad resolution/origin
+class InvalidProblemError(Error, ValueError): ...  # 6: start/goal outside, forbidden or equal
+class NoPathError(Error): ...  # 7: start and goal not connected through P > 0
+class TooLargeError(Error, MemoryError): ...  # 8: refused before allocating
+class NotConvergedError(Error): ...  # 9: tolerance not reached within max_iter
+class CancelledError(Error): ...  # 10: stopped (Ctrl-C raises KeyboardInterrupt instead)
+
+class Map:
+    """P in [0, 1] per cell and where the grid lies in the world."""
+    def __init__(
+        self, p: npt.ArrayLike, resolution: float = 1.0, origin: Tuple[float, float] = (0.0, 0.0)
+    ) -> None:
+        """Copies p ([row j, column i], row 0 south) once; resolution metres per cell; origin
+        (x, y) metres of the lower-left corner of cell (0, 0)."""
+    @property
+    def p(self) -> npt.NDArray[np.float64]:
+        """Writable (ny, nx) view of the map's own storage (no copy)."""
+    @property
+    def kind(self) -> str: ...  # 'nav2', 'image', 'movingai', 'npy', 'array'
+    @property
+    def resolution(self) -> float: ...  # metres per cell side
+    @property
+    def origin(self) -> Tuple[float, float]: ...  # metres
+    @property
+    def shape(self) -> Tuple[int, int]: ...  # (ny, nx)
+    @property
+    def extent(self) -> Tuple[float, float, float, float]:
+        """(x_min, x_max, y_min, y_max), metres: imshow(extent=..., origin='lower')."""
+    def cell_center(self, i: int, j: int) -> Tuple[float, float]:
+        """World point (x, y), metres, of the centre of cell (i, j)."""
+    def cell_at(self, x: float, y: float) -> Optional[Tuple[int, int]]:
+        """Cell (i, j) holding world point (x, y) metres; None outside the map."""
+
+class Scenario:
+    """One problem of a MovingAI .scen file."""
+    bucket: int
+    map: str
+    width: int
+    height: int
+    optimal_length: float  # cells
+    @property
+    def start_cell(self) -> Tuple[int, int]: ...  # (i, j), row j from the SOUTH edge
+    @property
+    def goal_cell(self) -> Tuple[int, int]: ...
+
+class PathMetrics:
+    """Scores of a path against a map."""
+    length: float  # metres
+    risk: float  # integral of 1/P ds (eq. 5), metres; inf through P = 0
+    min_fitness: float  # smallest P crossed
+    total_turning: float  # radians
+    max_curvature: float  # 1/m
+    points: int
+    def as_dict(self) -> dict: ...
+
+class SolveReport:
+    """What the linear solve did."""
+    solver: str
+    iterations: int
+    initial_residual: float
+    final_residual: float
+    relative_residual: float
+    converged: bool
+    setup_seconds: float
+    solve_seconds: float
+    def as_dict(self) -> dict: ...
+
+class Potential:
+    """The solved V of eq. (10); numpy.asarray(potential) is V."""
+    @property
+    def v(self) -> npt.NDArray[np.float64]:
+        """Read-only (ny, nx) view (no copy): 1 at start, 0 at goal, 1 where not admissible."""
+    @property
+    def state(self) -> npt.NDArray[np.uint8]:
+        """0 forbidden, 1 excluded, 2 active, 3 start, 4 goal."""
+    @property
+    def start_cell(self) -> Tuple[int, int]: ...
+    @property
+    def goal_cell(self) -> Tuple[int, int]: ...
+    unknowns: int
+    forbidden_cells: int
+    excluded_cells: int
+    report: SolveReport
+    @property
+    def resolution(self) -> float: ...  # metres
+    @property
+    def origin(self) -> Tuple[float, float]: ...  # metres
+    @property
+    def shape(self) -> Tuple[int, int]: ...  # (ny, nx)
+    def __array__(self, dtype: Optional[npt.DTypeLike] = None) -> np.ndarray: ...
+
+class Trace:
+    """A path traced down u = -grad V."""
+    @property
+    def path(self) -> npt.NDArray[np.float64]:
+        """Read-only (N, 2) view, (x, y) metres, start first."""
+    reached_goal: bool
+    rk4_steps: int
+    slide_steps: int
+    fallback_steps: int
+
+class PlanResult:
+    """ghpf.plan's answer."""
+    @property
+    def path(self) -> npt.NDArray[np.float64]:
+        """Read-only (N, 2) view, (x, y) metres, start to goal."""
+    @property
+    def trace(self) -> Trace: ...
+    metrics: PathMetrics
+    @property
+    def report(self) -> SolveReport: ...
+    @property
+    def potential(self) -> Potential: ...
+    @property
+    def times(self) -> dict:
+        """Seconds: 'solve', 'trace', 'total'."""
+
+def load_map(
+    path: Union[str, PathLike],
+    format: str = "auto",
+    unknown: float = 0.5,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> Map:
+    """nav2 .yaml, .pgm/.png image, MovingAI .map or .npy, as `ghpf plan --map`."""
+
+def read_scenarios(path: Union[str, PathLike]) -> list[Scenario]: ...
+def write_path(file: Union[str, PathLike], path: npt.ArrayLike, frame_id: str = "map") -> None:
+    """(N, 2) metres as nav_msgs/Path-shaped .json or .csv, written atomically."""
+
+def evaluate_path(
+    p: FitnessLike,
+    path: npt.ArrayLike,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> PathMetrics: ...
+def solver_names() -> list[str]: ...
+def solve(
+    p: FitnessLike,
+    start: Point,
+    goal: Point,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+    floor: float = 0.0,
+    solver: str = "mg",
+    tol: float = 1e-10,
+    abs_tol: float = 0.0,
+    max_iter: int = 0,
+    progress: Progress = None,
+) -> Potential:
+    """div(P grad V) = 0, V(start) = 1, V(goal) = 0 (eq. 10); start/goal (x, y) metres."""
+
+def plan(
+    p: FitnessLike,
+    start: Point,
+    goal: Point,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+    floor: float = 0.0,
+    solver: str = "mg",
+    tol: float = 1e-10,
+    abs_tol: float = 0.0,
+    max_iter: int = 0,
+    progress: Progress = None,
+    step_cells: float = 0.25,
+    min_step_cells: float = 0.015625,
+    stall_cells: float = 6.0,
+    goal_radius_cells: float = 1.0,
+) -> PlanResult:
+    """Solve, trace (eq. 11) and score (eq. 5) as `ghpf plan`."""
+
+def trace(
+    potential: Potential,
+    start: Point,
+    goal: Point,
+    *,
+    step_cells: float = 0.25,
+    min_step_cells: float = 0.015625,
+    stall_cells: float = 6.0,
+    goal_radius_cells: float = 1.0,
+) -> Trace:
+    """Another start on a solved field: one solve, many paths."""
+
+def policy(potential: Potential, points: Optional[npt.ArrayLike] = None) -> npt.NDArray[np.float64]:
+    """u = -grad V in 1/m: (ny, nx, 2) at cell centres, or (N, 2) at (N, 2) points (metres)."""

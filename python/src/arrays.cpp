@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "arrays.hpp"
+
+#include <cstdint>
+#include <string>
+#include <type_traits>
+
+#include "ghpf/error.hpp"
+#include "ghpf/limits.hpp"
+#include "ghpf/potential.hpp"
+#include "ghpf/validate.hpp"
+
+namespace ghpf::python {
+namespace {
+
+// Points and vectors are handed to NumPy as pairs of doubles in place.
+static_assert(std::is_standard_layout_v<Vec2> && sizeof(Vec2) == 2 * sizeof(double) &&
+              offsetof(Vec2, y) == sizeof(double));
+
+void make_read_only(py::array& a) {
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+}
+
+py::ssize_t ssize(int n) {
+  return static_cast<py::ssize_t>(n);
+}
+
+}  // namespace
+
+template <class T>
+py::array field_view(Field<T>& field, py::handle owner, bool writable) {
+  using Element = std::conditional_t<std::is_enum_v<T>, std::uint8_t, T>;
+  static_assert(sizeof(Element) == sizeof(T));
+  const py::ssize_t nx = ssize(field.nx());
+  const py::ssize_t ny = ssize(field.ny());
+  const auto s = static_cast<py::ssize_t>(sizeof(T));
+  py::array a(py::dtype::of<Element>(), {ny, nx}, {nx * s, s},
+              reinterpret_cast<const Element*>(field.storage().data()), owner);
+  if (!writable) make_read_only(a);
+  return a;
+}
+
+template py::array field_view(Field<double>&, py::handle, bool);
+template py::array field_view(Field<CellState>&, py::handle, bool);
+
+py::array points_view(const std::vector<Vec2>& points, py::handle owner) {
+  const auto n = static_cast<py::ssize_t>(points.size());
+  const auto d = static_cast<py::ssize_t>(sizeof(double));
+  py::array a(py::dtype::of<double>(), {n, py::ssize_t{2}}, {2 * d, d},
+              points.empty() ? nullptr : &points.front().x, owner);
+  make_read_only(a);
+  return a;
+}
+
+py::array take_vec2_field(Field<Vec2>&& field) {
+  auto* owned = new Field<Vec2>(std::move(field));
+  const py::capsule owner(owned, [](void* f) { delete static_cast<Field<Vec2>*>(f); });
+  const py::ssize_t nx = ssize(owned->nx());
+  const py::ssize_t ny = ssize(owned->ny());
+  const auto d = static_cast<py::ssize_t>(sizeof(double));
+  return py::array(py::dtype::of<double>(), {ny, nx, py::ssize_t{2}}, {nx * 2 * d, 2 * d, d},
+                   &owned->storage().front().x, owner);
+}
+
+std::vector<Vec2> points_from(const py::handle& array, const char* what) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
+  if (!a || a.ndim() != 2 || a.shape(1) != 2) {
+    throw Error(ErrorCode::kUsage,
+                std::string(what) + " must be an (N, 2) array of x, y in metres");
+  }
+  std::vector<Vec2> points(static_cast<std::size_t>(a.shape(0)));
+  const double* data = a.data();
+  for (std::size_t k = 0; k < points.size(); ++k) points[k] = {data[2 * k], data[2 * k + 1]};
+  return points;
+}
+
+Vec2 point_from(const py::handle& object, const char* what) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(object);
+  if (!a || a.size() != 2 || a.ndim() != 1) {
+    throw Error(ErrorCode::kUsage, std::string(what) + " must be a point (x, y) in metres");
+  }
+  return {a.at(0), a.at(1)};
+}
+
+FitnessMap fitness_from_array(const py::handle& array, double resolution, Vec2 origin) {
+  py::module_ numpy = py::module_::import("numpy");
+  py::array source = numpy.attr("asarray")(array);
+  if (source.ndim() != 2 || source.shape(0) == 0 || source.shape(1) == 0) {
+    throw Error(ErrorCode::kFormat,
+                "P must be a non-empty 2D array indexed [row j, column i], got "
+                "shape " +
+                    py::str(source.attr("shape")).cast<std::string>());
+  }
+  GridGeometry g;
+  check_grid_size(source.shape(1), source.shape(0), "P");
+  g.ny = static_cast<int>(source.shape(0));
+  g.nx = static_cast<int>(source.shape(1));
+  g.resolution = resolution;
+  g.origin = origin;
+  FitnessMap p(g);
+  // numpy.copyto converts the dtype and walks any strides in the one copy we make; the view
+  // into p is dropped before p is returned.
+  const py::capsule unowned(&p, [](void*) {});
+  numpy.attr("copyto")(field_view(p, unowned, true), source, py::arg("casting") = "same_kind");
+  validate_fitness(p, "P");
+  return p;
+}
+
+}  // namespace ghpf::python

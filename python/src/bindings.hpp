@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: Apache-2.0
+// The parts of the `ghpf` Python module, each bound by one function (module.cpp calls them).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace ghpf::python {
+
+/// ghpf.Error and its subclasses, one per ErrorCode, and the C++-to-Python translation.
+void bind_errors(pybind11::module_& m);
+/// ghpf.Map, load_map, read_scenarios, write_path.
+void bind_maps(pybind11::module_& m);
+/// ghpf.PathMetrics, evaluate_path.
+void bind_metrics(pybind11::module_& m);
+/// ghpf.SolveReport, Potential, Trace, PlanResult: results over ghpf's own storage.
+void bind_results(pybind11::module_& m);
+/// ghpf.solve, plan, policy, trace and their result types.
+void bind_solve(pybind11::module_& m);
+
+}  // namespace ghpf::python

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: Apache-2.0
+// Result types. Their arrays are views over the C++ results (read-only, no copies) and keep
+// the result object alive.
+#include <pybind11/stl.h>
+
+#include <sstream>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "ghpf/planner.hpp"
+
+namespace ghpf::python {
+namespace {
+
+py::tuple cell_tuple(CellIndex c) {
+  return py::make_tuple(c.i, c.j);
+}
+
+py::dict report_dict(const SolveReport& r) {
+  py::dict d;
+  d["solver"] = r.solver;
+  d["iterations"] = r.iterations;
+  d["initial_residual"] = r.initial_residual;
+  d["final_residual"] = r.final_residual;
+  d["relative_residual"] = r.relative_residual;
+  d["converged"] = r.converged;
+  d["setup_seconds"] = r.setup_seconds;
+  d["solve_seconds"] = r.solve_seconds;
+  return d;
+}
+
+void bind_report(py::module_& m) {
+  py::class_<SolveReport>(m, "SolveReport",
+                          "What the linear solve did; residuals are Euclidean norms over the "
+                          "unknowns of eq. (10)'s discrete system.")
+      .def_readonly("solver", &SolveReport::solver, "'mg' or 'cg'")
+      .def_readonly("iterations", &SolveReport::iterations)
+      .def_readonly("initial_residual", &SolveReport::initial_residual)
+      .def_readonly("final_residual", &SolveReport::final_residual)
+      .def_readonly("relative_residual", &SolveReport::relative_residual, "final / ||b||")
+      .def_readonly("converged", &SolveReport::converged)
+      .def_readonly("setup_seconds", &SolveReport::setup_seconds, "seconds")
+      .def_readonly("solve_seconds", &SolveReport::solve_seconds, "seconds")
+      .def("as_dict", &report_dict)
+      .def("__repr__", [](const SolveReport& r) {
+        std::ostringstream o;
+        o << "<ghpf.SolveReport " << r.solver << ", " << r.iterations << " iterations, relative "
+          << "residual " << r.relative_residual << (r.converged ? "" : ", NOT converged") << ">";
+        return o.str();
+      });
+}
+
+void bind_potential(py::module_& m) {
+  py::class_<Potential>(m, "Potential",
+                        "The solved field V of eq. (10) with the role of every cell. "
+                        "numpy.asarray(potential) is V.")
+      .def_property_readonly(
+          "v", [](py::object self) { return field_view(self.cast<Potential&>().v, self, false); },
+          "V as a read-only (ny, nx) float64 array (no copy): 1 at the start, 0 at the goal, "
+          "dimensionless; 1 in forbidden and excluded cells")
+      .def_property_readonly(
+          "state",
+          [](py::object self) { return field_view(self.cast<Potential&>().state, self, false); },
+          "(ny, nx) uint8: 0 forbidden (P = 0), 1 excluded (not connected), 2 active, 3 start, "
+          "4 goal")
+      .def_property_readonly(
+          "start_cell", [](const Potential& p) { return cell_tuple(p.start); }, "(i, j)")
+      .def_property_readonly(
+          "goal_cell", [](const Potential& p) { return cell_tuple(p.goal); }, "(i, j)")
+      .def_readonly("unknowns", &Potential::unknowns)
+      .def_readonly("forbidden_cells", &Potential::forbidden_cells)
+      .def_readonly("excluded_cells", &Potential::excluded_cells)
+      .def_readonly("report", &Potential::report)
+      .def_property_readonly(
+          "resolution", [](const Potential& p) { return p.v.geometry().resolution; },
+          "metres per cell side")
+      .def_property_readonly(
+          "origin",
+          [](const Potential& p) {
+            return py::make_tuple(p.v.geometry().origin.x, p.v.geometry().origin.y);
+          },
+          "(x, y) of the lower-left corner of cell (0, 0), metres")
+      .def_property_readonly("shape",
+                             [](const Potential& p) { return py::make_tuple(p.v.ny(), p.v.nx()); })
+      .def(
+          "__array__",
+          [](py::object self, py::object dtype) {
+            py::array v = field_view(self.cast<Potential&>().v, self, false);
+            return dtype.is_none() ? v : py::array(v.attr("astype")(dtype));
+          },
+          py::arg("dtype") = py::none());
+}
+
+void bind_trace(py::module_& m) {
+  py::class_<TracedPath>(m, "Trace", "A path traced down u = -grad V (eq. 11).")
+      .def_property_readonly(
+          "path",
+          [](py::object self) { return points_view(self.cast<TracedPath&>().points, self); },
+          "read-only (N, 2) float64 array of (x, y) world metres, start first (no copy)")
+      .def_readonly("reached_goal", &TracedPath::reached_goal)
+      .def_readonly("rk4_steps", &TracedPath::rk4_steps, "continuous steps on the policy")
+      .def_readonly("slide_steps", &TracedPath::slide_steps,
+                    "of those, steps along one axis past an obstacle corner")
+      .def_readonly("fallback_steps", &TracedPath::fallback_steps,
+                    "cell-to-cell steps of the descent fallback");
+}
+
+void bind_plan_result(py::module_& m) {
+  py::class_<PlanResult>(m, "PlanResult", "ghpf.plan's answer: the path, its scores, the field.")
+      .def_property_readonly(
+          "path",
+          [](py::object self) { return points_view(self.cast<PlanResult&>().path.points, self); },
+          "read-only (N, 2) float64 array of (x, y) world metres from start to goal (no copy)")
+      .def_property_readonly(
+          "trace", [](PlanResult& r) -> TracedPath& { return r.path; },
+          py::return_value_policy::reference_internal, "the path with its step counts")
+      .def_readonly("metrics", &PlanResult::metrics)
+      .def_property_readonly(
+          "report", [](PlanResult& r) -> SolveReport& { return r.potential.report; },
+          py::return_value_policy::reference_internal, "the linear solve's report")
+      .def_property_readonly(
+          "potential", [](PlanResult& r) -> Potential& { return r.potential; },
+          py::return_value_policy::reference_internal, "the solved field")
+      .def_property_readonly(
+          "times",
+          [](const PlanResult& r) {
+            py::dict d;
+            d["solve"] = r.times.solve;
+            d["trace"] = r.times.trace;
+            d["total"] = r.times.total;
+            return d;
+          },
+          "seconds: assemble + solve, policy + trace, total")
+      .def("__repr__", [](const PlanResult& r) {
+        std::ostringstream o;
+        o << "<ghpf.PlanResult path " << r.metrics.length << " m, risk " << r.metrics.risk << " m, "
+          << r.path.points.size() << " points, " << r.potential.report.iterations << " iterations ("
+          << r.potential.report.solver << ")>";
+        return o.str();
+      });
+}
+
+}  // namespace
+
+void bind_results(py::module_& m) {
+  bind_report(m);
+  bind_potential(m);
+  bind_trace(m);
+  bind_plan_result(m);
+}
+
+}  // namespace ghpf::python

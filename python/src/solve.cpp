@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: Apache-2.0
+// ghpf.solve, plan, trace, policy. Solves run with the GIL released; Ctrl-C stops them.
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <string>
+
+#include "arrays.hpp"
+#include "bindings.hpp"
+#include "ghpf/error.hpp"
+#include "ghpf/planner.hpp"
+#include "maps.hpp"
+#include "solve_guard.hpp"
+
+namespace ghpf::python {
+namespace {
+
+using Pair = std::pair<double, double>;
+
+void require_positive(double value, const char* name) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw Error(ErrorCode::kUsage,
+                std::string(name) + " must be a positive number, got " + std::to_string(value));
+  }
+}
+
+PotentialOptions potential_options(double floor, const std::string& solver, double tol,
+                                   double abs_tol, int max_iter) {
+  require_positive(tol, "tol");
+  if (!(abs_tol >= 0.0) || !std::isfinite(abs_tol)) {
+    throw Error(ErrorCode::kUsage, "abs_tol must be a number >= 0");
+  }
+  if (max_iter < 0) throw Error(ErrorCode::kUsage, "max_iter must be >= 0 (0 = solver default)");
+  make_solver(solver);  // an unknown name fails here, before any work
+  PotentialOptions o;
+  o.floor = floor;  // solve_potential checks [0, 1]
+  o.solver = solver;
+  o.solver_params.rel_tol = tol;
+  o.solver_params.abs_tol = abs_tol;
+  o.solver_params.max_iterations = max_iter;
+  return o;
+}
+
+TraceOptions trace_options(double step_cells, double min_step_cells, double stall_cells,
+                           double goal_radius_cells) {
+  require_positive(step_cells, "step_cells");
+  require_positive(min_step_cells, "min_step_cells");
+  require_positive(stall_cells, "stall_cells");
+  require_positive(goal_radius_cells, "goal_radius_cells");
+  return {step_cells, min_step_cells, stall_cells, goal_radius_cells};
+}
+
+/// Runs `work` with the GIL released under `guard`; a Python exception that stopped it wins
+/// over the solver's own error.
+template <class Work>
+auto guarded(SolveGuard& guard, Work&& work) {
+  try {
+    auto result = [&] {
+      py::gil_scoped_release release;
+      return work(guard.control());
+    }();
+    guard.raise_pending();
+    return result;
+  } catch (const Error&) {
+    guard.raise_pending();
+    throw;
+  }
+}
+
+Potential solve(const py::handle& p, const py::handle& start, const py::handle& goal,
+                std::optional<double> resolution, std::optional<Pair> origin, double floor,
+                const std::string& solver, double tol, double abs_tol, int max_iter,
+                py::object progress) {
+  const FitnessArg map(p, resolution, origin);
+  const PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter);
+  const GridGeometry& g = map.map().geometry();
+  const CellIndex start_cell = locate(g, point_from(start, "start"), "start");
+  const CellIndex goal_cell = locate(g, point_from(goal, "goal"), "goal");
+  SolveGuard guard(std::move(progress));
+  return guarded(guard, [&](const SolveControl& control) {
+    return solve_potential(map.map(), start_cell, goal_cell, options, control);
+  });
+}
+
+PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handle& goal,
+                   std::optional<double> resolution, std::optional<Pair> origin, double floor,
+                   const std::string& solver, double tol, double abs_tol, int max_iter,
+                   py::object progress, double step_cells, double min_step_cells,
+                   double stall_cells, double goal_radius_cells) {
+  const FitnessArg map(p, resolution, origin);
+  PlanOptions options;
+  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter);
+  options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
+  const Vec2 from = point_from(start, "start");
+  const Vec2 to = point_from(goal, "goal");
+  SolveGuard guard(std::move(progress));
+  PlanResult r = guarded(guard, [&](const SolveControl& control) {
+    return plan(map.map(), from, to, options, control);
+  });
+  // As `ghpf plan`: trace_path guarantees arrival from any admissible start.
+  if (!r.path.reached_goal) {
+    throw Error(ErrorCode::kInternal, "the traced path stopped before the goal (" +
+                                          std::to_string(r.path.points.size()) + " points)");
+  }
+  return r;
+}
+
+TracedPath trace_py(const Potential& potential, const py::handle& start, const py::handle& goal,
+                    double step_cells, double min_step_cells, double stall_cells,
+                    double goal_radius_cells) {
+  const TraceOptions options =
+      trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
+  const Vec2 from = point_from(start, "start");
+  const Vec2 to = point_from(goal, "goal");
+  py::gil_scoped_release release;
+  const PolicyField policy(potential);
+  return trace_path(potential, policy, from, to, options);
+}
+
+py::array policy_py(const Potential& potential, const py::handle& points) {
+  if (points.is_none()) {
+    Field<Vec2> u;
+    {
+      py::gil_scoped_release release;
+      u = PolicyField(potential).at_cell_centres();
+    }
+    return take_vec2_field(std::move(u));
+  }
+  const std::vector<Vec2> at = points_from(points, "points");
+  py::array_t<double> out({static_cast<py::ssize_t>(at.size()), py::ssize_t{2}});
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    const PolicyField policy(potential);
+    const GridGeometry& g = potential.v.geometry();
+    for (std::size_t k = 0; k < at.size(); ++k) {
+      // at_grid is in 1/cell; per metre divides by the cell side.
+      const Vec2 u = policy.at_grid(g.world_to_grid(at[k]));
+      o[2 * k] = u.x / g.resolution;
+      o[2 * k + 1] = u.y / g.resolution;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void bind_solve(py::module_& m) {
+  const PotentialOptions pd;
+  const TraceOptions td;
+  m.def("solver_names", &solver_names, "Names of the linear solvers: 'mg', 'cg'.");
+  m.def("solve", &solve, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
+        py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
+        py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+        py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
+        py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
+        R"(Solves div(P grad V) = 0 with V = 1 at the start cell, V = 0 at the goal cell and no
+flux through the map edge (eq. 10). Returns a Potential (numpy.asarray(it) is V).
+
+p: a ghpf.Map (used in place), or a 2D array indexed [row j, column i], row 0 the south edge
+  (copied once; placed by resolution, metres per cell, default 1, and origin, (x, y) metres of
+  the lower-left corner, default (0, 0)).
+start, goal: (x, y) world metres.
+floor: solve with max(P, floor), a field inside P = 0 regions (0 keeps them forbidden).
+solver: 'mg' (aggregation multigrid CG) or 'cg' (Jacobi CG).
+tol, abs_tol: stop at ||b - A x|| <= max(tol ||b||, abs_tol); max_iter: 0 = solver default.
+progress: None or callable(iteration, relative_residual), called with the GIL; whatever it
+  raises stops the solve and propagates.
+The GIL is released during the solve; Ctrl-C stops it with KeyboardInterrupt.
+Raises UsageError, InvalidMapError, InvalidProblemError, NoPathError, NotConvergedError.)");
+  m.def("plan", &plan_py, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
+        py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
+        py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+        py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
+        py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
+        py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,
+        py::arg("stall_cells") = td.stall_cells,
+        py::arg("goal_radius_cells") = td.goal_radius_cells,
+        R"(Plans as `ghpf plan` does: solve (see solve, same options), trace dx/ds = u/|u| from
+start to goal (eq. 11), score the path (eq. 5). Returns a PlanResult with .path, an (N, 2)
+array of world metres, .metrics, .report and .potential.
+
+Trace options, in cells: step_cells (RK4 step), min_step_cells (smallest step before the
+descent fallback), stall_cells (arc length without descent that counts as a stall),
+goal_radius_cells (stop this close to the goal).)");
+  m.def("trace", &trace_py, py::arg("potential"), py::arg("start"), py::arg("goal"), py::kw_only(),
+        py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,
+        py::arg("stall_cells") = td.stall_cells,
+        py::arg("goal_radius_cells") = td.goal_radius_cells,
+        "Traces a path down u = -grad V from start ((x, y) metres, any admissible cell) to goal "
+        "on a solved Potential: one solve, many starts. Returns a Trace. Raises "
+        "InvalidProblemError if start is not in an admissible cell.");
+  m.def("policy", &policy_py, py::arg("potential"), py::arg("points") = py::none(),
+        "The navigation policy u = -grad V (eq. 11), 1/m, zero outside admissible cells. "
+        "Without points: an (ny, nx, 2) float64 array of (u_x, u_y) at the cell centres (as "
+        "`ghpf plan --policy` writes). With points, an (N, 2) array of (x, y) world metres: u "
+        "there, interpolated from the face gradients, as an (N, 2) array.");
+}
+
+}  // namespace ghpf::python

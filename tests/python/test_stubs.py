@@ -1,0 +1,41 @@
+# SPDX-License-Identifier: Apache-2.0
+# The type stubs (python/ghpf.pyi) describe the module that was built: same names, same keywords.
+import ast
+import inspect
+import os
+import pathlib
+import re
+
+import ghpf
+
+STUB = pathlib.Path(os.environ.get("GHPF_STUB", pathlib.Path(ghpf.__file__).with_name("ghpf.pyi")))
+
+
+def stub_tree():
+    return ast.parse(STUB.read_text())
+
+
+def test_stub_names_match_the_module():
+    tree = stub_tree()
+    stubbed = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    public = {n for n in dir(ghpf) if not n.startswith("_")}
+    assert stubbed - {"Point", "FitnessLike", "Progress"} == public
+
+
+def test_stub_functions_take_the_module_keywords():
+    for node in stub_tree().body:
+        if not isinstance(node, ast.FunctionDef):
+            continue
+        doc = getattr(ghpf, node.name).__doc__
+        # pybind11 writes the signature as the first docstring line: name(a: T, b: T = d) -> R
+        signature = doc.splitlines()[0]
+        built = re.findall(r"(\w+): ", signature.split("(", 1)[1].rsplit(")", 1)[0])
+        args = node.args
+        stubbed = [a.arg for a in args.args + args.kwonlyargs]
+        assert stubbed == built, node.name
+
+
+def test_docstrings_say_units():
+    for name in ["solve", "plan", "policy", "evaluate_path", "load_map", "trace"]:
+        assert "metre" in getattr(ghpf, name).__doc__ or "1/m" in getattr(ghpf, name).__doc__, name
+    assert inspect.getdoc(ghpf.Map.extent)

@@ -40,15 +40,18 @@ add_library(ghpf_core
   baselines/comparison.cpp
 )
 add_library(ghpf::core ALIAS ghpf_core)
+set_target_properties(ghpf_core PROPERTIES EXPORT_NAME core)
 target_include_directories(ghpf_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(ghpf_core PUBLIC cxx_std_20)
-target_link_libraries(ghpf_core PRIVATE ghpf_build_flags)
+# BUILD_INTERFACE: the warning and sanitizer flags never reach the installed package.
+target_link_libraries(ghpf_core PRIVATE $<BUILD_INTERFACE:ghpf_build_flags>)
 if(GHPF_OPENMP)
   find_package(OpenMP COMPONENTS CXX)
   if(OpenMP_CXX_FOUND)
     target_link_libraries(ghpf_core PRIVATE OpenMP::OpenMP_CXX)
+    set(GHPF_USES_OPENMP ON PARENT_SCOPE)  # the installed package must find it too
   endif()
 endif()
 

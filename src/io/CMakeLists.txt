@@ -35,6 +35,10 @@ add_library(ghpf_io
   vtk_image.cpp
 )
 add_library(ghpf::io ALIAS ghpf_io)
+set_target_properties(ghpf_io PROPERTIES EXPORT_NAME io)
+# A static ghpf_io hands yaml-cpp and libpng on to the final link (cmake/ghpfConfig.cmake.in
+# finds them); the header-only JSON library and the build flags stay in this tree.
 target_link_libraries(ghpf_io
   PUBLIC ghpf_core
-  PRIVATE ghpf_build_flags yaml-cpp PNG::PNG nlohmann_json::nlohmann_json netCDF::netcdf)
+  PRIVATE $<BUILD_INTERFACE:ghpf_build_flags> yaml-cpp PNG::PNG netCDF::netcdf
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -18,4 +18,5 @@ add_library(ghpf_render
   volume_picture.cpp
 )
 add_library(ghpf::render ALIAS ghpf_render)
-target_link_libraries(ghpf_render PUBLIC ghpf_core ghpf_io PRIVATE ghpf_build_flags)
+set_target_properties(ghpf_render PROPERTIES EXPORT_NAME render)
+target_link_libraries(ghpf_render PUBLIC ghpf_core ghpf_io PRIVATE $<BUILD_INTERFACE:ghpf_build_flags>)

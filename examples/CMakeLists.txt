@@ -19,7 +19,7 @@ if(GHPF_BUILD_TESTS)
                      --start=-0.75,-0.35 --goal=0.75,-0.35
                      --out ${CMAKE_CURRENT_BINARY_DIR}/plan_nav2.png)
     set_tests_properties(example.python_plan_nav2 PROPERTIES
-                         ENVIRONMENT "PYTHONPATH=${GHPF_PYTHON_MODULE_DIR};MPLBACKEND=Agg"
+                         ENVIRONMENT "PYTHONPATH=${GHPF_PYTHON_MODULE_DIR};MPLBACKEND=Agg;OMP_NUM_THREADS=1"
                          PASS_REGULAR_EXPRESSION "wrote .*plan_nav2.png" TIMEOUT 60)
   endif()
 endif()

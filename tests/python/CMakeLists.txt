@@ -11,8 +11,10 @@ endif()
 
 set(files test_arrays.py test_errors.py test_interrupt.py test_plan.py test_solve.py
           test_stubs.py)
+# One OpenMP thread: these test the bindings (the C++ suites test the threaded solver), and on a
+# busy machine spinning OpenMP workers made small solves here 20x slower (docs/python.md).
 set(env "PYTHONPATH=${GHPF_PYTHON_MODULE_DIR}" "GHPF_REPO=${PROJECT_SOURCE_DIR}"
-        "PYTHONDONTWRITEBYTECODE=1")
+        "PYTHONDONTWRITEBYTECODE=1" "OMP_NUM_THREADS=1")
 if(TARGET ghpf)
   list(APPEND env "GHPF_CLI=$<TARGET_FILE:ghpf>")
 endif()

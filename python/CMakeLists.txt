@@ -42,12 +42,15 @@ set_target_properties(ghpf_core ghpf_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 pybind11_add_module(ghpf_python MODULE NO_EXTRAS
   src/module.cpp
   src/arrays.cpp
+  src/drift.cpp
   src/errors.cpp
   src/maps.cpp
   src/metrics.cpp
+  src/plan_options.cpp
   src/results.cpp
   src/solve.cpp
   src/solve_guard.cpp
+  src/volume.cpp
 )
 set_target_properties(ghpf_python PROPERTIES OUTPUT_NAME ghpf
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ghpf_module)

@@ -212,3 +212,176 @@ def trace(
 
 def policy(potential: Potential, points: Optional[npt.ArrayLike] = None) -> npt.NDArray[np.float64]:
     """u = -grad V in 1/m: (ny, nx, 2) at cell centres, or (N, 2) at (N, 2) points (metres)."""
+
+# ---- drift (section IV, eq. 13-17) -----------------------------------------------------------
+
+def uniform_drift(
+    p: FitnessLike,
+    velocity: Tuple[float, float],
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> npt.NDArray[np.float64]:
+    """(ny, nx, 2) drift, m/s (east, north), the same everywhere on p's grid."""
+
+def vortex_drift(
+    p: FitnessLike,
+    rotation: str = "ccw",
+    strength: float = 1.0,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> npt.NDArray[np.float64]:
+    """Solid-body rotation about the map centre; |Psi| = strength m/s on the inscribed circle."""
+
+def random_drift(
+    p: FitnessLike,
+    seed: int,
+    correlation: float = 0.0,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> npt.NDArray[np.float64]:
+    """Smoothed noise, largest |Psi| 1 m/s; correlation length in metres (<= 0: default)."""
+
+class DriftReport:
+    """The outer (Picard) iteration of eq. (17)."""
+    outer_iterations: int
+    residual: float
+    change: float
+    converged: bool
+    linear_solves: int
+    linear_iterations: int
+    @property
+    def history(self) -> list[dict]: ...
+
+class DriftPlanResult:
+    """plan_drift's answer."""
+    @property
+    def aware(self) -> PlanResult: ...  # on the drift-aware field
+    @property
+    def blind(self) -> PlanResult: ...  # on the plain GHPF
+    @property
+    def utility(self) -> npt.NDArray[np.float64]: ...  # (ny, nx) in [0, 1], read-only view
+    report: DriftReport
+
+def plan_drift(
+    p: FitnessLike,
+    start: Point,
+    goal: Point,
+    drift: npt.ArrayLike,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+    floor: float = 0.0,
+    solver: str = "mg",
+    tol: float = 1e-10,
+    abs_tol: float = 0.0,
+    max_iter: int = 0,
+    min_utility: float = 0.2,
+    damping: float = 0.5,
+    residual_tol: float = 1e-6,
+    change_tol: float = 1e-5,
+    max_outer: int = 60,
+    forcing: float = 0.1,
+    anderson_depth: int = 5,
+    progress: Progress = None,
+    step_cells: float = 0.25,
+    min_step_cells: float = 0.015625,
+    stall_cells: float = 6.0,
+    goal_radius_cells: float = 1.0,
+) -> DriftPlanResult:
+    """The drift-sensitive GHPF (eq. 17); drift (ny, nx, 2) m/s on p's grid."""
+
+# ---- volumes (3D, z up; arrays [layer k, row j, column i]) ------------------------------------
+
+Point3 = Union[Tuple[float, float, float], Sequence[float], npt.ArrayLike]
+VolumeLike = Union["Volume", npt.ArrayLike]
+
+class Volume:
+    """P in [0, 1] per voxel and where the volume lies in the world."""
+    def __init__(
+        self,
+        p: npt.ArrayLike,
+        resolution: float = 1.0,
+        origin: Tuple[float, float, float] = (0.0, 0.0, 0.0),
+    ) -> None: ...
+    @property
+    def p(self) -> npt.NDArray[np.float64]: ...  # writable (nz, ny, nx) view
+    @property
+    def kind(self) -> str: ...  # 'movingai3d', 'npy', 'vtk', 'array'
+    @property
+    def resolution(self) -> float: ...  # metres per voxel side
+    @property
+    def origin(self) -> Tuple[float, float, float]: ...  # metres
+    @property
+    def shape(self) -> Tuple[int, int, int]: ...  # (nz, ny, nx)
+    def voxel_center(self, i: int, j: int, k: int) -> Tuple[float, float, float]: ...
+
+class VolumePotential:
+    """The solved V on a volume."""
+    @property
+    def v(self) -> npt.NDArray[np.float64]: ...  # read-only (nz, ny, nx) view
+    @property
+    def state(self) -> npt.NDArray[np.uint8]: ...
+    @property
+    def start_voxel(self) -> Tuple[int, int, int]: ...
+    @property
+    def goal_voxel(self) -> Tuple[int, int, int]: ...
+    unknowns: int
+    forbidden_voxels: int
+    excluded_voxels: int
+    report: SolveReport
+
+class VolumePlanResult:
+    """plan_volume's answer."""
+    @property
+    def path(self) -> npt.NDArray[np.float64]: ...  # read-only (N, 3) view, metres
+    @property
+    def reached_goal(self) -> bool: ...
+    metrics: PathMetrics
+    @property
+    def report(self) -> SolveReport: ...
+    @property
+    def potential(self) -> VolumePotential: ...
+
+def load_volume(
+    path: Union[str, PathLike],
+    format: str = "auto",
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float, float]] = None,
+) -> Volume:
+    """MovingAI .3dmap, 3D .npy or VTK structured points."""
+
+def solve_volume(
+    p: VolumeLike,
+    start: Point3,
+    goal: Point3,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float, float]] = None,
+    floor: float = 0.0,
+    solver: str = "mg",
+    tol: float = 1e-10,
+    abs_tol: float = 0.0,
+    max_iter: int = 0,
+    progress: Progress = None,
+) -> VolumePotential: ...
+def plan_volume(
+    p: VolumeLike,
+    start: Point3,
+    goal: Point3,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float, float]] = None,
+    floor: float = 0.0,
+    solver: str = "mg",
+    tol: float = 1e-10,
+    abs_tol: float = 0.0,
+    max_iter: int = 0,
+    progress: Progress = None,
+    step_cells: float = 0.25,
+    min_step_cells: float = 0.015625,
+    stall_cells: float = 6.0,
+    goal_radius_cells: float = 1.0,
+) -> VolumePlanResult: ...

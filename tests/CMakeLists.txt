@@ -36,6 +36,8 @@ endif()
 if(GHPF_PYTHON_BUILT)
   add_subdirectory(python)
 endif()
-if(GHPF_INSTALL)
+# The installed-package test runs in the Release tree; a sanitizer tree's archives would need
+# the sanitizer runtimes in every consumer (tests/package passes them, but CI runs it in Release).
+if(GHPF_INSTALL AND NOT GHPF_SANITIZE)
   add_subdirectory(package)
 endif()

@@ -2,6 +2,7 @@
 #include "arrays.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <type_traits>
 
@@ -52,14 +53,21 @@ py::array points_view(const std::vector<Vec2>& points, py::handle owner) {
   return a;
 }
 
-py::array take_vec2_field(Field<Vec2>&& field) {
-  auto* owned = new Field<Vec2>(std::move(field));
-  const py::capsule owner(owned, [](void* f) { delete static_cast<Field<Vec2>*>(f); });
-  const py::ssize_t nx = ssize(owned->nx());
-  const py::ssize_t ny = ssize(owned->ny());
+py::array vec2_field_view(Field<Vec2>& field, py::handle owner, bool writable) {
+  const py::ssize_t nx = ssize(field.nx());
+  const py::ssize_t ny = ssize(field.ny());
   const auto d = static_cast<py::ssize_t>(sizeof(double));
-  return py::array(py::dtype::of<double>(), {ny, nx, py::ssize_t{2}}, {nx * 2 * d, 2 * d, d},
-                   &owned->storage().front().x, owner);
+  py::array a(py::dtype::of<double>(), {ny, nx, py::ssize_t{2}}, {nx * 2 * d, 2 * d, d},
+              &field.storage().front().x, owner);
+  if (!writable) make_read_only(a);
+  return a;
+}
+
+py::array take_vec2_field(Field<Vec2>&& field) {
+  auto owned = std::make_unique<Field<Vec2>>(std::move(field));
+  const py::capsule owner(owned.get(), [](void* f) { delete static_cast<Field<Vec2>*>(f); });
+  Field<Vec2>& f = *owned.release();  // the capsule owns it now
+  return vec2_field_view(f, owner, true);
 }
 
 std::vector<Vec2> points_from(const py::handle& array, const char* what) {

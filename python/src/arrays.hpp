@@ -22,7 +22,10 @@ py::array field_view(Field<T>& field, py::handle owner, bool writable);
 /// A read-only (N, 2) float64 array over world points; `owner` holds them.
 py::array points_view(const std::vector<Vec2>& points, py::handle owner);
 
-/// A writable (ny, nx, 2) float64 array that takes over a vector field ([..., 0] = x component).
+/// An (ny, nx, 2) float64 array over a vector field ([..., 0] = x component); `owner` holds it.
+py::array vec2_field_view(Field<Vec2>& field, py::handle owner, bool writable);
+
+/// A writable (ny, nx, 2) float64 array that takes over a vector field.
 py::array take_vec2_field(Field<Vec2>&& field);
 
 /// Points from an (N, 2) array-like of world metres (a copy: paths are small).

@@ -17,4 +17,10 @@ void bind_results(pybind11::module_& m);
 /// ghpf.solve, plan, policy, trace and their result types.
 void bind_solve(pybind11::module_& m);
 
+/// ghpf.plan_drift, the drift generators and DriftPlanResult (section IV).
+void bind_drift(pybind11::module_& m);
+
+/// ghpf.Volume, load_volume, solve_volume, plan_volume (3D, z up).
+void bind_volume(pybind11::module_& m);
+
 }  // namespace ghpf::python

@@ -20,4 +20,6 @@ PYBIND11_MODULE(ghpf, m) {
   ghpf::python::bind_metrics(m);
   ghpf::python::bind_results(m);
   ghpf::python::bind_solve(m);
+  ghpf::python::bind_drift(m);
+  ghpf::python::bind_volume(m);
 }

@@ -10,62 +10,13 @@
 #include "ghpf/error.hpp"
 #include "ghpf/planner.hpp"
 #include "maps.hpp"
+#include "plan_options.hpp"
 #include "solve_guard.hpp"
 
 namespace ghpf::python {
 namespace {
 
 using Pair = std::pair<double, double>;
-
-void require_positive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw Error(ErrorCode::kUsage,
-                std::string(name) + " must be a positive number, got " + std::to_string(value));
-  }
-}
-
-PotentialOptions potential_options(double floor, const std::string& solver, double tol,
-                                   double abs_tol, int max_iter) {
-  require_positive(tol, "tol");
-  if (!(abs_tol >= 0.0) || !std::isfinite(abs_tol)) {
-    throw Error(ErrorCode::kUsage, "abs_tol must be a number >= 0");
-  }
-  if (max_iter < 0) throw Error(ErrorCode::kUsage, "max_iter must be >= 0 (0 = solver default)");
-  make_solver(solver);  // an unknown name fails here, before any work
-  PotentialOptions o;
-  o.floor = floor;  // solve_potential checks [0, 1]
-  o.solver = solver;
-  o.solver_params.rel_tol = tol;
-  o.solver_params.abs_tol = abs_tol;
-  o.solver_params.max_iterations = max_iter;
-  return o;
-}
-
-TraceOptions trace_options(double step_cells, double min_step_cells, double stall_cells,
-                           double goal_radius_cells) {
-  require_positive(step_cells, "step_cells");
-  require_positive(min_step_cells, "min_step_cells");
-  require_positive(stall_cells, "stall_cells");
-  require_positive(goal_radius_cells, "goal_radius_cells");
-  return {step_cells, min_step_cells, stall_cells, goal_radius_cells};
-}
-
-/// Runs `work` with the GIL released under `guard`; a Python exception that stopped it wins
-/// over the solver's own error.
-template <class Work>
-auto guarded(SolveGuard& guard, Work&& work) {
-  try {
-    auto result = [&] {
-      py::gil_scoped_release release;
-      return work(guard.control());
-    }();
-    guard.raise_pending();
-    return result;
-  } catch (const Error&) {
-    guard.raise_pending();
-    throw;
-  }
-}
 
 Potential solve(const py::handle& p, const py::handle& start, const py::handle& goal,
                 std::optional<double> resolution, std::optional<Pair> origin, double floor,

@@ -10,6 +10,8 @@
 #include <optional>
 #include <stop_token>
 
+#include "ghpf/error.hpp"
+
 #include "ghpf/solver.hpp"
 
 namespace ghpf::python {
@@ -41,5 +43,22 @@ class SolveGuard {
   std::stop_source stop_;
   SolveControl control_;
 };
+
+/// Runs `work(control)` with the GIL released under `guard`; a Python exception that stopped it
+/// wins over the solver's own error.
+template <class Work>
+auto guarded(SolveGuard& guard, Work&& work) {
+  try {
+    auto result = [&] {
+      py::gil_scoped_release release;
+      return work(guard.control());
+    }();
+    guard.raise_pending();
+    return result;
+  } catch (const Error&) {
+    guard.raise_pending();
+    throw;
+  }
+}
 
 }  // namespace ghpf::python

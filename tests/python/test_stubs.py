@@ -19,7 +19,7 @@ def test_stub_names_match_the_module():
     tree = stub_tree()
     stubbed = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
     public = {n for n in dir(ghpf) if not n.startswith("_")}
-    assert stubbed - {"Point", "FitnessLike", "Progress"} == public
+    assert stubbed == public
 
 
 def test_stub_functions_take_the_module_keywords():

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: Apache-2.0
+// Keyword options of solve/plan/plan_drift, checked, as the library's option structs.
+#pragma once
+
+#include <string>
+
+#include "ghpf/path.hpp"
+#include "ghpf/potential.hpp"
+
+namespace ghpf::python {
+
+/// Error(kUsage) unless value is a finite number > 0; the message names the keyword.
+void require_positive(double value, const char* name);
+
+/// floor, solver, tol, abs_tol, max_iter: checked (an unknown solver fails before any work).
+PotentialOptions potential_options(double floor, const std::string& solver, double tol,
+                                   double abs_tol, int max_iter);
+
+/// The tracer's step_cells, min_step_cells, stall_cells, goal_radius_cells, all > 0.
+TraceOptions trace_options(double step_cells, double min_step_cells, double stall_cells,
+                           double goal_radius_cells);
+
+}  // namespace ghpf::python

@@ -1,0 +1,48 @@
+# SPDX-License-Identifier: Apache-2.0
+# Volumes (3D): ghpf.Volume, solve_volume, plan_volume against answers computed here.
+import numpy as np
+import pytest
+
+import ghpf
+
+
+def test_column_is_linear():
+    # A 1 x 1 x 9 column with uniform P: V falls by 1/8 per voxel from the bottom to the top.
+    p = np.ones((9, 1, 1))
+    pot = ghpf.solve_volume(p, (0.5, 0.5, 0.5), (0.5, 0.5, 8.5), tol=1e-13)
+    assert pot.v.shape == (9, 1, 1) and pot.start_voxel == (0, 0, 0)
+    np.testing.assert_allclose(pot.v[:, 0, 0], np.linspace(1.0, 0.0, 9), atol=1e-10)
+
+
+def test_volume_is_a_view_and_placed():
+    vol = ghpf.Volume(np.ones((4, 5, 6)), resolution=0.5, origin=(1.0, 2.0, 3.0))
+    assert vol.shape == (4, 5, 6) and vol.kind == "array" and vol.origin == (1.0, 2.0, 3.0)
+    assert vol.voxel_center(0, 0, 0) == pytest.approx((1.25, 2.25, 3.25))
+    vol.p[2, :, 3] = 0.0
+    assert np.shares_memory(vol.p, vol.p) and vol.p[2, 0, 3] == 0.0
+
+
+def test_plan_over_a_wall():
+    p = np.ones((6, 8, 10))
+    p[:5, :, 5] = 0.0  # a wall with a gap in the top layer
+    r = ghpf.plan_volume(p, (1.5, 4.5, 1.5), (8.5, 4.5, 1.5))
+    path = r.path
+    assert r.reached_goal and path.shape[1] == 3 and not path.flags.writeable
+    np.testing.assert_allclose(path[0], (1.5, 4.5, 1.5))
+    # x in [5, 6) is the wall below z = 5: the path crosses it in the top layer only.
+    crossing = path[(path[:, 0] >= 5.0) & (path[:, 0] < 6.0)]
+    assert len(crossing) > 0 and np.all(crossing[:, 2] >= 5.0)
+    seg = np.linalg.norm(np.diff(path, axis=0), axis=1).sum()
+    assert r.metrics.length == pytest.approx(seg, rel=1e-12)
+    assert r.potential.state.shape == (6, 8, 10) and r.report.converged
+
+
+def test_volume_errors():
+    with pytest.raises(ghpf.InvalidProblemError, match="forbidden"):
+        p = np.ones((3, 3, 3))
+        p[1, 1, 1] = 0.0
+        ghpf.solve_volume(p, (1.5, 1.5, 1.5), (0.5, 0.5, 0.5))
+    with pytest.raises(ghpf.UsageError, match=r"\(x, y, z\)"):
+        ghpf.solve_volume(np.ones((3, 3, 3)), (0.5, 0.5), (2.5, 2.5, 2.5))
+    with pytest.raises(ghpf.FormatError, match="3D array"):
+        ghpf.Volume(np.ones((3, 3)))

@@ -6,7 +6,17 @@ include(CMakePackageConfigHelpers)
 set(GHPF_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ghpf
     CACHE STRING "Where ghpfConfig.cmake goes, relative to the prefix")
 
-install(TARGETS ghpf_core ghpf_io ghpf_render EXPORT ghpfTargets
+set(libraries ghpf_core ghpf_io ghpf_render)
+if(TARGET ghpf_maptools)
+  list(APPEND libraries ghpf_maptools)
+endif()
+# The static core links hypre (and MPI) through this interface target when built with them.
+if(GHPF_USES_HYPRE)
+  list(APPEND libraries ghpf_hypre_deps)
+else()
+  set(GHPF_USES_HYPRE OFF)
+endif()
+install(TARGETS ${libraries} EXPORT ghpfTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
@@ -35,6 +45,10 @@ install(FILES ${PROJECT_BINARY_DIR}/ghpfConfig.cmake ${PROJECT_BINARY_DIR}/ghpfC
 set(openmp "")
 if(GHPF_USES_OPENMP)
   set(openmp " ${OpenMP_CXX_FLAGS}")
+endif()
+if(GHPF_USES_HYPRE)
+  list(JOIN MPI_CXX_LIBRARIES " " mpi_libraries)
+  string(APPEND openmp " ${HYPRE_LIBRARY} ${mpi_libraries}")
 endif()
 get_target_property(core_type ghpf_core TYPE)
 if(core_type STREQUAL "STATIC_LIBRARY")

@@ -63,6 +63,7 @@ if(GHPF_HAVE_HYPRE)
     hypre/boomeramg_solver.cpp)
   target_include_directories(ghpf_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(ghpf_core PRIVATE ghpf_hypre_deps)
+  set(GHPF_USES_HYPRE ON PARENT_SCOPE)  # the installed package must find hypre and MPI too
   target_compile_definitions(ghpf_core PRIVATE GHPF_HAVE_HYPRE=1)
 endif()
 

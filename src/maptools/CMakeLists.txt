@@ -11,4 +11,5 @@ add_library(ghpf_maptools
   terrain.cpp
 )
 add_library(ghpf::maptools ALIAS ghpf_maptools)
-target_link_libraries(ghpf_maptools PUBLIC ghpf_core PRIVATE ghpf_build_flags)
+set_target_properties(ghpf_maptools PROPERTIES EXPORT_NAME maptools)
+target_link_libraries(ghpf_maptools PUBLIC ghpf_core PRIVATE $<BUILD_INTERFACE:ghpf_build_flags>)

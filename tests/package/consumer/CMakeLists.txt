@@ -9,7 +9,7 @@ set(GHPF_EXAMPLE_SOURCE "" CACHE FILEPATH "examples/cpp/minimal_plan.cpp of the 
 set(GHPF_TEST_MAP "" CACHE FILEPATH "a nav2 map to plan on")
 
 find_package(ghpf ${GHPF_REQUIRED_VERSION} CONFIG REQUIRED)
-foreach(target ghpf::core ghpf::io ghpf::render)
+foreach(target ghpf::core ghpf::io ghpf::render ghpf::maptools)
   if(NOT TARGET ${target})
     message(FATAL_ERROR "the installed package has no ${target}")
   endif()

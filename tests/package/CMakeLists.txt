@@ -5,7 +5,7 @@
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
 add_test(NAME package.install
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${prefix}
-                 -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+                 -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DCONSUMER_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_fresh.cmake)
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP ghpf_installed TIMEOUT 120)
 

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # cmake -DBUILD_DIR=... -DPREFIX=... -DLIBDIR=lib -P install_fresh.cmake: `cmake --install` into an empty
 # PREFIX, so nothing from an earlier install can make the consumer build pass.
-file(REMOVE_RECURSE "${PREFIX}")
+# and a fresh consumer build (pkg_check_modules caches what it found)
+file(REMOVE_RECURSE "${PREFIX}" "${CONSUMER_DIR}")
 execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}"
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

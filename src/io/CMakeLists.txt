@@ -37,7 +37,7 @@ add_library(ghpf_io
 add_library(ghpf::io ALIAS ghpf_io)
 set_target_properties(ghpf_io PROPERTIES EXPORT_NAME io)
 # A static ghpf_io hands yaml-cpp and libpng on to the final link (cmake/ghpfConfig.cmake.in
-# finds them); the header-only JSON library and the build flags stay in this tree.
+# finds them, and netCDF); the header-only JSON library and the build flags stay in this tree.
 target_link_libraries(ghpf_io
   PUBLIC ghpf_core
   PRIVATE $<BUILD_INTERFACE:ghpf_build_flags> yaml-cpp PNG::PNG netCDF::netcdf

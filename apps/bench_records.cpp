@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "bench_records.hpp"
+#include "report_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,22 +8,6 @@
 #include <limits>
 
 namespace ghpf::cli {
-
-namespace {
-
-using Json = nlohmann::ordered_json;
-
-Json number(double value) {
-  return std::isfinite(value) ? Json(value) : Json(nullptr);
-}
-
-std::string format(const char* pattern, auto... values) {
-  char buffer[512];
-  std::snprintf(buffer, sizeof buffer, pattern, values...);
-  return buffer;
-}
-
-}  // namespace
 
 std::vector<BenchRecord> records_of(const std::string& suite, const std::string& map,
                                     std::size_t problem,

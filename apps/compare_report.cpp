@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "compare_report.hpp"
+#include "report_format.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,18 +9,6 @@
 
 namespace ghpf::cli {
 namespace {
-
-using Json = nlohmann::ordered_json;
-
-std::string format(const char* pattern, auto... values) {
-  char buffer[512];
-  std::snprintf(buffer, sizeof buffer, pattern, values...);
-  return buffer;
-}
-
-Json number(double value) {
-  return std::isfinite(value) ? Json(value) : Json(nullptr);
-}
 
 std::string name_of(const baselines::PlannerRun& r) {
   return r.mode == "fresh" ? r.planner : r.planner + " (" + r.mode + ")";

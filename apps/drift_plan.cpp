@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "drift_plan.hpp"
+#include "report_format.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -16,11 +17,6 @@ namespace ghpf::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
-
-Json number(double v) {
-  return std::isfinite(v) ? Json(v) : Json(nullptr);
-}
 
 bool is_generator(const std::string& spec) {
   for (const char* head : {"uniform:", "vortex:", "random:"}) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "plan_report.hpp"
+#include "report_format.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -9,24 +10,6 @@
 
 namespace ghpf::cli {
 namespace {
-
-using Json = nlohmann::ordered_json;
-
-std::string format(const char* pattern, auto... values) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, pattern, values...);
-  return buffer;
-}
-
-// Metres with as many decimals as a reader can use: 123.4 m but 0.85 m.
-std::string metres(double value) {
-  if (!std::isfinite(value)) return format("%g m", value);
-  return format(std::fabs(value) >= 10.0 ? "%.1f m" : "%.2f m", value);
-}
-
-Json number(double value) {
-  return std::isfinite(value) ? Json(value) : Json(nullptr);
-}
 
 Json endpoint_json(const Endpoint& e) {
   return {{"x", e.point.x}, {"y", e.point.y}, {"cell", {e.cell.i, e.cell.j}}};

@@ -139,6 +139,41 @@ std::size_t aggregate_nodes(const G& g, bool similar_scale, std::vector<Index>& 
   return count;
 }
 
+/// Pairwise aggregation (Notay's matching, without the block constraint): each node, in order,
+/// pairs with the unpaired neighbour it couples to most among those strong both ways (the
+/// strength test of aggregate_nodes); a node without one stays alone. Every active node gets an
+/// aggregate (none is eliminated). Used twice in a row where the block aggregation stalls (white
+/// noise P leaves chains that no 2 x 2 block holds: the levels shrink by only 10-25 % and the
+/// K-cycle, which visits level l 2^l times, then costs more on the deep levels than on level 1).
+template <class G>
+std::size_t pair_nodes(const G& g, std::vector<Index>& agg) {
+  const std::size_t n = g.size();
+  std::vector<float> strongest(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!g.active(i)) continue;
+    double s = 0.0;
+    g.couplings(i, [&](std::size_t, double c) { s = std::max(s, c); });
+    strongest[i] = static_cast<float>(s);
+  }
+  agg.assign(n, kNoAggregate);
+  Index count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!g.active(i) || agg[i] != kNoAggregate) continue;
+    double best = 0.0;
+    std::size_t pick = n;
+    g.couplings(i, [&](std::size_t j, double c) {
+      if (agg[j] == kNoAggregate && j != i && c > best && c >= kStrength * strongest[i]) {
+        best = c;
+        pick = j;
+      }
+    });
+    agg[i] = count;
+    if (pick != n) agg[pick] = count;
+    ++count;
+  }
+  return count;
+}
+
 /// The next level's Galerkin operator (see coarsen in mg_levels.hpp).
 template <class G>
 Level galerkin(const G& g, const std::vector<Index>& agg, std::size_t nc) {

@@ -7,6 +7,10 @@
 #include "ghpf/error.hpp"
 #include "mg_galerkin.hpp"
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace ghpf::detail::mg {
 
 namespace {
@@ -49,6 +53,10 @@ std::size_t aggregate(Level& l, bool similar_scale) {
   return aggregate_nodes(CsrGraph{l}, similar_scale, l.aggregate);
 }
 
+std::size_t pair(Level& l) {
+  return pair_nodes(CsrGraph{l}, l.aggregate);
+}
+
 Level coarsen(const Level& f, std::size_t nc) {
   return galerkin(CsrGraph{f}, f.aggregate, nc);
 }
@@ -67,13 +75,46 @@ void multiply(const Level& l, std::span<const float> x, std::span<float> y) {
   }
 }
 
-void gauss_seidel(const Level& l, std::span<const float> b, std::span<float> x, bool forward) {
-  const std::size_t n = l.n;
-  for (std::size_t step = 0; step < n; ++step) {
-    const std::size_t i = forward ? step : n - 1 - step;
+namespace {
+
+// Gauss-Seidel over rows [begin, end) in the given direction; columns outside the range are
+// read from `outside` (the values before the sweep), so two threads never touch one entry.
+void gauss_seidel_rows(const Level& l, std::span<const float> b, std::span<float> x,
+                       std::span<const float> outside, std::size_t begin, std::size_t end,
+                       bool forward) {
+  for (std::size_t step = begin; step < end; ++step) {
+    const std::size_t i = forward ? step : begin + end - 1 - step;
     float s = b[i];
-    for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) s -= l.val[k] * x[l.col[k]];
+    for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) {
+      const Index j = l.col[k];
+      s -= l.val[k] * (j >= begin && j < end ? x[j] : outside[j]);
+    }
     x[i] = s * l.inv_diag[i];
+  }
+}
+
+}  // namespace
+
+void gauss_seidel(Level& l, std::span<const float> b, std::span<float> x, bool forward) {
+  const std::size_t n = l.n;
+  int threads = 1;
+#if defined(_OPENMP)
+  if (n > kParallelMin) threads = omp_get_max_threads();
+#endif
+  if (threads <= 1) {
+    gauss_seidel_rows(l, b, x, x, 0, n, forward);
+    return;
+  }
+  // Hybrid Gauss-Seidel (as hypre's default relaxation): Gauss-Seidel inside each thread's
+  // contiguous block of rows, Jacobi across the block borders. The forward and the backward
+  // sweep stay each other's adjoint, so the K-cycle remains a symmetric preconditioner.
+  l.frozen.resize(n);
+  std::copy(x.begin(), x.end(), l.frozen.begin());
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t count = static_cast<std::size_t>(threads);
+    gauss_seidel_rows(l, b, x, l.frozen, n * t / count, n * (t + 1) / count, forward);
   }
 }
 

@@ -34,6 +34,7 @@ struct Level {
   std::vector<Index> aggregate;          ///< node -> node of the next level, or kNoAggregate
   /// rhs/sol hold this level's coarse problem; the rest is K-cycle scratch.
   std::vector<float> rhs, sol, r, c1, v1, c2, v2, rt;
+  std::vector<float> frozen;  ///< x before a threaded Gauss-Seidel sweep
 
   /// Sets inv_diag from the couplings and extra, and sizes the vectors.
   void prepare();
@@ -44,6 +45,9 @@ struct Level {
 /// where strength alone leaves a level that barely shrinks).
 std::size_t aggregate(Level& l, bool similar_scale);
 
+/// Pairwise aggregation of `l` without blocks (fills l.aggregate); returns the aggregate count.
+std::size_t pair(Level& l);
+
 /// The Galerkin operator P^T A P of the next level: piecewise-constant on aggregates, and the
 /// exact elimination (Schur complement) of every node without an aggregate.
 Level coarsen(const Level& f, std::size_t nc);
@@ -51,8 +55,9 @@ Level coarsen(const Level& f, std::size_t nc);
 /// y = A x.
 void multiply(const Level& l, std::span<const float> x, std::span<float> y);
 
-/// One Gauss-Seidel sweep for A x = b, forward or backward.
-void gauss_seidel(const Level& l, std::span<const float> b, std::span<float> x, bool forward);
+/// One Gauss-Seidel sweep for A x = b, forward or backward (hybrid across threads on large
+/// levels: Jacobi between the threads' row blocks).
+void gauss_seidel(Level& l, std::span<const float> b, std::span<float> x, bool forward);
 
 /// rc = P^T r: r of each node to its aggregate; an eliminated node's share to its neighbours'.
 void restrict_to(const Level& f, std::span<const float> r, std::span<float> rc);

@@ -10,6 +10,7 @@
 // shapes the search directions, never the accuracy of the answer.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "cg_solver.hpp"
@@ -25,6 +26,9 @@ namespace {
 constexpr std::size_t kCoarsestSize = 300;  // solved directly (dense Cholesky)
 constexpr double kKcycleTolerance = 0.25;   // skip the second Krylov step below this ratio
 constexpr double kStalled = 0.9;            // coarse/fine size ratio that counts as no progress
+// Coarse/fine size ratio above which the K-cycle's 2^l visits of level l outgrow its shrinking:
+// the level is coarsened by double pairwise aggregation instead, if that shrinks it more.
+constexpr double kSlow = 0.5;
 constexpr int kMaxLevels = 40;
 constexpr std::size_t kParallelMin = 32768;
 
@@ -45,16 +49,37 @@ class AggregationMultigrid final : public Preconditioner {
     while (levels_.back().n > kCoarsestSize && static_cast<int>(levels_.size()) < kMaxLevels) {
       mg::Level& f = levels_.back();
       std::size_t nc = mg::aggregate(f, false);
-      if (nc > kStalled * static_cast<double>(f.n)) nc = mg::aggregate(f, true);
-      if (nc == 0 || nc > kStalled * static_cast<double>(f.n)) break;
-      mg::Level c = mg::coarsen(f, nc);
-      c.prepare();
-      levels_.push_back(std::move(c));
+      const bool similar = nc > kStalled * static_cast<double>(f.n);
+      if (similar) nc = mg::aggregate(f, true);
+      std::optional<mg::Level> c;
+      if (nc > kSlow * static_cast<double>(f.n)) c = double_pairwise(f, nc, similar);
+      if (!c) {
+        if (nc == 0 || nc > kStalled * static_cast<double>(f.n)) break;
+        c = mg::coarsen(f, nc);
+      }
+      c->prepare();
+      levels_.push_back(std::move(*c));
     }
     levels_.back().aggregate.clear();
     // Where coarsening stalls above the dense size (not met on the benchmark maps), the
     // coarsest level is solved iteratively instead.
     if (levels_.back().n <= kCoarsestSize) coarsest_.factor(levels_.back());
+  }
+
+  // Two rounds of pairwise aggregation of f (f.aggregate composed to map f straight to the
+  // result), kept only if they shrink the level more than the block aggregation's nc did;
+  // otherwise f.aggregate is restored for nc.
+  static std::optional<mg::Level> double_pairwise(mg::Level& f, std::size_t nc, bool similar) {
+    const std::size_t n1 = mg::pair(f);
+    mg::Level mid = mg::coarsen(f, n1);
+    const std::size_t n2 = mg::pair(mid);
+    if (n2 >= nc) {
+      mg::aggregate(f, similar);
+      return std::nullopt;
+    }
+    mg::Level c = mg::coarsen(mid, n2);
+    for (auto& a : f.aggregate) a = mid.aggregate[a];
+    return c;
   }
 
   void apply(std::span<const double> r, std::span<double> z) override {
@@ -77,6 +102,7 @@ class AggregationMultigrid final : public Preconditioner {
     mg::gauss_seidel(l, b, x, true);
     mg::multiply(l, x, l.r);
     const std::size_t n = l.n;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t i = 0; i < n; ++i) l.r[i] = b[i] - l.r[i];
     mg::restrict_to(l, l.r, c.rhs);
     coarse_solve(lv + 1);
@@ -107,12 +133,14 @@ class AggregationMultigrid final : public Preconditioner {
     const double a1 = alpha1 / rho1;
     double rt2 = 0.0;
     double rhs2 = 0.0;
+#pragma omp parallel for reduction(+ : rt2, rhs2) schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) {
       l.rt[k] = static_cast<float>(l.rhs[k] - a1 * l.v1[k]);
       rt2 += static_cast<double>(l.rt[k]) * l.rt[k];
       rhs2 += static_cast<double>(l.rhs[k]) * l.rhs[k];
     }
     if (rt2 <= kKcycleTolerance * kKcycleTolerance * rhs2) {
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
       for (std::size_t k = 0; k < n; ++k) l.sol[k] = static_cast<float>(a1 * l.c1[k]);
       return;
     }
@@ -123,11 +151,13 @@ class AggregationMultigrid final : public Preconditioner {
     const double alpha2 = dot(l.c2, l.rt);
     const double rho2 = beta - gamma * gamma / rho1;
     if (!(rho2 > 0.0)) {
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
       for (std::size_t k = 0; k < n; ++k) l.sol[k] = static_cast<float>(a1 * l.c1[k]);
       return;
     }
     const double w1 = a1 - gamma * alpha2 / (rho1 * rho2);
     const double w2 = alpha2 / rho2;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) l.sol[k] = static_cast<float>(w1 * l.c1[k] + w2 * l.c2[k]);
   }
 

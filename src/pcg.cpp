@@ -39,7 +39,7 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
   const int max_iterations =
       params.max_iterations > 0 ? params.max_iterations : default_max_iterations;
 
-  std::vector<double> r(n), z(n), p(n), q(n), r_old(n);
+  std::vector<double> r(n), z(n), p(n), q(n);
   const double b_norm = norm_unknowns(a, b);
   residual(a, b, x, r);
   double r_norm = norm_unknowns(a, r);
@@ -65,7 +65,6 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
     const double pq = dot(p, q);
     if (!(pq > 0.0)) break;  // breakdown: p has no energy left (converged to rounding)
     const double alpha = rz / pq;
-    std::copy(r.begin(), r.end(), r_old.begin());
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       x[k] += a.unknown[k] ? alpha * p[k] : 0.0;
@@ -86,15 +85,16 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
       continue;
     }
     m.apply(r, z);
-    // Flexible CG (Polak-Ribiere beta) stays correct when the preconditioner varies.
+    // Flexible CG (Polak-Ribiere beta) stays correct when the preconditioner varies:
+    // beta = z.(r - r_old) / rz, and r - r_old = -alpha q, so no copy of the old r is kept.
     double rz_new = 0.0;
-    double zr_old = 0.0;
-#pragma omp parallel for reduction(+ : rz_new, zr_old) schedule(static)
+    double zq = 0.0;
+#pragma omp parallel for reduction(+ : rz_new, zq) schedule(static)
     for (std::size_t k = 0; k < n; ++k) {
       rz_new += z[k] * r[k];
-      zr_old += z[k] * r_old[k];
+      zq += z[k] * q[k];
     }
-    const double beta = (rz_new - zr_old) / rz;
+    const double beta = -alpha * zq / rz;
     rz = rz_new;
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) p[k] = z[k] + beta * p[k];

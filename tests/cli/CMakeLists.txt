@@ -219,9 +219,11 @@ ghpf_cli_test(not_converged EXIT 9 ARGS plan --map ${yaml} ${ok_ends} --solver c
   --path p.json ABSENT p.json STDERR "did not converge")
 find_program(GHPF_TIMEOUT_PROGRAM timeout)
 if(GHPF_TIMEOUT_PROGRAM)
-  # SIGINT after 0.5 s, mid-solve; --preserve-status passes ghpf's own exit code through.
+  # SIGINT after 1.5 s, mid-solve (this CG solve takes 4-9 s on the 2-core machines; 0.5 s
+  # could land before the handler is installed when a loaded machine is slow to load the
+  # shared libraries); --preserve-status passes ghpf's own exit code through.
   ghpf_cli_test(cancelled EXIT 10
-    WRAP ${GHPF_TIMEOUT_PROGRAM} --signal=INT --preserve-status 0.5
+    WRAP ${GHPF_TIMEOUT_PROGRAM} --signal=INT --preserve-status 1.5
     ARGS plan --map ${gen}/open_600.map --start-cell 0,0 --goal-cell 599,599 --solver cg
          --tol 1e-14 --max-iter 100000000 --png p.png ABSENT p.png)
 endif()

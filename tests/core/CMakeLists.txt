@@ -4,6 +4,7 @@ ghpf_add_test(core_tests
   test_validate.cpp
   test_solvers.cpp
   test_solvers_3d.cpp
+  test_mg_solver.cpp
   test_potential_analytic.cpp
   test_potential_properties.cpp
   test_path.cpp

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: Apache-2.0
+// The default multigrid on maps large enough to reach its large-level code: coarse levels of
+// more than 32768 nodes (threaded hybrid Gauss-Seidel) and white noise, whose block aggregation
+// stalls below level 1 (double pairwise aggregation there). The small maps of test_solvers.cpp
+// never get there.
+#include <gtest/gtest.h>
+
+#include "field_checks.hpp"
+#include "ghpf/potential.hpp"
+#include "problems.hpp"
+
+namespace ghpf {
+namespace {
+
+struct LargeCase {
+  const char* name;
+  FitnessMap p;
+};
+
+std::vector<LargeCase> large_cases() {
+  std::vector<LargeCase> out;
+  out.push_back({"white_noise", testing::white_noise_map(384, 384, 17)});
+  FitnessMap floor = testing::obstacle_map(384, 384, 23, 0.3, 1e-6, false);
+  out.push_back({"obstacles_1e-6", floor});
+  out.push_back({"obstacles_zero", testing::obstacle_map(384, 384, 29, 0.3)});
+  for (LargeCase& c : out) {
+    c.p(64, 64) = 1.0;
+    c.p(319, 319) = 1.0;
+  }
+  return out;
+}
+
+TEST(Multigrid, LargeLevelsConvergeInFewIterations) {
+  for (const LargeCase& c : large_cases()) {
+    PotentialOptions o;
+    o.solver = "mg";
+    o.solver_params.rel_tol = 1e-10;
+    const Potential pot = solve_potential(c.p, {64, 64}, {319, 319}, o);
+    EXPECT_TRUE(pot.report.converged) << c.name;
+    // Grid-independent: 11-21 on every map kind up to 2048^2 (docs/solver.md); 25 leaves room
+    // for a tighter tolerance than the benchmark's 1e-8.
+    EXPECT_LE(pot.report.iterations, 25) << c.name;
+    EXPECT_LE(testing::independent_relative_residual(c.p, pot), 2e-10) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace ghpf

@@ -10,7 +10,7 @@ namespace ghpf {
 /// Bytes of working memory a 2D plan needs per cell (map, potential, faces, solver hierarchy,
 /// policy), used to refuse maps before allocating. Measured peak: 163 bytes per cell for a
 /// 2048^2 white-noise plan (every cell an unknown) with the mg solver, the map read as a
-/// float64 .npy (docs/solver.md, "Memory"); this adds a 20 % margin.
+/// float64 .npy (docs/solver.md, "Measurements"); this adds a 20 % margin.
 inline constexpr std::uint64_t kPlanBytesPerCell = 200;
 
 /// Physical memory of this machine in bytes (0 if unknown).

@@ -37,16 +37,20 @@ message(STATUS "ghpf: Python module for ${Python3_EXECUTABLE} (${Python3_VERSION
                "NumPy ${Python3_NumPy_VERSION})")
 
 # The static ghpf libraries go into a shared module.
-set_target_properties(ghpf_core ghpf_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(ghpf_core ghpf_io ghpf_maptools ghpf_render PROPERTIES
+                      POSITION_INDEPENDENT_CODE ON)
 
 pybind11_add_module(ghpf_python MODULE NO_EXTRAS
   src/module.cpp
   src/arrays.cpp
+  src/baselines.cpp
   src/drift.cpp
   src/errors.cpp
   src/maps.cpp
+  src/maptools.cpp
   src/metrics.cpp
   src/plan_options.cpp
+  src/render.cpp
   src/results.cpp
   src/solve.cpp
   src/solve_guard.cpp
@@ -55,7 +59,8 @@ pybind11_add_module(ghpf_python MODULE NO_EXTRAS
 set_target_properties(ghpf_python PROPERTIES OUTPUT_NAME ghpf
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/ghpf_module)
 target_compile_definitions(ghpf_python PRIVATE GHPF_VERSION="${PROJECT_VERSION}")
-target_link_libraries(ghpf_python PRIVATE ghpf::core ghpf::io ghpf_build_flags)
+target_link_libraries(ghpf_python PRIVATE ghpf::core ghpf::io ghpf::maptools ghpf::render
+                                          ghpf_build_flags)
 # The stubs sit beside the module, where type checkers and IDEs look for them.
 add_custom_command(TARGET ghpf_python POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/ghpf.pyi

@@ -385,3 +385,181 @@ def plan_volume(
     stall_cells: float = 6.0,
     goal_radius_cells: float = 1.0,
 ) -> VolumePlanResult: ...
+
+# ---- baselines (`ghpf compare`): same maps, world points and metrics -------------------------
+
+class BaselinePath:
+    """A baseline planner's path, scored by evaluate_path as GHPF's is."""
+    planner: str  # 'astar', 'dstar_lite', 'fmm1', 'fmm2'
+    @property
+    def path(self) -> npt.NDArray[np.float64]:
+        """Read-only (N, 2) view, (x, y) metres, start point to goal point."""
+    @property
+    def cells(self) -> npt.NDArray[np.int32]:
+        """Read-only (M, 2) (i, j) of a grid path; (0, 2) for fast marching."""
+    cost: float  # the planner's own cost, metres of risk (eq. 5)
+    expanded: int  # cells expanded (A*, D* Lite: this call) or accepted (FMM)
+    metrics: PathMetrics
+    seconds: float
+
+def astar(
+    p: FitnessLike,
+    start: Point,
+    goal: Point,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> BaselinePath:
+    """Least-risk 8-connected cell path, no corner cutting; start/goal (x, y) metres."""
+
+class DStarLite:
+    """D* Lite: A*'s graph and costs, repaired incrementally after changes."""
+    def __init__(
+        self,
+        p: FitnessLike,
+        start: Point,
+        goal: Point,
+        *,
+        resolution: Optional[float] = None,
+        origin: Optional[Tuple[float, float]] = None,
+    ) -> None: ...
+    def plan(self) -> BaselinePath: ...
+    def update_cells(self, cells: npt.ArrayLike, fitness: Union[float, npt.ArrayLike]) -> None:
+        """cells: (K, 2) integer (i, j); fitness: P in [0, 1], one or K values."""
+    def move_start(self, start: Point) -> None:
+        """The robot is now at start, (x, y) metres."""
+    @property
+    def p(self) -> npt.NDArray[np.float64]: ...  # read-only (ny, nx) view of its current P
+    @property
+    def start(self) -> Tuple[float, float]: ...  # metres
+    @property
+    def goal(self) -> Tuple[float, float]: ...  # metres
+    @property
+    def start_cell(self) -> Tuple[int, int]: ...
+    @property
+    def goal_cell(self) -> Tuple[int, int]: ...
+
+class TravelTimes:
+    """Fast marching's T (|grad T| = 1/P): least risk to the goal point, metres."""
+    @property
+    def t(self) -> npt.NDArray[np.float64]: ...  # read-only (ny, nx) view, inf where unreached
+    @property
+    def known(self) -> npt.NDArray[np.bool_]: ...  # read-only (ny, nx): T final
+    @property
+    def goal_cell(self) -> Tuple[int, int]: ...
+    @property
+    def goal(self) -> Tuple[float, float]: ...  # metres
+    @property
+    def accepted(self) -> int: ...
+    def geodesic(self, start: Point) -> npt.NDArray[np.float64]:
+        """(N, 2) metres from start down T to the goal point."""
+
+def fast_marching(
+    p: FitnessLike,
+    goal: Point,
+    *,
+    order: int = 2,
+    exact_radius: float = 0.0,
+    stop_at: Optional[Tuple[int, int]] = None,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> TravelTimes:
+    """T from every cell centre to goal ((x, y) metres); order 1 or 2; exact_radius metres."""
+
+def fast_marching_path(
+    p: FitnessLike,
+    start: Point,
+    goal: Point,
+    *,
+    order: int = 2,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> BaselinePath:
+    """March from the goal until the start is final, then the geodesic; .cost = T(start)."""
+
+# ---- map tools (`ghpf map`): layers are float64 (ny, nx) arrays, NaN = unknown ---------------
+
+def occupancy_to_p(occupancy: npt.ArrayLike) -> npt.NDArray[np.float64]:
+    """nav_msgs/OccupancyGrid -1..100 -> 1 - occ/100, NaN for -1."""
+
+def costmap_to_p(cost: npt.ArrayLike) -> npt.NDArray[np.float64]:
+    """nav2 costs 0..255 -> 1 - cost/253, 0 for 253/254, NaN for 255."""
+
+def fill_unknown(layer: npt.ArrayLike, unknown: float = 0.5) -> npt.NDArray[np.float64]:
+    """NaN -> unknown, then checked to be a P in [0, 1]."""
+
+def blur(
+    layer: npt.ArrayLike, sigma: float, *, resolution: float = 1.0, times: int = 1
+) -> npt.NDArray[np.float64]:
+    """Gaussian blur, sigma metres on cells of resolution metres, mirrored edge."""
+
+def combine(layers: Sequence[npt.ArrayLike]) -> npt.NDArray[np.float64]:
+    """Cell-wise product of layers of one shape."""
+
+def quantise(layer: npt.ArrayLike, threshold: float = 0.5) -> npt.NDArray[np.float64]:
+    """P >= threshold -> 1, else 0; NaN stays NaN."""
+
+def white_noise(
+    shape: Tuple[int, int], seed: int, low: float = 0.0, high: float = 1.0
+) -> npt.NDArray[np.float64]:
+    """(ny, nx) uniforms on (low, high), as `ghpf map noise --seed`."""
+
+def terrain_to_p(
+    z: npt.ArrayLike,
+    *,
+    dx: float = 1.0,
+    dy: Optional[float] = None,
+    resolution: Optional[float] = None,
+    s0: float = 0.25,
+    s_max: float = 0.5,
+    levels: int = 0,
+) -> npt.NDArray[np.float64]:
+    """Elevation (metres, cells dx by dy metres) -> P = exp(-(slope/s0)^2), 0 above s_max."""
+
+class RiskLevels:
+    """Cells at or above fractions of the largest risk (Fig. 19)."""
+    @property
+    def level(self) -> npt.NDArray[np.int32]: ...  # read-only (ny, nx) view
+    @property
+    def max_risk(self) -> float: ...
+    @property
+    def fractions(self) -> list[float]: ...
+    @property
+    def thresholds(self) -> list[float]: ...
+    @property
+    def area_share(self) -> list[float]: ...
+    measure: str  # 'inverse' or 'complement'
+    def shade(self) -> npt.NDArray[np.float64]: ...
+    def path_share(self, path: npt.ArrayLike) -> list[float]:
+        """Share of an (N, 2) path's length (metres) at or above each threshold."""
+
+def risk_levels(
+    p: FitnessLike,
+    fractions: Sequence[float] = (0.85, 0.95),
+    *,
+    measure: str = "inverse",
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> RiskLevels: ...
+
+# ---- pictures (`ghpf plan --png`) --------------------------------------------------------------
+
+def draw_plan(
+    p: FitnessLike,
+    plan: Union[PlanResult, Potential, None] = None,
+    *,
+    paths: Optional[Sequence[npt.ArrayLike]] = None,
+    starts: Optional[npt.ArrayLike] = None,
+    goals: Optional[npt.ArrayLike] = None,
+    drift: Optional[npt.ArrayLike] = None,
+    size: int = 1024,
+    contours: int = 16,
+    arrows: bool = True,
+    colour: bool = True,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+) -> npt.NDArray[np.uint8]:
+    """(H, W, 3) RGB, row 0 the north edge; the longest side is size pixels."""
+
+def write_png(file: Union[str, PathLike], image: npt.ArrayLike) -> None:
+    """(H, W, 3) uint8 RGB as a PNG, written atomically."""

@@ -43,6 +43,30 @@ py::array field_view(Field<T>& field, py::handle owner, bool writable) {
 
 template py::array field_view(Field<double>&, py::handle, bool);
 template py::array field_view(Field<CellState>&, py::handle, bool);
+template py::array field_view(Field<int>&, py::handle, bool);
+
+template <class T>
+py::array take_field(Field<T>&& field) {
+  auto owned = std::make_unique<Field<T>>(std::move(field));
+  const py::capsule owner(owned.get(), [](void* f) { delete static_cast<Field<T>*>(f); });
+  Field<T>& f = *owned.release();  // the capsule owns it now
+  return field_view(f, owner, true);
+}
+
+template py::array take_field(Field<double>&&);
+template py::array take_field(Field<int>&&);
+
+py::array cells_view(const std::vector<CellIndex>& cells, py::handle owner) {
+  static_assert(std::is_standard_layout_v<CellIndex> && sizeof(CellIndex) == 2 * sizeof(int) &&
+                offsetof(CellIndex, j) == sizeof(int) && sizeof(int) == sizeof(std::int32_t));
+  const auto n = static_cast<py::ssize_t>(cells.size());
+  const auto s = static_cast<py::ssize_t>(sizeof(std::int32_t));
+  py::array a(py::dtype::of<std::int32_t>(), {n, py::ssize_t{2}}, {2 * s, s},
+              cells.empty() ? nullptr : reinterpret_cast<const std::int32_t*>(&cells.front().i),
+              owner);
+  make_read_only(a);
+  return a;
+}
 
 py::array points_view(const std::vector<Vec2>& points, py::handle owner) {
   const auto n = static_cast<py::ssize_t>(points.size());
@@ -90,26 +114,32 @@ Vec2 point_from(const py::handle& object, const char* what) {
   return {a.at(0), a.at(1)};
 }
 
-FitnessMap fitness_from_array(const py::handle& array, double resolution, Vec2 origin) {
+Field<double> field_from_array(const py::handle& array, double resolution, Vec2 origin,
+                               const char* what) {
   py::module_ numpy = py::module_::import("numpy");
   py::array source = numpy.attr("asarray")(array);
   if (source.ndim() != 2 || source.shape(0) == 0 || source.shape(1) == 0) {
-    throw Error(ErrorCode::kFormat,
-                "P must be a non-empty 2D array indexed [row j, column i], got "
-                "shape " +
-                    py::str(source.attr("shape")).cast<std::string>());
+    throw Error(ErrorCode::kFormat, std::string(what) +
+                                        " must be a non-empty 2D array indexed [row j, column i], "
+                                        "got shape " +
+                                        py::str(source.attr("shape")).cast<std::string>());
   }
   GridGeometry g;
-  check_grid_size(source.shape(1), source.shape(0), "P");
+  check_grid_size(source.shape(1), source.shape(0), what);
   g.ny = static_cast<int>(source.shape(0));
   g.nx = static_cast<int>(source.shape(1));
   g.resolution = resolution;
   g.origin = origin;
-  FitnessMap p(g);
+  Field<double> f(g);
   // numpy.copyto converts the dtype and walks any strides in the one copy we make; the view
-  // into p is dropped before p is returned.
-  const py::capsule unowned(&p, [](void*) {});
-  numpy.attr("copyto")(field_view(p, unowned, true), source, py::arg("casting") = "same_kind");
+  // into f is dropped before f is returned.
+  const py::capsule unowned(&f, [](void*) {});
+  numpy.attr("copyto")(field_view(f, unowned, true), source, py::arg("casting") = "same_kind");
+  return f;
+}
+
+FitnessMap fitness_from_array(const py::handle& array, double resolution, Vec2 origin) {
+  FitnessMap p = field_from_array(array, resolution, origin, "P");
   validate_fitness(p, "P");
   return p;
 }

@@ -28,6 +28,13 @@ py::array vec2_field_view(Field<Vec2>& field, py::handle owner, bool writable);
 /// A writable (ny, nx, 2) float64 array that takes over a vector field.
 py::array take_vec2_field(Field<Vec2>&& field);
 
+/// A writable (ny, nx) array that takes over a scalar field (no copy).
+template <class T>
+py::array take_field(Field<T>&& field);
+
+/// A read-only (N, 2) int32 array of (i, j) over cell indices; `owner` holds them.
+py::array cells_view(const std::vector<CellIndex>& cells, py::handle owner);
+
 /// Points from an (N, 2) array-like of world metres (a copy: paths are small).
 std::vector<Vec2> points_from(const py::handle& array, const char* what);
 
@@ -38,5 +45,10 @@ Vec2 point_from(const py::handle& object, const char* what);
 /// storage, converting any numeric dtype and layout on the way (numpy.copyto). Checked for
 /// values in [0, 1] (Error kInvalidMap) like a loaded map.
 FitnessMap fitness_from_array(const py::handle& array, double resolution, Vec2 origin);
+
+/// The same copy without the [0, 1] check: a map-tool layer (NaN = unknown) or an elevation
+/// grid. `what` names the array in the FormatError for a wrong shape.
+Field<double> field_from_array(const py::handle& array, double resolution, Vec2 origin,
+                               const char* what);
 
 }  // namespace ghpf::python

@@ -23,4 +23,13 @@ void bind_drift(pybind11::module_& m);
 /// ghpf.Volume, load_volume, solve_volume, plan_volume (3D, z up).
 void bind_volume(pybind11::module_& m);
 
+/// ghpf.astar, DStarLite, fast_marching, fast_marching_path and their results (`ghpf compare`).
+void bind_baselines(pybind11::module_& m);
+
+/// The map tools on arrays (`ghpf map ...`, docs/maptools.md).
+void bind_maptools(pybind11::module_& m);
+
+/// ghpf.draw_plan, write_png: the pictures of `ghpf plan --png`.
+void bind_render(pybind11::module_& m);
+
 }  // namespace ghpf::python

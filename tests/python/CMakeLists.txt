@@ -9,11 +9,13 @@ if(no_pytest)
   return()
 endif()
 
-set(files test_arrays.py test_drift.py test_errors.py test_interrupt.py test_plan.py
-          test_solve.py test_stubs.py test_volume.py)
+set(files test_arrays.py test_baselines.py test_drift.py test_errors.py test_interrupt.py
+          test_maptools.py test_plan.py test_render.py test_solve.py test_stubs.py
+          test_volume.py)
 # One OpenMP thread: these test the bindings (the C++ suites test the threaded solver), and on a
 # busy machine spinning OpenMP workers made small solves here 20x slower (docs/python.md).
 set(env "PYTHONPATH=${GHPF_PYTHON_MODULE_DIR}" "GHPF_REPO=${PROJECT_SOURCE_DIR}"
+        "GHPF_SHARED_DATA=${GHPF_SHARED_DATA_DIR}"
         "PYTHONDONTWRITEBYTECODE=1" "OMP_NUM_THREADS=1")
 if(TARGET ghpf)
   list(APPEND env "GHPF_CLI=$<TARGET_FILE:ghpf>")

@@ -9,6 +9,8 @@ import pytest
 
 REPO = pathlib.Path(os.environ.get("GHPF_REPO", pathlib.Path(__file__).resolve().parents[2]))
 CLI_DATA = REPO / "tests" / "cli" / "data"
+# The public data beside the checkout (MovingAI maps and scenarios); tests skip without it.
+SHARED_DATA = pathlib.Path(os.environ.get("GHPF_SHARED_DATA", REPO.parent / "shared" / "data"))
 
 
 @pytest.fixture

@@ -36,6 +36,8 @@ def test_stub_functions_take_the_module_keywords():
 
 
 def test_docstrings_say_units():
-    for name in ["solve", "plan", "policy", "evaluate_path", "load_map", "trace"]:
+    for name in ["solve", "plan", "policy", "evaluate_path", "load_map", "trace", "astar",
+                 "fast_marching", "fast_marching_path", "blur", "terrain_to_p", "draw_plan",
+                 "risk_levels"]:
         assert "metre" in getattr(ghpf, name).__doc__ or "1/m" in getattr(ghpf, name).__doc__, name
     assert inspect.getdoc(ghpf.Map.extent)

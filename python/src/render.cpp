@@ -60,6 +60,14 @@ py::array draw_plan_py(const py::handle& p, const py::handle& plan, const py::ha
                        const py::handle& starts, const py::handle& goals, const py::handle& drift,
                        int size, int contours, bool arrows, bool colour,
                        std::optional<double> resolution, std::optional<Pair> origin) {
+  // The renderer's own limits (plan_picture.cpp), checked here to name the Python keywords.
+  if (size < 1 || size > 8192) {
+    throw Error(ErrorCode::kUsage, "size must be in [1, 8192] pixels, got " + std::to_string(size));
+  }
+  if (contours < 0 || contours > 1000) {
+    throw Error(ErrorCode::kUsage,
+                "contours must be in [0, 1000], got " + std::to_string(contours));
+  }
   const FitnessArg map(p, resolution, origin);
   render::PlanScene scene;
   scene.fitness = &map.map();

@@ -31,8 +31,10 @@ def test_plan_picture_draws_the_field_and_path():
     # No colour, no iso-lines, no arrows and no path: the plain map again, but for the markers.
     bare = ghpf.draw_plan(p, r.potential, size=240, contours=0, arrows=False, colour=False)
     assert np.mean(np.any(bare != plain, axis=2)) < 0.01
-    with pytest.raises(ghpf.UsageError, match="max_side_px"):
+    with pytest.raises(ghpf.UsageError, match="size"):
         ghpf.draw_plan(p, size=0)
+    with pytest.raises(ghpf.UsageError, match="contours"):
+        ghpf.draw_plan(p, r, contours=-1)
     with pytest.raises(ghpf.UsageError, match="does not match"):
         ghpf.draw_plan(np.ones((5, 5)), r)
     with pytest.raises(ghpf.UsageError, match="drift"):

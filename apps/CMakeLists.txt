@@ -7,6 +7,7 @@ add_executable(ghpf
   main.cpp
   bench_command.cpp
   bench_movingai.cpp
+  bench_movingai3d.cpp
   bench_records.cpp
   cli_error.cpp
   cli_values.cpp

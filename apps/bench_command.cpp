@@ -43,6 +43,7 @@ BenchCommand::BenchCommand(CLI::App& app) {
   command_->footer("Records, summary and exit codes: docs/cli.md; results: docs/benchmarks.md");
   command_->require_subcommand(1);
   suites_.push_back(make_movingai_suite(*command_));
+  suites_.push_back(make_movingai3d_suite(*command_));
 }
 
 BenchCommand::~BenchCommand() = default;
@@ -68,15 +69,16 @@ int BenchCommand::run(std::stop_token stop) const {
     }
     if (common.json) {
       nlohmann::ordered_json doc = {{"schema", "ghpf.bench_summary/1"},
+                                    {"reference", suite->reference()},
                                     {"planners", summary_json(summary)}};
       if (!common.jsonl_file.empty()) doc["outputs"] = {{"jsonl", common.jsonl_file}};
       std::cout << doc.dump() << '\n';
     } else {
-      std::cout << summary_table(summary);
+      std::cout << summary_table(summary, suite->reference());
     }
     return 0;
   }
-  throw Error(ErrorCode::kUsage, "bench: give a suite (movingai)");
+  throw Error(ErrorCode::kUsage, "bench: give a suite (movingai, movingai3d)");
 }
 
 }  // namespace ghpf::cli

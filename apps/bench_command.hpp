@@ -2,10 +2,11 @@
 // `ghpf bench SUITE ...`: many problems, every planner, one evaluator; JSON Lines per
 // (problem, planner) and a summary table (docs/cli.md, docs/benchmarks.md).
 //
-// A suite (MovingAI 2D today; a 3D `.3dscen` suite can join) is a subcommand of `bench` that
-// turns its files into problems and each problem's planner runs into BenchRecords; writing,
-// summing up and printing are shared here. To add one: implement BenchSuite in its own file,
-// declare its factory in bench_suites.hpp and add it to the list in BenchCommand's constructor.
+// A suite (MovingAI 2D against the baselines; MovingAI 3D against the scenario's optimum) is a
+// subcommand of `bench` that turns its files into problems and each problem's planner runs into
+// BenchRecords; writing, summing up and printing are shared here. To add one: implement BenchSuite
+// in its own file, declare its factory in bench_suites.hpp and add it to the list in BenchCommand's
+// constructor.
 #pragma once
 
 #include <functional>
@@ -38,6 +39,8 @@ class BenchSuite {
   virtual const BenchCommonArgs& common() const = 0;
   /// Usage errors, before any work.
   virtual void check() const = 0;
+  /// What the ratios of its records are taken against, for the summary's footnote.
+  virtual std::string reference() const = 0;
   /// Plans the problems, handing each one's records to `sink` as it finishes.
   virtual void run(const Sink& sink, std::stop_token stop) const = 0;
 };

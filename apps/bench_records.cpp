@@ -115,7 +115,8 @@ Json summary_json(const std::vector<PlannerSummary>& summary) {
   return rows;
 }
 
-std::string summary_table(const std::vector<PlannerSummary>& summary) {
+std::string summary_table(const std::vector<PlannerSummary>& summary,
+                          const std::string& reference) {
   std::string out =
       format("%-16s %9s %9s %9s %9s %9s %12s %10s %10s\n", "planner", "success", "risk/opt", "p95",
              "len/opt", "p95", "turning rad", "median ms", "total s");
@@ -125,9 +126,8 @@ std::string summary_table(const std::vector<PlannerSummary>& summary) {
                   s.length_ratio_median, s.length_ratio_p95, s.turning_median, 1e3 * s.time_median,
                   s.time_total);
   }
-  out +=
-      "risk/opt, len/opt: against the least-risk path of A*, D* Lite and FMM on each problem "
-      "(medians and 95th percentiles of the successes)\n";
+  out += "risk/opt, len/opt: against " + reference +
+         " on each problem (medians and 95th percentiles of the successes)\n";
   return out;
 }
 

@@ -58,6 +58,7 @@ double percentile(std::vector<double> values, double q);
 
 nlohmann::ordered_json record_json(const BenchRecord& r);
 nlohmann::ordered_json summary_json(const std::vector<PlannerSummary>& summary);
-std::string summary_table(const std::vector<PlannerSummary>& summary);
+/// The table, with a footnote saying the ratios are "against `reference`".
+std::string summary_table(const std::vector<PlannerSummary>& summary, const std::string& reference);
 
 }  // namespace ghpf::cli

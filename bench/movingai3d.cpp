@@ -24,13 +24,11 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/io/movingai3d.hpp"
-#include "ghpf/volume_planner.hpp"
+#include "ghpf/volume_window.hpp"
 
 namespace {
 
 using ghpf::FitnessVolume;
-using ghpf::VolumeGeometry;
-using ghpf::VoxelIndex;
 
 struct Args {
   std::string map, scen, solver = "mg";
@@ -66,30 +64,6 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-// The box around a and b grown by `margin`, clipped to the volume, as its own volume (same
-// resolution, origin moved so world coordinates stay those of the whole map).
-FitnessVolume window(const FitnessVolume& p, VoxelIndex a, VoxelIndex b, int margin,
-                     VoxelIndex& lo) {
-  const VolumeGeometry& g = p.geometry();
-  VoxelIndex hi;
-  for (int axis = 0; axis < 3; ++axis) {
-    lo[axis] = std::max(0, std::min(a[axis], b[axis]) - margin);
-    hi[axis] = std::min(g.extent(axis) - 1, std::max(a[axis], b[axis]) + margin);
-  }
-  VolumeGeometry w = g;
-  w.nx = hi.i - lo.i + 1;
-  w.ny = hi.j - lo.j + 1;
-  w.nz = hi.k - lo.k + 1;
-  w.origin = g.grid_to_world({double(lo.i), double(lo.j), double(lo.k)});
-  FitnessVolume out(w, 0.0);
-  for (int k = 0; k < w.nz; ++k) {
-    for (int j = 0; j < w.ny; ++j) {
-      for (int i = 0; i < w.nx; ++i) out(i, j, k) = p(lo.i + i, lo.j + j, lo.k + k);
-    }
-  }
-  return out;
-}
-
 double peak_rss_bytes() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -112,17 +86,13 @@ int main(int argc, char** argv) {
     for (int n = 0; n < count; ++n) {
       const int index = a.first + static_cast<int>((long(n) * (total - a.first)) / count);
       const auto& e = scen.entries[static_cast<std::size_t>(index)];
-      VoxelIndex lo{0, 0, 0};
-      const FitnessVolume w = a.window >= 0 ? window(map, e.start, e.goal, a.window, lo) : map;
-      const FitnessVolume& p = a.window >= 0 ? w : map;
-      const VolumeGeometry& g = p.geometry();
-      const VoxelIndex s{e.start.i - lo.i, e.start.j - lo.j, e.start.k - lo.k};
-      const VoxelIndex t{e.goal.i - lo.i, e.goal.j - lo.j, e.goal.k - lo.k};
-      largest = std::max(largest, p.size());
-      const ghpf::VolumePlanResult r = ghpf::plan(p, g.voxel_center(s), g.voxel_center(t), options);
+      const ghpf::VoxelPairPlan plan =
+          ghpf::plan_voxel_pair(map, e.start, e.goal, a.window, options);
+      const ghpf::VolumePlanResult& r = plan.result;
+      largest = std::max(largest, plan.voxels);
       const nlohmann::ordered_json line = {
           {"index", index},
-          {"voxels", p.size()},
+          {"voxels", plan.voxels},
           {"optimal_length", e.optimal_length},
           {"length", r.metrics.length},
           {"length_ratio", r.metrics.length / e.optimal_length},

@@ -32,6 +32,7 @@ add_library(ghpf_core
   volume_path.cpp
   volume_metrics.cpp
   volume_planner.cpp
+  volume_window.cpp
   baselines/grid_graph.cpp
   baselines/astar.cpp
   baselines/dstar_lite.cpp

@@ -247,6 +247,10 @@ file(WRITE ${gen}/box.vtk
      "# vtk DataFile Version 3.0\nbox\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 4 4 4\n"
      "ORIGIN 10 20 30\nSPACING 0.5 0.5 0.5\nCELL_DATA 27\nSCALARS P float 1\n"
      "LOOKUP_TABLE default\n1 1 1 1 1 1 1 1 1\n1 1 1 1 0 1 1 1 1\n1 1 1 1 1 1 1 1 1\n")
+file(WRITE ${gen}/above_one.vtk
+     "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 4 4 4\n"
+     "ORIGIN 0 0 0\nSPACING 1 1 1\nCELL_DATA 27\nSCALARS P float 1\n"
+     "LOOKUP_TABLE default\n1 1 1 1 1 1 1 1 1\n1 1 1 1 1.5 1 1 1 1\n1 1 1 1 1 1 1 1 1\n")
 set(box ${gen}/box.3dmap)
 set(box_ends --start 1.5,1.5,1.5 --goal 10.5,8.5,6.5)
 
@@ -291,6 +295,18 @@ ghpf_cli_test(volume_cell_outside EXIT 6 ARGS plan --map ${box} --start-cell 1,1
   --goal-cell 10,8,6 STDERR "start voxel \\(1, 1, 8\\) is outside the volume")
 ghpf_cli_test(volume_start_in_wall EXIT 6 ARGS plan --map ${box} --start-cell 6,3,3
   --goal-cell 10,8,6 STDERR "start voxel \\(6, 3, 3\\) is forbidden")
+ghpf_cli_test(volume_goal_in_wall EXIT 6 ARGS plan --map ${box} --start-cell 1,1,1
+  --goal-cell 6,7,0 --path p.json ABSENT p.json STDERR "goal voxel \\(6, 7, 0\\) is forbidden")
+ghpf_cli_test(volume_same_voxel EXIT 6 ARGS plan --map ${box} --start-cell 4,4,4
+  --goal-cell 4,4,4 STDERR "same voxel \\(4, 4, 4\\); nothing to plan")
+# Two world points in one voxel are the same problem.
+ghpf_cli_test(volume_same_voxel_points EXIT 6 ARGS plan --map ${box} --start 4.1,4.2,4.3
+  --goal 4.9,4.8,4.7 --json ALLOW_STDOUT STDOUT "\"error\":\"invalid_problem\""
+  STDERR "same voxel \\(4, 4, 4\\)")
+ghpf_cli_test(volume_scen_index EXIT 2 ARGS plan --map ${box} --scen ${gen}/box.3dscen
+  --scen-index 2 STDERR "--scen-index 2: .* has problems 0..1")
+ghpf_cli_test(volume_invalid_p EXIT 5 ARGS plan --map ${gen}/above_one.vtk
+  --start-cell 0,0,0 --goal-cell 2,2,2 STDERR "above_one.vtk: P at voxel")
 ghpf_cli_test(volume_scen_outside EXIT 6
   ARGS plan --map ${box} --scen ${gen}/box.3dscen --scen-index 1 STDERR "goal voxel.*outside")
 ghpf_cli_test(volume_no_path EXIT 7 ARGS plan --map ${gen}/pocket.3dmap --start-cell 0,0,0
@@ -368,6 +384,49 @@ ghpf_cli_test(bench_garbage_scen EXIT 4 ARGS bench movingai ${data}/wall_gap.map
   --jsonl runs.jsonl ABSENT runs.jsonl STDERR "garbage.scen")
 ghpf_cli_test(bench_scen_other_map EXIT 6 ARGS bench movingai ${data}/wall_gap.map ${gen}/small.scen
   STDERR "4 x 4 map")
+
+# ---- ghpf bench movingai3d: the volume suite on the 12 x 10 x 8 box ---------------------------
+# 0: over the wall; 1: a short hop on one side (26-connected optimum 1 + sqrt 2); 2: a start in
+# the wall (a failed problem); 3: start == goal (skipped); 4: along row j = k = 1 to the far side
+# of the wall, which a window of margin 0 seals off.
+file(WRITE ${gen}/box_bench.3dscen "version 1\nbox.3dmap\n1 1 1 10 8 6 13.0 1.0\n"
+     "2 2 2 4 3 2 2.41421356 1.0\n6 3 3 10 8 6 10.0 1.0\n3 3 3 3 3 3 0.0 1.0\n"
+     "1 1 1 10 1 1 13.5 1.0\n")
+file(WRITE ${gen}/garbage.3dscen "version 1\nbox.3dmap\n1 1 1 10 8\n")
+set(box_bench ${box} ${gen}/box_bench.3dscen)
+ghpf_cli_test(bench3d_table EXIT 0 ARGS bench movingai3d ${box_bench}
+  STDOUT "^planner +success .*\nghpf +3/4 [^\n]*\nrisk/opt, len/opt: against the scenario's 26-connected optimal length")
+ghpf_cli_test(bench3d_jsonl EXIT 0 ARGS bench movingai3d ${box_bench} --jsonl runs.jsonl --json
+  CREATES runs.jsonl
+  FILE_REGEX runs.jsonl "^{\"suite\":\"movingai3d\",\"map\":\"[^\"]*box.3dmap\",\"problem\":0,\"planner\":\"ghpf\",\"ok\":true,.*\"reached_goal\":true,\"fallback_steps\":0,\"iterations\":[1-9][0-9]*,.*\"voxels\":960,\"scen_optimal\":13.0,.*\"window\":null}$"
+             runs.jsonl "^{[^\n]*\"problem\":2,\"planner\":\"ghpf\",\"ok\":false,\"error\":\"invalid_problem\",\"length\":null,[^\n]*\"message\":\"start voxel \\(6, 3, 3\\) is forbidden"
+  JSON_KEYS schema reference planners.0.length_ratio_median planners.0.risk_ratio_p95
+            planners.0.time_s_total outputs.jsonl
+  STDOUT "\"planner\":\"ghpf\",\"problems\":4,\"successes\":3,")
+# A window of margin 0: problem 1 is solved on its 3 x 2 x 1 box, problem 4's box has no way
+# round the wall; --count 2 takes the first and the last problem.
+ghpf_cli_test(bench3d_window EXIT 0 ARGS bench movingai3d ${box_bench} --window 0 --jsonl w.jsonl
+  --progress ALLOW_STDERR STDERR "{\"event\":\"problem\",\"done\":5,\"of\":5,\"index\":4}"
+  CREATES w.jsonl
+  FILE_REGEX w.jsonl "\"problem\":1,.*\"ok\":true,.*\"voxels\":6,.*\"window\":0}$"
+             w.jsonl "\"problem\":2,.*\"message\":\"start voxel \\(6, 3, 3\\) is forbidden"
+             w.jsonl "\"problem\":4,.*\"ok\":false,\"error\":\"no_path\",.*\"message\":\"no path inside the window \\(1, 1, 1\\) .. \\(10, 1, 1\\): goal voxel \\(10, 1, 1\\)")
+ghpf_cli_test(bench3d_count EXIT 0 ARGS bench movingai3d ${box_bench} --count 2 --json
+  STDOUT "\"problems\":2,\"successes\":2,")
+ghpf_cli_test(bench3d_usage_window EXIT 2 ARGS bench movingai3d ${box_bench} --window -1
+  STDERR "--window")
+ghpf_cli_test(bench3d_usage_no_scen EXIT 2 ARGS bench movingai3d ${box} STDERR "scen")
+ghpf_cli_test(bench3d_missing_map EXIT 3 ARGS bench movingai3d no_such.3dmap
+  ${gen}/box_bench.3dscen STDERR "no_such.3dmap")
+ghpf_cli_test(bench3d_garbage_map EXIT 4 ARGS bench movingai3d ${gen}/garbage.3dmap
+  ${gen}/box_bench.3dscen STDERR "garbage.3dmap:1")
+ghpf_cli_test(bench3d_garbage_scen EXIT 4 ARGS bench movingai3d ${box} ${gen}/garbage.3dscen
+  --jsonl runs.jsonl ABSENT runs.jsonl STDERR "garbage.3dscen:3")
+ghpf_cli_test(bench3d_scen_other_map EXIT 6 ARGS bench movingai3d ${box} ${gen}/box.3dscen
+  --jsonl runs.jsonl ABSENT runs.jsonl
+  STDERR "box.3dscen:4: goal voxel \\(11, 9, 30\\) is outside '[^']*box.3dmap' \\(12 x 10 x 8 voxels\\)")
+ghpf_cli_test(bench3d_too_large EXIT 8 ARGS bench movingai3d ${gen}/huge.3dmap
+  ${gen}/box_bench.3dscen STDERR "huge.3dmap")
 
 # ---- --drift (docs/drift.md) --------------------------------------------------------------------
 file(WRITE ${gen}/drift_east.csv "x,y,u,v\n-1,-0.6,1,0\n1,-0.6,1,0\n-1,0.6,1,0.5\n1,0.6,1,0.5\n")

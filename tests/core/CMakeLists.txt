@@ -37,7 +37,8 @@ ghpf_add_test(drift_tests
   LIBS ghpf::core)
 
 # Planning in volumes: the 7-point solve, the 3D policy, tracer and scores.
-ghpf_add_test(volume_tests test_volume_potential.cpp test_volume_path.cpp LIBS ghpf::core)
+ghpf_add_test(volume_tests test_volume_potential.cpp test_volume_path.cpp test_volume_window.cpp
+  LIBS ghpf::core)
 
 # The 3D path guarantees on a window of the MovingAI Warframe map in ../shared/data.
 ghpf_add_test(volume_movingai_tests test_volume_path_movingai.cpp LIBS ghpf::core ghpf::io)

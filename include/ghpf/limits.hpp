@@ -25,9 +25,15 @@ void check_grid_size(std::int64_t nx, std::int64_t ny, std::string_view what);
 
 /// Bytes of working memory a volume plan needs per voxel at its peak (the mg solve: P, states,
 /// the 7-point system, the solution and the solver's vectors and hierarchy), used to refuse
-/// volumes before allocating. Measured peak: 262 bytes per voxel for a 200^3 plan with the mg
-/// solver (docs/solver.md, "Volumes"); this adds a margin.
-inline constexpr std::uint64_t kVolumePlanBytesPerVoxel = 280;
+/// volumes before allocating. Measured peak resident memory of `ghpf plan` with the default `mg`
+/// (structured single-precision finest level), 2026-12-16 (docs/solver.md, "Volumes"): 148 bytes
+/// per voxel for an open 200^3 box, 155 for an open 128^3 box (the process's few MB of code and
+/// libraries weigh more there), 152 for 128^3 with 14 % of it blocked, 139 (12.4 GB) for the
+/// whole 89.1M-voxel Warframe map A1. 165 is the largest figure plus 6 % for allocator slack
+/// and the variation between volumes. The outputs come after the solve has freed its arrays and
+/// need less (`--policy U.npy`: P, V, states and the 24-byte vectors, 41 bytes per voxel). It is
+/// sized for `mg`; the other solvers were not measured.
+inline constexpr std::uint64_t kVolumePlanBytesPerVoxel = 165;
 
 /// Largest number of voxels ghpf accepts for a volume plan on this machine.
 std::uint64_t max_plan_voxels();

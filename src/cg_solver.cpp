@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "parallel_threshold.hpp"
 #include "pcg.hpp"
 
 namespace ghpf::detail {
@@ -20,7 +21,7 @@ class JacobiPreconditioner final : public Preconditioner {
   }
   void apply(std::span<const double> r, std::span<double> z) override {
     const std::size_t n = inv_diag_.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) z[k] = r[k] * inv_diag_[k];
   }
 

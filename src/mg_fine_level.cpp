@@ -4,6 +4,7 @@
 #include <array>
 
 #include "mg_galerkin.hpp"
+#include "parallel_threshold.hpp"
 
 namespace ghpf::detail::mg {
 
@@ -55,7 +56,7 @@ FineLevel::FineLevel(const StencilSystem& s) : nx_(s.nx), ny_(s.ny), nz_(s.nz), 
   north_.resize(n);
   if (up) up_.resize(n);
   inv_diag_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (std::size_t c = 0; c < n; ++c) {
     // Faces that touch a non-unknown are 0 by the StencilSystem contract.
     east_[c] = static_cast<float>(s.east[c]);
@@ -94,7 +95,7 @@ double FineLevel::neighbour_sum(std::size_t c, int i, int j, int k, const V& x) 
 void FineLevel::sweep(int colour, std::span<const double> b, std::span<double> x) const {
   const int rows = ny_ * nz_;
   auto value = [&](std::size_t d) { return x[d]; };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {
     const int j = row % ny_, k = row / ny_;
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
@@ -108,7 +109,7 @@ void FineLevel::sweep(int colour, std::span<const double> b, std::span<double> x
 
 void FineLevel::presmooth(std::span<const double> b, std::span<double> x) const {
   const int rows = ny_ * nz_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {
     const int j = row % ny_, k = row / ny_;
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
@@ -134,7 +135,7 @@ void FineLevel::restrict_residual(std::span<const double> b, std::span<const dou
   const int block_rows = (ny_ + 1) / 2 * ((nz_ + 1) / 2);
   const int by = (ny_ + 1) / 2;
   const bool keep = !r_.empty();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int br = 0; br < block_rows; ++br) {
     const int j0 = 2 * (br % by), k0 = 2 * (br / by);
     for (int k = k0; k < std::min(k0 + 2, nz_); ++k) {
@@ -197,7 +198,7 @@ void FineLevel::prolong_add(std::span<const float> e, std::span<double> x) const
     const Index a = aggregate_[d];
     return a == kNoAggregate ? 0.0 : static_cast<double>(e[a]);
   };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {
     const int j = row % ny_, k = row / ny_;
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);

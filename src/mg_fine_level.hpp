@@ -19,6 +19,8 @@ class FineLevel {
   explicit FineLevel(const StencilSystem& s);
 
   std::size_t aggregate_count() const { return aggregates_; }
+  /// Cells of the grid (unknowns or not).
+  std::size_t cells() const { return layer_ * static_cast<std::size_t>(nz_); }
   /// Level 1: the Galerkin operator on the aggregates (built from s in double precision).
   Level coarse_level(const StencilSystem& s) const;
 

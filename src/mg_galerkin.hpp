@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mg_levels.hpp"
+#include "parallel_threshold.hpp"
 
 #if defined(_OPENMP)
 #include <omp.h>
@@ -60,7 +61,7 @@ template <class G>
 std::size_t aggregate_nodes(const G& g, bool similar_scale, std::vector<Index>& agg) {
   const std::size_t n = g.size();
   std::vector<float> strongest(n, 0.0f);
-#pragma omp parallel for schedule(static) if (n > 32768)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.active(i)) continue;
     double s = 0.0;

@@ -6,6 +6,7 @@
 
 #include "ghpf/error.hpp"
 #include "mg_galerkin.hpp"
+#include "parallel_threshold.hpp"
 
 #if defined(_OPENMP)
 #include <omp.h>
@@ -14,10 +15,6 @@
 namespace ghpf::detail::mg {
 
 namespace {
-
-// Below this many nodes a loop runs on one thread: the K-cycle visits the small coarse levels
-// thousands of times per iteration, and each parallel region costs a fork and a barrier.
-constexpr std::size_t kParallelMin = 32768;
 
 // A CSR level seen through the graph interface of mg_galerkin.hpp.
 struct CsrGraph {

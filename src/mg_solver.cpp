@@ -17,6 +17,7 @@
 #include "ghpf/error.hpp"
 #include "mg_fine_level.hpp"
 #include "mg_levels.hpp"
+#include "parallel_threshold.hpp"
 #include "pcg.hpp"
 
 namespace ghpf::detail {
@@ -30,7 +31,6 @@ constexpr double kStalled = 0.9;            // coarse/fine size ratio that count
 // the level is coarsened by double pairwise aggregation instead, if that shrinks it more.
 constexpr double kSlow = 0.5;
 constexpr int kMaxLevels = 40;
-constexpr std::size_t kParallelMin = 32768;
 
 double dot(std::span<const float> a, std::span<const float> b) {
   double s = 0.0;

@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "ghpf/error.hpp"
+#include "parallel_threshold.hpp"
 
 namespace ghpf::detail {
 
 double dot(std::span<const double> a, std::span<const double> b) {
   double s = 0.0;
   const std::size_t n = a.size();
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > 32768)
+#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kParallelMin)
   for (std::size_t k = 0; k < n; ++k) s += a[k] * b[k];
   return s;
 }
@@ -65,7 +66,7 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
     const double pq = dot(p, q);
     if (!(pq > 0.0)) break;  // breakdown: p has no energy left (converged to rounding)
     const double alpha = rz / pq;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) {
       x[k] += a.unknown[k] ? alpha * p[k] : 0.0;
       r[k] -= alpha * q[k];
@@ -89,14 +90,14 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
     // beta = z.(r - r_old) / rz, and r - r_old = -alpha q, so no copy of the old r is kept.
     double rz_new = 0.0;
     double zq = 0.0;
-#pragma omp parallel for reduction(+ : rz_new, zq) schedule(static)
+#pragma omp parallel for reduction(+ : rz_new, zq) schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) {
       rz_new += z[k] * r[k];
       zq += z[k] * q[k];
     }
     const double beta = -alpha * zq / rz;
     rz = rz_new;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
     for (std::size_t k = 0; k < n; ++k) p[k] = z[k] + beta * p[k];
   }
   residual(a, b, x, r);

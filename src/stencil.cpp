@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "parallel_threshold.hpp"
+
 namespace ghpf {
 
 double StencilSystem::diagonal(std::size_t c) const {
@@ -45,7 +47,7 @@ inline double row_product(const StencilSystem& a, std::span<const double> x, std
 template <class F>
 void for_each_cell(const StencilSystem& a, F&& f) {
   const int rows = a.ny * a.nz;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (a.size() > detail::kParallelMin)
   for (int row = 0; row < rows; ++row) {
     const int j = row % a.ny;
     const int k = row / a.ny;
@@ -74,7 +76,7 @@ void residual(const StencilSystem& a, std::span<const double> b, std::span<const
 double norm_unknowns(const StencilSystem& a, std::span<const double> v) {
   double s = 0.0;
   const std::size_t n = a.size();
-#pragma omp parallel for reduction(+ : s) schedule(static)
+#pragma omp parallel for reduction(+ : s) schedule(static) if (n > detail::kParallelMin)
   for (std::size_t c = 0; c < n; ++c) {
     if (a.unknown[c]) s += v[c] * v[c];
   }

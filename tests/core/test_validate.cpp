@@ -82,7 +82,9 @@ TEST(Limits, RefusesAbsurdVolumesBeforeAllocating) {
 TEST(Limits, VolumeLimitIsMemoryOverBytesPerVoxel) {
   const std::uint64_t limit = max_plan_voxels();
   const std::uint64_t memory = physical_memory_bytes();
-  if (memory > 0) EXPECT_LE(limit * kVolumePlanBytesPerVoxel, memory);
+  if (memory > 0) {
+    EXPECT_LE(limit * kVolumePlanBytesPerVoxel, memory);
+  }
   // Split the limit over three sides so no side exceeds 2^30.
   const auto side = static_cast<std::int64_t>(std::cbrt(static_cast<double>(limit))) - 1;
   const std::int64_t layers = static_cast<std::int64_t>(limit) / (side * side);

@@ -10,9 +10,13 @@ import pytest
 import ghpf
 
 # A CG solve to a tolerance it never reaches and an iteration limit it never hits: it runs
-# until stopped (ctest's timeout fails the test if the stop does not work).
+# until stopped (ctest's timeout fails the test if the stop does not work) or until CG breaks
+# down at rounding level, which on 60 x 60 cells comes after about 4000 iterations (0.1 s on
+# one core): too soon for a timer, so the endless solves run on 300 x 300 (tens of seconds).
 FOREVER = dict(solver="cg", tol=1e-300, max_iter=2**31 - 1)
 OPEN = np.ones((60, 60))
+LARGE = np.ones((300, 300))
+ENDS = ((0.5, 0.5), (299.5, 299.5))
 
 
 class Stop(Exception):
@@ -26,7 +30,7 @@ def test_ctrl_c_raises_keyboard_interrupt():
     try:
         timer.start()
         with pytest.raises(KeyboardInterrupt):
-            ghpf.solve(OPEN, (0.5, 0.5), (59.5, 59.5), **FOREVER)
+            ghpf.solve(LARGE, *ENDS, **FOREVER)
             finished = True
     finally:
         timer.cancel()
@@ -43,7 +47,7 @@ def test_signal_handler_exception_propagates():
     try:
         timer.start()
         with pytest.raises(Stop, match="from the handler"):
-            ghpf.plan(OPEN, (0.5, 0.5), (59.5, 59.5), **FOREVER)
+            ghpf.plan(LARGE, *ENDS, **FOREVER)
     finally:
         timer.cancel()
         signal.signal(signal.SIGINT, old)
@@ -58,7 +62,7 @@ def test_progress_callback_can_stop_a_solve():
             raise Stop(f"stopped at {iteration}")
 
     with pytest.raises(Stop, match="stopped at 5"):
-        ghpf.solve(OPEN, (0.5, 0.5), (59.5, 59.5), progress=progress, **FOREVER)
+        ghpf.solve(LARGE, *ENDS, progress=progress, **FOREVER)
     assert calls[-1] == 5  # the solver stopped at once
 
 

@@ -157,6 +157,10 @@ void add_problem_options(CLI::App& command, ProblemArgs& args) {
 }
 
 void add_solver_options(CLI::App& command, SolverArgs& args) {
+  // No range check here: the library's (exit 2) names the range and catches NaN too.
+  command.add_option("--gamma", args.gamma, "Solve with sigma = P^G: sharper paths (1..16)")
+      ->capture_default_str()
+      ->type_name("G");
   command.add_option("--floor", args.floor, "Solve with max(P, EPS): a field inside P = 0")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str()
@@ -211,6 +215,7 @@ LoadedProblem load_problem(const ProblemArgs& a) {
 
 PlanOptions plan_options(const SolverArgs& a) {
   PlanOptions options;
+  options.potential.gamma = a.gamma;
   options.potential.floor = a.floor;
   options.potential.solver = a.solver;
   options.potential.solver_params.rel_tol = a.tolerance;

@@ -32,8 +32,9 @@ struct ProblemArgs {
   int scen_index = 0;
 };
 
-/// --floor, --solver, --tol, --max-iter.
+/// --gamma, --floor, --solver, --tol, --max-iter.
 struct SolverArgs {
+  double gamma = 1.0;
   double floor = 0.0;
   std::string solver = "mg";
   double tolerance = 1e-10;

@@ -54,6 +54,10 @@ void check_options(const PlanArgs& a) {
   if (a.no_arrows) {
     throw Error(ErrorCode::kUsage, "--no-arrows: pictures of volumes have no arrows");
   }
+  if (a.gamma != 1.0) {
+    throw Error(ErrorCode::kUsage,
+                "--gamma: sharper paths are for 2D maps; '" + a.map + "' is a volume");
+  }
 }
 
 void check_outputs(const PlanArgs& a) {

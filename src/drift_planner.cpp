@@ -25,6 +25,10 @@ constexpr double kMinDamping = 1.0 / 64;
 constexpr double kDampingGrowth = 1.5;
 
 void check_options(const DriftOptions& o) {
+  // Eq. (16)-(17) multiply P by the utility; what P^gamma should mean there is not defined.
+  if (o.potential.gamma != 1.0) {
+    throw Error(ErrorCode::kUsage, "drift: gamma must be 1 (the drift planner solves eq. 16 on P)");
+  }
   auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
   if (!(o.min_utility > 0.0 && o.min_utility <= 1.0)) {
     throw Error(ErrorCode::kUsage, "drift: min_utility must lie in (0, 1]");

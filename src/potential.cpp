@@ -60,7 +60,32 @@ std::vector<std::uint8_t> reachable(const GridGeometry& g, const FaceConductance
   return seen;
 }
 
+void check_conductivity_options(double gamma, double floor) {
+  if (!(gamma >= 1.0 && gamma <= kMaxGamma)) {
+    std::ostringstream msg;
+    msg << "gamma must lie in [1, " << kMaxGamma << "], got " << gamma;
+    throw Error(ErrorCode::kUsage, msg.str());
+  }
+  if (!(floor >= 0.0 && floor <= 1.0)) {
+    throw Error(ErrorCode::kUsage, "floor must lie in [0, 1]");
+  }
+}
+
 }  // namespace
+
+FitnessMap conductivity(const FitnessMap& p, double gamma, double floor) {
+  check_conductivity_options(gamma, floor);
+  FitnessMap out = p;
+  if (gamma != 1.0) {
+    for (double& v : out.storage()) {
+      if (v > 0.0) v = std::max(std::pow(v, gamma), kMinSharpenedConductivity);
+    }
+  }
+  if (floor > 0.0) {
+    for (double& v : out.storage()) v = std::max(v, floor);
+  }
+  return out;
+}
 
 FaceConductances face_conductances(const FitnessMap& p) {
   const GridGeometry& g = p.geometry();
@@ -119,21 +144,17 @@ Potential solve_potential(const FitnessMap& p_in, CellIndex start, CellIndex goa
                           const PotentialOptions& options, const SolveControl& control,
                           const Field<double>* warm_start) {
   validate_fitness(p_in);
-  if (!(options.floor >= 0.0 && options.floor <= 1.0)) {
-    throw Error(ErrorCode::kUsage, "floor must lie in [0, 1]");
-  }
+  check_conductivity_options(options.gamma, options.floor);
   const GridGeometry& g = p_in.geometry();
   if (start == goal && g.contains(start)) {
     throw Error(ErrorCode::kInvalidProblem,
                 "start and goal lie in the same cell " + cell_text(start) + "; nothing to plan");
   }
-  // Only a floor changes P; otherwise the user's map is used as it is, not copied.
-  FitnessMap floored;
-  if (options.floor > 0.0) {
-    floored = p_in;
-    for (double& v : floored.storage()) v = std::max(v, options.floor);
-  }
-  const FitnessMap& p = options.floor > 0.0 ? floored : p_in;
+  // Only gamma or a floor changes P; otherwise the user's map is used as it is, not copied.
+  const bool changed = options.gamma != 1.0 || options.floor > 0.0;
+  FitnessMap sigma;
+  if (changed) sigma = conductivity(p_in, options.gamma, options.floor);
+  const FitnessMap& p = changed ? sigma : p_in;
   check_endpoint(g, p, start, "start");
   check_endpoint(g, p, goal, "goal");
 

@@ -27,12 +27,30 @@ inline bool is_admissible(CellState s) {
 }
 
 struct PotentialOptions {
-  /// P is replaced by max(P, floor) before solving: a field inside forbidden regions (Fig. 9).
-  /// 0 (default) keeps P = 0 cells forbidden and Prop. 1 exact.
+  /// Sharper paths: the conductivity is sigma = P^gamma, gamma in [1, kMaxGamma]. gamma > 1
+  /// concentrates the current in high-P channels (the 1/P risk of eq. 5 penalises low P more than
+  /// the eq. 10 flux does). 1 (default) is eq. (10) as it stands. Applied before the floor.
+  double gamma = 1.0;
+  /// P (or P^gamma) is replaced by max(P, floor) before solving: a field inside forbidden regions
+  /// (Fig. 9). 0 (default) keeps P = 0 cells forbidden and Prop. 1 exact.
   double floor = 0.0;
   std::string solver = "mg";  ///< see make_solver
   SolverParams solver_params{};
 };
+
+/// The largest gamma PotentialOptions accepts; beyond it P^gamma is 0 or 1 for any map that
+/// matters, and the request is more likely a typo than a plan.
+inline constexpr double kMaxGamma = 16.0;
+
+/// With gamma > 1, a positive P^gamma below this is raised to it: cells with P > 0 stay
+/// admissible (P^gamma > 0) and the single-precision multigrid levels stay in float range.
+inline constexpr double kMinSharpenedConductivity = 1e-30;
+
+/// The conductivity solve_potential uses: max(P^gamma, floor) per cell, P^gamma raised to
+/// kMinSharpenedConductivity where P > 0 and gamma > 1. gamma = 1 and floor = 0 give P itself,
+/// bit for bit. Error(kUsage) for gamma outside [1, kMaxGamma] (NaN included) or floor outside
+/// [0, 1].
+FitnessMap conductivity(const FitnessMap& p, double gamma, double floor);
 
 /// Face conductances of the GHPF operator: harmonic mean of the two cells' P (0 if either is 0),
 /// so no current crosses into a P = 0 cell (Prop. 1 in the discrete setting).
@@ -46,7 +64,7 @@ FaceConductances face_conductances(const FitnessMap& p);
 struct Potential {
   Field<double> v;         ///< V per cell; 1 in forbidden and excluded cells
   Field<CellState> state;  ///< role of each cell
-  FaceConductances faces;  ///< of the P actually solved (floor applied)
+  FaceConductances faces;  ///< of the conductivity actually solved (gamma and floor applied)
   CellIndex start{};
   CellIndex goal{};
   std::size_t forbidden_cells = 0;
@@ -55,9 +73,10 @@ struct Potential {
   SolveReport report;
 };
 
-/// Assembles and solves eq. (10) with zero flux through the map edge. Validates P (Error
-/// kInvalidMap), start and goal (kInvalidProblem: outside, forbidden, equal) and connectivity
-/// (kNoPath). `warm_start`, if it matches the grid, is the initial guess.
+/// Assembles and solves eq. (10), with sigma = conductivity(P, gamma, floor) in place of P, with
+/// zero flux through the map edge. Validates P (Error kInvalidMap), the options (kUsage), start
+/// and goal (kInvalidProblem: outside, forbidden, equal) and connectivity (kNoPath). `warm_start`,
+/// if it matches the grid, is the initial guess.
 Potential solve_potential(const FitnessMap& p, CellIndex start, CellIndex goal,
                           const PotentialOptions& options = {}, const SolveControl& control = {},
                           const Field<double>* warm_start = nullptr);

@@ -11,6 +11,7 @@ ghpf_add_test(core_tests
   test_metrics.cpp
   test_policy.cpp
   test_planner.cpp
+  test_gamma.cpp
   LIBS ghpf::core)
 
 # The same solver test bodies on the hypre backend (when built), in an executable of its own: it

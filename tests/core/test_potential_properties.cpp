@@ -123,7 +123,7 @@ TEST(Properties, FloorKeepsAFieldInsideForbiddenRegions) {
   EXPECT_EQ(pot.state(8, 8), CellState::kActive);
   EXPECT_LT(pot.v(8, 8), 1.0);
   EXPECT_GT(pot.v(8, 8), pot.v(3, 3));
-  EXPECT_EQ(error_of(p, {10, 10}, {1, 1}, PotentialOptions{1.5, "mg", {}}), ErrorCode::kUsage);
+  EXPECT_EQ(error_of(p, {10, 10}, {1, 1}, PotentialOptions{.floor = 1.5}), ErrorCode::kUsage);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 #include "cli_values.hpp"
@@ -214,6 +215,13 @@ LoadedProblem load_problem(const ProblemArgs& a) {
 }
 
 PlanOptions plan_options(const SolverArgs& a) {
+  // solve_potential checks it too, but compare and bench report a planner's failure per row: a
+  // bad --gamma is the command line's error, said once, before anything runs.
+  if (!(a.gamma >= 1.0 && a.gamma <= kMaxGamma)) {
+    std::ostringstream msg;
+    msg << "--gamma: gamma must lie in [1, " << kMaxGamma << "], got " << a.gamma;
+    throw Error(ErrorCode::kUsage, msg.str());
+  }
   PlanOptions options;
   options.potential.gamma = a.gamma;
   options.potential.floor = a.floor;

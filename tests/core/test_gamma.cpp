@@ -92,10 +92,12 @@ TEST(Gamma, CurrentConcentratesInTheHighChannel) {
   double previous = 0.0;
   for (const double gamma : {1.0, 2.0, 4.0, 8.0}) {
     const double share = north_share(solve_potential(p, {2, 5}, {37, 5}, with_gamma(gamma)));
-    // Two parallel conductors of equal shape: the share is 0.9^g / (0.9^g + 0.5^g) exactly in
-    // the channels' middle; the open ends only move it slightly.
+    // Two parallel conductors of equal shape would split it 0.9^g : 0.5^g; the open ends add a
+    // spreading resistance in series with each channel (measured: 0.021 off at g = 2), which
+    // pulls the share a little towards 1/2.
     const double parallel = std::pow(0.9, gamma) / (std::pow(0.9, gamma) + std::pow(0.5, gamma));
-    EXPECT_NEAR(share, parallel, 0.02) << gamma;
+    EXPECT_NEAR(share, parallel, 0.05) << gamma;
+    EXPECT_LE(share, parallel + 1e-12) << gamma;
     EXPECT_GT(share, previous) << gamma;
     previous = share;
   }

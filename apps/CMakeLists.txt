@@ -29,6 +29,7 @@ add_executable(ghpf
   problem_options.cpp
   plan_report.cpp
   progress.cpp
+  simulate_command.cpp
   volume_plan.cpp
   volume_plan_report.cpp
 )

@@ -15,6 +15,7 @@
 #include "interrupt.hpp"
 #include "map_tool.hpp"
 #include "plan_command.hpp"
+#include "simulate_command.hpp"
 
 #ifndef GHPF_VERSION
 #error "GHPF_VERSION must come from project(VERSION) in CMake"
@@ -40,6 +41,7 @@ int run(int argc, char** argv) {
   ghpf::cli::MapCommand map(app);
   ghpf::cli::CompareCommand compare(app);
   ghpf::cli::BenchCommand bench(app);
+  ghpf::cli::SimulateCommand simulate(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -51,6 +53,7 @@ int run(int argc, char** argv) {
   if (map.selected()) return map.run();
   if (compare.selected()) return compare.run(interrupt.token());
   if (bench.selected()) return bench.run(interrupt.token());
+  if (simulate.selected()) return simulate.run(interrupt.token());
   return ghpf::cli::report_error(ghpf::ErrorCode::kInternal, "no subcommand ran", false);
 }
 

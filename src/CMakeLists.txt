@@ -20,6 +20,7 @@ add_library(ghpf_core
   path.cpp
   metrics.cpp
   planner.cpp
+  simulate.cpp
   drift_field.cpp
   drift_resample.cpp
   anderson_mixing.cpp

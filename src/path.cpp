@@ -43,6 +43,9 @@ class Tracer {
     const long max_steps = static_cast<long>(budget_cells / options_.step_cells) + 1000;
     double since_progress = 0.0;
     while (!near_goal()) {
+      if (options_.max_length_cells > 0.0 && arc_ >= options_.max_length_cells) {
+        return std::move(out_);  // a look-ahead: the path so far, reached_goal false
+      }
       if (out_.rk4_steps > max_steps) {
         walk_tree(/*to_goal=*/true);
         break;
@@ -162,6 +165,7 @@ class Tracer {
   }
 
   void accept(Vec2 q) {
+    arc_ += norm(q - pos_);
     pos_ = q;
     out_.points.push_back(g_.grid_to_world(q));
     ++out_.rk4_steps;
@@ -201,7 +205,9 @@ class Tracer {
         throw Error(ErrorCode::kInternal, "descent tree does not cover an admissible cell");
       c = static_cast<std::size_t>(p);
       const CellIndex cell = g_.cell_of_index(c);
-      pos_ = {cell.i + 0.5, cell.j + 0.5};
+      const Vec2 centre{cell.i + 0.5, cell.j + 0.5};
+      arc_ += norm(centre - pos_);
+      pos_ = centre;
       out_.points.push_back(g_.cell_center(cell));
       ++out_.fallback_steps;
       if (!to_goal && v_of(cell) < best_) {
@@ -224,6 +230,7 @@ class Tracer {
   Vec2 pos_{};
   Vec2 goal_{};
   double best_ = 1.0;
+  double arc_ = 0.0;                 // arc length traced so far, cells
   std::vector<std::int64_t>& tree_;  // built on the first stall, shared by later traces
   TracedPath out_;
 };

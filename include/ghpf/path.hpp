@@ -16,6 +16,9 @@ struct TraceOptions {
   double min_step_cells = 1.0 / 64;  ///< a step is halved down to this before falling back
   double stall_cells = 6.0;          ///< arc length (cells) without reaching a lower-V cell = stall
   double goal_radius_cells = 1.0;    ///< stop when this close to the goal point
+  /// Stop after this much arc length (cells), short of the goal (reached_goal false); 0 = trace
+  /// to the goal. A look-ahead for agents that follow the policy step by step (simulate.hpp).
+  double max_length_cells = 0.0;
 };
 
 /// A traced path in world metres, first point the start, last point the goal.

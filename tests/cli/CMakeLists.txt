@@ -481,3 +481,39 @@ ghpf_cli_test(problem_drift_uncovered EXIT 6 ARGS plan --map ${yaml} ${ok_ends} 
 ghpf_cli_test(not_converged_drift EXIT 9 ARGS plan --map ${yaml} ${ok_ends} --drift vortex:ccw
   --drift-max-iter 1 --drift-out d.npy ABSENT d.npy d.npy.json
   STDERR "drift iteration did not converge: .* after 1 outer iterations")
+
+# ---- sharper paths: --gamma ----------------------------------------------------------------------
+ghpf_cli_test(gamma EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --gamma 4 --json JSON_KEYS risk)
+ghpf_cli_test(usage_gamma_below_one EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --gamma 0.5
+  STDERR "gamma must lie in \\[1, 16\\], got 0.5")
+ghpf_cli_test(usage_gamma_nan EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --gamma nan
+  STDERR "gamma must lie in \\[1, 16\\]")
+ghpf_cli_test(usage_gamma_absurd EXIT 2 ARGS compare --map ${yaml} ${ok_ends} --gamma 100
+  STDERR "gamma must lie in \\[1, 16\\], got 100")
+ghpf_cli_test(usage_gamma_drift EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --gamma 2
+  --drift uniform:0.1,0 STDERR "drift: gamma must be 1")
+ghpf_cli_test(usage_gamma_volume EXIT 2 ARGS plan --map ${box} ${box_ends} --gamma 2
+  STDERR "--gamma: sharper paths are for 2D maps")
+
+# ---- ghpf simulate ---------------------------------------------------------------------------------
+ghpf_cli_test(simulate_table EXIT 0 ARGS simulate --map ${yaml} ${ok_ends} --trials 5
+  --kick-size 0.1 --kick-rate 1 STDOUT "policy +[01]\\.[0-9]+")
+ghpf_cli_test(simulate_json EXIT 0 ARGS simulate --map ${yaml} ${ok_ends} --trials 4
+  --kick-size 0.1 --kick-rate 2 --kick-per second --astar --drift uniform:0.02,0 --json
+  --png sim.png --png-trials 2
+  STDOUT "^{[^\n]*}\n$" CREATES sim.png MAGIC sim.png 89504e47
+  JSON_KEYS schema success_rate.policy success_rate.ghpf-track success_rate.ghpf-open-loop
+            success_rate.astar-track success_rate.astar-open-loop
+            agents.0.mean_deviation_m agents.1.outcomes.collision agents.2.name drift outputs.png)
+ghpf_cli_test(simulate_usage_trials EXIT 2 ARGS simulate --map ${yaml} ${ok_ends} --trials 0
+  STDERR "--trials")
+ghpf_cli_test(simulate_usage_kick_per EXIT 2 ARGS simulate --map ${yaml} ${ok_ends}
+  --kick-per hour STDERR "--kick-per")
+ghpf_cli_test(simulate_usage_dt EXIT 2 ARGS simulate --map ${yaml} ${ok_ends} --dt 1
+  STDERR "more than a cell")
+ghpf_cli_test(simulate_usage_png EXIT 2 ARGS simulate --map ${yaml} ${ok_ends} --png x.jpg
+  STDERR "--png" ABSENT x.jpg)
+ghpf_cli_test(simulate_start_forbidden EXIT 6 ARGS simulate --map ${data}/wall_gap.map
+  --start-cell 10,2 --goal-cell 17,2 STDERR "forbidden")
+ghpf_cli_test(simulate_no_path EXIT 7 ARGS simulate --map ${data}/two_rooms.map
+  --start-cell 2,2 --goal-cell 17,2 --json ALLOW_STDOUT STDERR "no path")

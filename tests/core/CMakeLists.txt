@@ -43,3 +43,6 @@ ghpf_add_test(volume_tests test_volume_potential.cpp test_volume_path.cpp test_v
 
 # The 3D path guarantees on a window of the MovingAI Warframe map in ../shared/data.
 ghpf_add_test(volume_movingai_tests test_volume_path_movingai.cpp LIBS ghpf::core ghpf::io)
+
+# Goal-seeking robustness: the policy agent against path replay under kicks and drift.
+ghpf_add_test(simulate_tests test_simulate.cpp LIBS ghpf::core)

@@ -107,7 +107,12 @@ class MovingAi3dSuite final : public BenchSuite {
 
   bool selected() const override { return command_->parsed(); }
   const BenchCommonArgs& common() const override { return args_.common; }
-  void check() const override {}
+  void check() const override {
+    // Volumes solve with P as it is (volume_potential.hpp); refuse rather than ignore --gamma.
+    if (args_.gamma != 1.0) {
+      throw Error(ErrorCode::kUsage, "--gamma: sharper paths are for 2D maps, not volumes");
+    }
+  }
   std::string reference() const override {
     return "the scenario's 26-connected optimal length (a grid path, up to 13 % above the "
            "straight line)";

@@ -494,6 +494,8 @@ ghpf_cli_test(usage_gamma_drift EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --gamm
   --drift uniform:0.1,0 STDERR "drift: gamma must be 1")
 ghpf_cli_test(usage_gamma_volume EXIT 2 ARGS plan --map ${box} ${box_ends} --gamma 2
   STDERR "--gamma: sharper paths are for 2D maps")
+ghpf_cli_test(bench3d_usage_gamma EXIT 2 ARGS bench movingai3d ${box_bench} --gamma 2
+  STDERR "--gamma: sharper paths are for 2D maps")
 
 # ---- ghpf simulate ---------------------------------------------------------------------------------
 ghpf_cli_test(simulate_table EXIT 0 ARGS simulate --map ${yaml} ${ok_ends} --trials 5

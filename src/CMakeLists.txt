@@ -15,6 +15,9 @@ add_library(ghpf_core
   mg_csr_solver.cpp
   solver_registry.cpp
   potential.cpp
+  hpf_setting.cpp
+  setting_potential.cpp
+  biharmonic.cpp
   policy.cpp
   descent_tree.cpp
   path.cpp

@@ -28,3 +28,16 @@ class MultigridCgSolver final : public LinearSolver {
 };
 
 }  // namespace ghpf::detail
+
+#include <memory>
+
+#include "pcg.hpp"
+
+namespace ghpf::detail {
+
+/// The preconditioner of "mg" (one K-cycle of aggregation multigrid) on its own, for solvers
+/// that precondition another operator with it (the biharmonic setting). Keeps a reference to
+/// `a`, which must outlive it.
+std::unique_ptr<Preconditioner> make_multigrid_preconditioner(const StencilSystem& a);
+
+}  // namespace ghpf::detail

@@ -205,3 +205,11 @@ SolveReport MultigridCgSolver::solve(const StencilSystem& a, std::span<const dou
 }
 
 }  // namespace ghpf::detail
+
+namespace ghpf::detail {
+
+std::unique_ptr<Preconditioner> make_multigrid_preconditioner(const StencilSystem& a) {
+  return std::make_unique<AggregationMultigrid>(a);
+}
+
+}  // namespace ghpf::detail

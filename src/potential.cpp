@@ -9,13 +9,17 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/validate.hpp"
+#include "potential_detail.hpp"
 
 namespace ghpf {
 
-namespace {
+namespace detail {
 
 std::string cell_text(CellIndex c) {
-  return "(" + std::to_string(c.i) + ", " + std::to_string(c.j) + ")";
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "(" + std::string here.
+  std::string text(1, '(');
+  text.append(std::to_string(c.i)).append(", ").append(std::to_string(c.j)).append(")");
+  return text;
 }
 
 // Harmonic mean: the series conductance of two half cells, and exactly 0 if either is 0.
@@ -71,7 +75,12 @@ void check_conductivity_options(double gamma, double floor) {
   }
 }
 
-}  // namespace
+}  // namespace detail
+
+using detail::cell_text;
+using detail::check_endpoint;
+using detail::harmonic_mean;
+using detail::reachable;
 
 FitnessMap conductivity(const FitnessMap& p, double gamma, double floor) {
   check_conductivity_options(gamma, floor);
@@ -145,6 +154,12 @@ Potential solve_potential(const FitnessMap& p_in, CellIndex start, CellIndex goa
                           const Field<double>* warm_start) {
   validate_fitness(p_in);
   check_conductivity_options(options.gamma, options.floor);
+  if (options.setting != HpfSetting::kNeumann) {
+    std::string msg = "solve_potential solves the neumann setting; ";
+    msg.append(hpf_setting_name(options.setting))
+        .append(" needs no start: use solve_goal_potential");
+    throw Error(ErrorCode::kUsage, msg);
+  }
   const GridGeometry& g = p_in.geometry();
   if (start == goal && g.contains(start)) {
     throw Error(ErrorCode::kInvalidProblem,

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ghpf/grid.hpp"
+#include "ghpf/hpf_setting.hpp"
 #include "ghpf/solver.hpp"
 #include "ghpf/stencil.hpp"
 
@@ -36,6 +37,10 @@ struct PotentialOptions {
   double floor = 0.0;
   std::string solver = "mg";  ///< see make_solver
   SolverParams solver_params{};
+  /// The boundary value problem (Fig. 7). solve_potential solves kNeumann only; the start-free
+  /// settings go through solve_goal_potential (setting_potential.hpp) or plan(). Last, so that
+  /// aggregate initialisers written before it still compile.
+  HpfSetting setting = HpfSetting::kNeumann;
 };
 
 /// The largest gamma PotentialOptions accepts; beyond it P^gamma is 0 or 1 for any map that
@@ -65,8 +70,9 @@ struct Potential {
   Field<double> v;         ///< V per cell; 1 in forbidden and excluded cells
   Field<CellState> state;  ///< role of each cell
   FaceConductances faces;  ///< of the conductivity actually solved (gamma and floor applied)
-  CellIndex start{};
+  CellIndex start{};       ///< the source cell; (-1, -1) in the start-free settings (no source)
   CellIndex goal{};
+  HpfSetting setting = HpfSetting::kNeumann;  ///< the problem V solves
   std::size_t forbidden_cells = 0;
   std::size_t excluded_cells = 0;
   std::size_t unknowns = 0;
@@ -74,9 +80,9 @@ struct Potential {
 };
 
 /// Assembles and solves eq. (10), with sigma = conductivity(P, gamma, floor) in place of P, with
-/// zero flux through the map edge. Validates P (Error kInvalidMap), the options (kUsage), start
-/// and goal (kInvalidProblem: outside, forbidden, equal) and connectivity (kNoPath). `warm_start`,
-/// if it matches the grid, is the initial guess.
+/// zero flux through the map edge. Validates P (Error kInvalidMap), the options (kUsage: also a
+/// setting other than kNeumann), start and goal (kInvalidProblem: outside, forbidden, equal) and
+/// connectivity (kNoPath). `warm_start`, if it matches the grid, is the initial guess.
 Potential solve_potential(const FitnessMap& p, CellIndex start, CellIndex goal,
                           const PotentialOptions& options = {}, const SolveControl& control = {},
                           const Field<double>* warm_start = nullptr);

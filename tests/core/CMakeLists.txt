@@ -12,6 +12,9 @@ ghpf_add_test(core_tests
   test_policy.cpp
   test_planner.cpp
   test_gamma.cpp
+  test_setting_potential.cpp
+  test_biharmonic.cpp
+  test_plan_starts.cpp
   LIBS ghpf::core)
 
 # The same solver test bodies on the hypre backend (when built), in an executable of its own: it

@@ -30,6 +30,8 @@ add_executable(ghpf
   plan_report.cpp
   progress.cpp
   simulate_command.cpp
+  setting_plan.cpp
+  starts_file.cpp
   volume_plan.cpp
   volume_plan_report.cpp
 )

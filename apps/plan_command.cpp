@@ -21,6 +21,7 @@
 #include "ghpf/solver.hpp"
 #include "plan_report.hpp"
 #include "progress.hpp"
+#include "setting_plan.hpp"
 #include "volume_plan.hpp"
 
 namespace ghpf::cli {
@@ -70,13 +71,17 @@ void check_distinct(const PlanArgs& a) {
   }
 }
 
-void check_outputs(const PlanArgs& a) {
+}  // namespace
+
+void check_plan_outputs(const PlanArgs& a) {
   if (!a.path_file.empty()) check_output_file(a.path_file, "--path", {".json", ".csv"});
   if (!a.potential_file.empty()) check_output_file(a.potential_file, "--potential", {".npy"});
   if (!a.policy_file.empty()) check_output_file(a.policy_file, "--policy", {".npy"});
   if (!a.png_file.empty()) check_output_file(a.png_file, "--png", {".png"});
   check_distinct(a);
 }
+
+namespace {
 
 // ---- the solve ------------------------------------------------------------------------------
 
@@ -208,6 +213,24 @@ PlanCommand::PlanCommand(CLI::App& app) {
   add_solver_options(*command_, args_);
   add_output_options();
   add_drift_options(*command_, args_.drift);
+  add_setting_options();
+}
+
+void PlanCommand::add_setting_options() {
+  command_
+      ->add_option("--setting", args_.setting,
+                   "HPF setting (Fig. 7): neumann (eq. 10, needs a start), neumann-inflow, "
+                   "dirichlet, biharmonic (start-free: --start optional)")
+      ->check(CLI::IsMember(hpf_setting_names()))
+      ->capture_default_str()
+      ->type_name("NAME");
+  auto* starts =
+      command_
+          ->add_option("--starts", args_.starts_file,
+                       "Many starts, one solve: a file of x,y lines in metres (start-free "
+                       "settings)")
+          ->type_name("FILE");
+  for (const char* name : {"--start", "--start-cell", "--scen"}) starts->excludes(name);
 }
 
 void PlanCommand::add_output_options() {
@@ -244,16 +267,22 @@ void PlanCommand::add_output_options() {
 int PlanCommand::run(std::stop_token stop) const {
   // Volumes (.3dmap, .vtk, a 3-D .npy) take the same options in three dimensions.
   if (io::is_volume_map(args_.map, args_.map_format)) {
+    if (wants_setting_plan(args_)) {
+      throw Error(ErrorCode::kUsage, "--setting " + args_.setting +
+                                         " and --starts are for 2D maps; '" + args_.map +
+                                         "' is a volume (neumann only)");
+    }
     if (args_.drift.given()) {
       throw Error(ErrorCode::kUsage,
                   "--drift: drift-aware planning is for 2D maps; '" + args_.map + "' is a volume");
     }
     return run_volume_plan(args_, stop);
   }
+  if (wants_setting_plan(args_)) return run_setting_plan(args_, stop);
   const auto began = Clock::now();
   check_problem_args(args_, "plan");  // every usage error before any work
   const io::DriftLoadOptions drift_load = check_drift_request(args_.drift);
-  check_outputs(args_);
+  check_plan_outputs(args_);
 
   ProgressReporter progress = ProgressReporter::for_stderr(args_.progress);
   progress.stage("load");

@@ -29,7 +29,14 @@ struct PlanArgs : ProblemArgs, SolverArgs {
   bool progress = false;
 
   DriftArgs drift;  ///< --drift and its companions (docs/drift.md)
+
+  std::string setting = "neumann";  ///< --setting: an hpf_setting_name (docs/settings.md)
+  std::string starts_file;          ///< --starts: many starts, one solve (setting_plan.hpp)
 };
+
+/// Checks every output of `plan` before any work: extensions, folders, no two outputs (or an
+/// output and the map) the same file. Error(kUsage) or Error(kIo).
+void check_plan_outputs(const PlanArgs& args);
 
 /// Registers `plan` on the top-level app; run() does the work once the command line is parsed.
 class PlanCommand {
@@ -44,6 +51,7 @@ class PlanCommand {
 
  private:
   void add_output_options();
+  void add_setting_options();
 
   CLI::App* command_ = nullptr;
   PlanArgs args_;

@@ -56,6 +56,7 @@ std::string summary_json(const PlanReport& r) {
   const TracedPath& path = r.result->path;
   Json doc = {
       {"schema", "ghpf.plan_summary/1"},
+      {"setting", "neumann"},
       {"length_m", number(m.length)},
       {"risk", number(m.risk)},
       {"min_fitness", number(m.min_fitness)},

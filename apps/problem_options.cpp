@@ -187,17 +187,17 @@ io::MapLoadOptions map_load_options(const ProblemArgs& a) {
   return options;
 }
 
-void check_problem_args(const ProblemArgs& a, std::string_view command) {
+void check_problem_args(const ProblemArgs& a, std::string_view command, bool start_optional) {
   const EndSpec start = parse_end(a.start, a.start_cell, "start");
   const EndSpec goal = parse_end(a.goal, a.goal_cell, "goal");
   if (a.scen.empty()) {
-    require_one(start, "start", command);
+    if (!start_optional) require_one(start, "start", command);
     require_one(goal, "goal", command);
   }
   map_load_options(a);
 }
 
-LoadedProblem load_problem(const ProblemArgs& a) {
+LoadedProblem load_problem(const ProblemArgs& a, bool start_optional) {
   const auto began = std::chrono::steady_clock::now();
   LoadedProblem out;
   out.map = io::load_map(a.map, map_load_options(a));
@@ -208,7 +208,9 @@ LoadedProblem load_problem(const ProblemArgs& a) {
   if (!a.scen.empty()) {
     std::tie(out.start, out.goal) = from_scenario(a, g);
   } else {
-    out.start = resolve(g, parse_end(a.start, a.start_cell, "start"), "start");
+    const EndSpec start = parse_end(a.start, a.start_cell, "start");
+    out.has_start = start.point || start.cell || !start_optional;
+    if (out.has_start) out.start = resolve(g, start, "start");
     out.goal = resolve(g, parse_end(a.goal, a.goal_cell, "goal"), "goal");
   }
   return out;

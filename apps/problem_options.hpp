@@ -50,21 +50,24 @@ void add_solver_options(CLI::App& command, SolverArgs& args);
 io::MapLoadOptions map_load_options(const ProblemArgs& args);
 
 /// Checks what can be checked before loading anything (start/goal given and well-formed);
-/// `command` names the subcommand in messages. Error(kUsage).
-void check_problem_args(const ProblemArgs& args, std::string_view command);
+/// `command` names the subcommand in messages; `start_optional`: a start-free setting, where
+/// only the goal is required. Error(kUsage).
+void check_problem_args(const ProblemArgs& args, std::string_view command,
+                        bool start_optional = false);
 
 /// The loaded map with the start and goal placed on it.
 struct LoadedProblem {
   io::LoadedMap map;
   Endpoint start;
   Endpoint goal;
+  bool has_start = true;  ///< false: start_optional and none given (`start` is then unset)
   double load_seconds = 0.0;
 };
 
 /// Loads the map and places start and goal (from the options or the scenario). Errors: those of
 /// load_map, Error(kUsage) for overrides that do not apply or a bad --scen-index,
 /// Error(kInvalidProblem) for ends outside the map or a scenario for another map size.
-LoadedProblem load_problem(const ProblemArgs& args);
+LoadedProblem load_problem(const ProblemArgs& args, bool start_optional = false);
 
 /// The GHPF plan options of the solver flags.
 PlanOptions plan_options(const SolverArgs& args);

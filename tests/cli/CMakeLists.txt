@@ -519,3 +519,5 @@ ghpf_cli_test(simulate_start_forbidden EXIT 6 ARGS simulate --map ${data}/wall_g
   --start-cell 10,2 --goal-cell 17,2 STDERR "forbidden")
 ghpf_cli_test(simulate_no_path EXIT 7 ARGS simulate --map ${data}/two_rooms.map
   --start-cell 2,2 --goal-cell 17,2 --json ALLOW_STDOUT STDERR "no path")
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/settings.cmake)

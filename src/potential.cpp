@@ -78,6 +78,7 @@ void check_conductivity_options(double gamma, double floor) {
 }  // namespace detail
 
 using detail::cell_text;
+using detail::check_conductivity_options;
 using detail::check_endpoint;
 using detail::harmonic_mean;
 using detail::reachable;

@@ -52,6 +52,7 @@ pybind11_add_module(ghpf_python MODULE NO_EXTRAS
   src/plan_options.cpp
   src/render.cpp
   src/results.cpp
+  src/simulate.cpp
   src/solve.cpp
   src/solve_guard.cpp
   src/volume.cpp

@@ -141,6 +141,93 @@ class PlanResult:
     def times(self) -> dict:
         """Seconds: 'solve', 'trace', 'total'."""
 
+class TrialResult:
+    """One trial of one agent (ghpf.simulate)."""
+    @property
+    def outcome(self) -> str:
+        """'reached', 'collision', 'left_map', 'stuck' or 'time_out'."""
+    time: float  # s, at the end of the trial
+    travelled: float  # m under the agent's own command
+    mean_deviation: float  # m, from the nominal path
+    max_deviation: float  # m
+    risk: float  # m, integral of 1/P along the agent's own motion (eq. 5)
+    kicks: int
+    @property
+    def trajectory(self) -> npt.NDArray[np.float64]:
+        """Read-only (N, 2) view, (x, y) metres; empty beyond recorded_trials."""
+
+class AgentSummary:
+    """One agent over all trials (ghpf.simulate)."""
+    name: str  # 'policy', 'ghpf-track', 'astar-open-loop', ...
+    @property
+    def nominal(self) -> npt.NDArray[np.float64]:
+        """Read-only (N, 2) view, (x, y) metres: the path deviations are measured from."""
+    @property
+    def trials(self) -> list[TrialResult]: ...
+    successes: int
+    success_rate: float
+    mean_time: float  # s, over successful trials (0 if none)
+    mean_deviation: float  # m
+    max_deviation: float  # m
+    mean_risk: float  # m, over successful trials
+    @property
+    def outcomes(self) -> dict[str, int]: ...
+
+class SimulationResult:
+    """ghpf.simulate's answer."""
+    @property
+    def policy(self) -> AgentSummary: ...
+    @property
+    def replays(self) -> list[AgentSummary]: ...
+    @property
+    def success_rate(self) -> dict[str, float]: ...
+    @property
+    def plan(self) -> PlanResult: ...
+    @property
+    def dt(self) -> float:
+        """s, as used."""
+    @property
+    def time_limit(self) -> float:
+        """s, as used."""
+    @property
+    def goal_radius(self) -> float:
+        """m, as used."""
+    @property
+    def lookahead(self) -> float:
+        """m, as used."""
+
+def simulate(
+    p: FitnessLike,
+    start: Point,
+    goal: Point,
+    *,
+    resolution: Optional[float] = None,
+    origin: Optional[Tuple[float, float]] = None,
+    gamma: float = 1.0,
+    floor: float = 0.0,
+    solver: str = "mg",
+    tol: float = 1e-10,
+    abs_tol: float = 0.0,
+    max_iter: int = 0,
+    trials: int = 100,
+    seed: int = 1,
+    speed: float = 1.0,  # m/s
+    dt: float = 0.0,  # s; 0 = a quarter cell at speed
+    kick_size: float = 0.0,  # m
+    kick_rate: float = 0.0,  # per kick_per
+    kick_per: str = "metre",  # or 'second'
+    walls: str = "solid",  # or 'soft'
+    time_limit: float = 0.0,  # s; 0 = automatic
+    goal_radius: float = 0.0,  # m; 0 = one cell
+    lookahead: float = 0.0,  # m; 0 = two cells
+    replay: str = "both",  # "track", "open-loop", "none"
+    astar: bool = False,
+    drift: Optional[npt.ArrayLike] = None,  # (ny, nx, 2) m/s
+    recorded_trials: int = 0,
+    progress: Progress = None,
+) -> SimulationResult:
+    """As `ghpf simulate`: the policy agent against replayed fixed paths, same seeded kicks."""
+
 def load_map(
     path: Union[str, PathLike],
     format: str = "auto",
@@ -169,6 +256,7 @@ def solve(
     *,
     resolution: Optional[float] = None,
     origin: Optional[Tuple[float, float]] = None,
+    gamma: float = 1.0,  # sigma = P**gamma, in [1, 16]
     floor: float = 0.0,
     solver: str = "mg",
     tol: float = 1e-10,
@@ -185,6 +273,7 @@ def plan(
     *,
     resolution: Optional[float] = None,
     origin: Optional[Tuple[float, float]] = None,
+    gamma: float = 1.0,  # sigma = P**gamma, in [1, 16]
     floor: float = 0.0,
     solver: str = "mg",
     tol: float = 1e-10,

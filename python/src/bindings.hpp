@@ -26,6 +26,9 @@ void bind_volume(pybind11::module_& m);
 /// ghpf.astar, DStarLite, fast_marching, fast_marching_path and their results (`ghpf compare`).
 void bind_baselines(pybind11::module_& m);
 
+/// ghpf.simulate and its results (`ghpf simulate`, docs/simulate.md).
+void bind_simulate(pybind11::module_& m);
+
 /// The map tools on arrays (`ghpf map ...`, docs/maptools.md).
 void bind_maptools(pybind11::module_& m);
 

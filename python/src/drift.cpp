@@ -6,6 +6,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "drift_array.hpp"
 #include "ghpf/drift_planner.hpp"
 #include "ghpf/error.hpp"
 #include "maps.hpp"
@@ -13,11 +14,7 @@
 #include "solve_guard.hpp"
 
 namespace ghpf::python {
-namespace {
 
-using Pair = std::pair<double, double>;
-
-// Psi from an (ny, nx, 2) array of m/s (east, north) on the map's grid: one copy, like P.
 DriftField drift_from_array(const py::handle& array, const GridGeometry& g) {
   py::module_ numpy = py::module_::import("numpy");
   py::array source = numpy.attr("asarray")(array);
@@ -35,6 +32,10 @@ DriftField drift_from_array(const py::handle& array, const GridGeometry& g) {
   validate_drift(drift);
   return drift;
 }
+
+namespace {
+
+using Pair = std::pair<double, double>;
 
 Rotation rotation_from(const std::string& name) {
   if (name == "ccw") return Rotation::kCounterClockwise;

@@ -23,6 +23,7 @@ PYBIND11_MODULE(ghpf, m) {
   ghpf::python::bind_drift(m);
   ghpf::python::bind_volume(m);
   ghpf::python::bind_baselines(m);
+  ghpf::python::bind_simulate(m);
   ghpf::python::bind_maptools(m);
   ghpf::python::bind_render(m);
 }

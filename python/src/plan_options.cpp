@@ -2,6 +2,7 @@
 #include "plan_options.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "ghpf/error.hpp"
 #include "ghpf/solver.hpp"
@@ -16,7 +17,14 @@ void require_positive(double value, const char* name) {
 }
 
 PotentialOptions potential_options(double floor, const std::string& solver, double tol,
-                                   double abs_tol, int max_iter) {
+                                   double abs_tol, int max_iter, double gamma) {
+  // solve_potential checks gamma too; checked here so a bad one fails before any work (the
+  // message is the library's, which `ghpf plan` prints after '--gamma: ').
+  if (!(gamma >= 1.0 && gamma <= kMaxGamma)) {
+    std::ostringstream msg;
+    msg << "gamma must lie in [1, " << kMaxGamma << "], got " << gamma;
+    throw Error(ErrorCode::kUsage, msg.str());
+  }
   require_positive(tol, "tol");
   if (!(abs_tol >= 0.0) || !std::isfinite(abs_tol)) {
     throw Error(ErrorCode::kUsage, "abs_tol must be a number >= 0");
@@ -24,6 +32,7 @@ PotentialOptions potential_options(double floor, const std::string& solver, doub
   if (max_iter < 0) throw Error(ErrorCode::kUsage, "max_iter must be >= 0 (0 = solver default)");
   make_solver(solver);  // an unknown name fails here, before any work
   PotentialOptions o;
+  o.gamma = gamma;
   o.floor = floor;  // solve_potential checks [0, 1]
   o.solver = solver;
   o.solver_params.rel_tol = tol;

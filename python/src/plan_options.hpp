@@ -13,8 +13,9 @@ namespace ghpf::python {
 void require_positive(double value, const char* name);
 
 /// floor, solver, tol, abs_tol, max_iter: checked (an unknown solver fails before any work).
+/// gamma (sigma = P^gamma) is 1 unless given: drift and volume solves take no gamma.
 PotentialOptions potential_options(double floor, const std::string& solver, double tol,
-                                   double abs_tol, int max_iter);
+                                   double abs_tol, int max_iter, double gamma = 1.0);
 
 /// The tracer's step_cells, min_step_cells, stall_cells, goal_radius_cells, all > 0.
 TraceOptions trace_options(double step_cells, double min_step_cells, double stall_cells,

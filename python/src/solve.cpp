@@ -19,11 +19,11 @@ namespace {
 using Pair = std::pair<double, double>;
 
 Potential solve(const py::handle& p, const py::handle& start, const py::handle& goal,
-                std::optional<double> resolution, std::optional<Pair> origin, double floor,
-                const std::string& solver, double tol, double abs_tol, int max_iter,
+                std::optional<double> resolution, std::optional<Pair> origin, double gamma,
+                double floor, const std::string& solver, double tol, double abs_tol, int max_iter,
                 py::object progress) {
   const FitnessArg map(p, resolution, origin);
-  const PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter);
+  const PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
   const GridGeometry& g = map.map().geometry();
   const CellIndex start_cell = locate(g, point_from(start, "start"), "start");
   const CellIndex goal_cell = locate(g, point_from(goal, "goal"), "goal");
@@ -34,13 +34,13 @@ Potential solve(const py::handle& p, const py::handle& start, const py::handle& 
 }
 
 PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handle& goal,
-                   std::optional<double> resolution, std::optional<Pair> origin, double floor,
-                   const std::string& solver, double tol, double abs_tol, int max_iter,
-                   py::object progress, double step_cells, double min_step_cells,
+                   std::optional<double> resolution, std::optional<Pair> origin, double gamma,
+                   double floor, const std::string& solver, double tol, double abs_tol,
+                   int max_iter, py::object progress, double step_cells, double min_step_cells,
                    double stall_cells, double goal_radius_cells) {
   const FitnessArg map(p, resolution, origin);
   PlanOptions options;
-  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter);
+  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
   options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
   const Vec2 from = point_from(start, "start");
   const Vec2 to = point_from(goal, "goal");
@@ -102,7 +102,7 @@ void bind_solve(py::module_& m) {
   m.def("solver_names", &solver_names, "Names of the linear solvers: 'mg', 'cg'.");
   m.def("solve", &solve, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
         py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
-        py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+        py::arg("gamma") = pd.gamma, py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
         py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
         py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
         R"(Solves div(P grad V) = 0 with V = 1 at the start cell, V = 0 at the goal cell and no
@@ -112,7 +112,9 @@ p: a ghpf.Map (used in place), or a 2D array indexed [row j, column i], row 0 th
   (copied once; placed by resolution, metres per cell, default 1, and origin, (x, y) metres of
   the lower-left corner, default (0, 0)).
 start, goal: (x, y) world metres.
-floor: solve with max(P, floor), a field inside P = 0 regions (0 keeps them forbidden).
+gamma: sharper paths, solve with the conductivity sigma = P**gamma (dimensionless, in [1, 16];
+  1 is eq. 10 as it stands; positive P**gamma is kept >= 1e-30 so P > 0 cells stay admissible).
+floor: solve with max(P**gamma, floor), a field inside P = 0 regions (0 keeps them forbidden).
 solver: 'mg' (aggregation multigrid CG) or 'cg' (Jacobi CG).
 tol, abs_tol: stop at ||b - A x|| <= max(tol ||b||, abs_tol); max_iter: 0 = solver default.
 progress: None or callable(iteration, relative_residual), called with the GIL; whatever it
@@ -121,7 +123,7 @@ The GIL is released during the solve; Ctrl-C stops it with KeyboardInterrupt.
 Raises UsageError, InvalidMapError, InvalidProblemError, NoPathError, NotConvergedError.)");
   m.def("plan", &plan_py, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
         py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
-        py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+        py::arg("gamma") = pd.gamma, py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
         py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
         py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
         py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,

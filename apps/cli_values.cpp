@@ -12,13 +12,14 @@
 #include "ghpf/error.hpp"
 
 namespace ghpf::cli {
-namespace {
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
   return s;
 }
+
+namespace {
 
 // from_chars rather than stod: it neither skips garbage nor depends on the C locale, so
 // "1,x" and "1.5e" are rejected instead of being read as 1 and 1.5.

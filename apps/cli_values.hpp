@@ -12,6 +12,9 @@
 
 namespace ghpf::cli {
 
+/// `s` without leading and trailing white space.
+std::string_view trim(std::string_view s);
+
 /// "X,Y" in metres (finite numbers, spaces allowed around them). Error(kUsage) naming `option`.
 Vec2 parse_point(std::string_view text, std::string_view option);
 

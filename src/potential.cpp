@@ -75,8 +75,26 @@ void check_conductivity_options(double gamma, double floor) {
   }
 }
 
+void assign_cell_states(const FitnessMap& p, const std::vector<std::uint8_t>& connected,
+                        Potential& out) {
+  const GridGeometry& g = p.geometry();
+  out.state = Field<CellState>(g, CellState::kForbidden);
+  for (std::size_t c = 0; c < g.cell_count(); ++c) {
+    if (connected[c]) {
+      out.state.storage()[c] = CellState::kActive;
+      ++out.unknowns;
+    } else if (p.storage()[c] > 0.0) {
+      out.state.storage()[c] = CellState::kExcluded;
+      ++out.excluded_cells;
+    } else {
+      ++out.forbidden_cells;
+    }
+  }
+}
+
 }  // namespace detail
 
+using detail::assign_cell_states;
 using detail::cell_text;
 using detail::check_conductivity_options;
 using detail::check_endpoint;
@@ -184,18 +202,7 @@ Potential solve_potential(const FitnessMap& p_in, CellIndex start, CellIndex goa
                                         " is not connected to start cell " + cell_text(start) +
                                         " through cells with P > 0");
   }
-  out.state = Field<CellState>(g, CellState::kForbidden);
-  for (std::size_t c = 0; c < g.cell_count(); ++c) {
-    if (connected[c]) {
-      out.state.storage()[c] = CellState::kActive;
-      ++out.unknowns;
-    } else if (p.storage()[c] > 0.0) {
-      out.state.storage()[c] = CellState::kExcluded;
-      ++out.excluded_cells;
-    } else {
-      ++out.forbidden_cells;
-    }
-  }
+  assign_cell_states(p, connected, out);
   out.state[start] = CellState::kSource;
   out.state[goal] = CellState::kSink;
   out.unknowns -= 2;

@@ -20,4 +20,9 @@ void check_endpoint(const GridGeometry& g, const FitnessMap& p, CellIndex c, con
 std::vector<std::uint8_t> reachable(const GridGeometry& g, const FaceConductances& f,
                                     CellIndex from);
 
+/// Sets out.state from `connected` (reachable's mark): connected cells active, other P > 0
+/// cells excluded, the rest forbidden; counts each role into out.
+void assign_cell_states(const FitnessMap& p, const std::vector<std::uint8_t>& connected,
+                        Potential& out);
+
 }  // namespace ghpf::detail

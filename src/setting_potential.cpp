@@ -22,18 +22,7 @@ constexpr int kDj[4] = {0, 0, 1, -1};
 void classify(const FitnessMap& p, Potential& out) {
   const GridGeometry& g = p.geometry();
   const std::vector<std::uint8_t> connected = detail::reachable(g, out.faces, out.goal);
-  out.state = Field<CellState>(g, CellState::kForbidden);
-  for (std::size_t c = 0; c < g.cell_count(); ++c) {
-    if (connected[c]) {
-      out.state.storage()[c] = CellState::kActive;
-      ++out.unknowns;
-    } else if (p.storage()[c] > 0.0) {
-      out.state.storage()[c] = CellState::kExcluded;
-      ++out.excluded_cells;
-    } else {
-      ++out.forbidden_cells;
-    }
-  }
+  detail::assign_cell_states(p, connected, out);
   out.state[out.goal] = CellState::kSink;
   --out.unknowns;
   if (out.unknowns == 0) {

@@ -100,7 +100,11 @@ class Potential:
     def state(self) -> npt.NDArray[np.uint8]:
         """0 forbidden, 1 excluded, 2 active, 3 start, 4 goal."""
     @property
-    def start_cell(self) -> Tuple[int, int]: ...
+    def start_cell(self) -> Tuple[int, int]:
+        """(i, j); (-1, -1) in the start-free settings."""
+    @property
+    def setting(self) -> str:
+        """'neumann', 'neumann-inflow', 'dirichlet' or 'biharmonic'."""
     @property
     def goal_cell(self) -> Tuple[int, int]: ...
     unknowns: int
@@ -251,11 +255,12 @@ def evaluate_path(
 def solver_names() -> list[str]: ...
 def solve(
     p: FitnessLike,
-    start: Point,
+    start: Optional[Point],  # None only in the start-free settings
     goal: Point,
     *,
     resolution: Optional[float] = None,
     origin: Optional[Tuple[float, float]] = None,
+    setting: str = "neumann",  # neumann | neumann-inflow | dirichlet | biharmonic (Fig. 7)
     gamma: float = 1.0,  # sigma = P**gamma, in [1, 16]
     floor: float = 0.0,
     solver: str = "mg",
@@ -273,6 +278,7 @@ def plan(
     *,
     resolution: Optional[float] = None,
     origin: Optional[Tuple[float, float]] = None,
+    setting: str = "neumann",  # neumann | neumann-inflow | dirichlet | biharmonic (Fig. 7)
     gamma: float = 1.0,  # sigma = P**gamma, in [1, 16]
     floor: float = 0.0,
     solver: str = "mg",

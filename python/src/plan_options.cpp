@@ -41,6 +41,13 @@ PotentialOptions potential_options(double floor, const std::string& solver, doub
   return o;
 }
 
+HpfSetting setting_from(const std::string& name) {
+  if (const auto setting = parse_hpf_setting(name)) return *setting;
+  std::string names;
+  for (const std::string& n : hpf_setting_names()) names += (names.empty() ? "" : ", ") + n;
+  throw Error(ErrorCode::kUsage, "setting: unknown '" + name + "' (" + names + ")");
+}
+
 TraceOptions trace_options(double step_cells, double min_step_cells, double stall_cells,
                            double goal_radius_cells) {
   require_positive(step_cells, "step_cells");

@@ -17,6 +17,10 @@ void require_positive(double value, const char* name);
 PotentialOptions potential_options(double floor, const std::string& solver, double tol,
                                    double abs_tol, int max_iter, double gamma = 1.0);
 
+/// The HPF setting of a name (neumann, neumann-inflow, dirichlet, biharmonic), or Error(kUsage)
+/// naming the `setting` keyword.
+HpfSetting setting_from(const std::string& name);
+
 /// The tracer's step_cells, min_step_cells, stall_cells, goal_radius_cells, all > 0.
 TraceOptions trace_options(double step_cells, double min_step_cells, double stall_cells,
                            double goal_radius_cells);

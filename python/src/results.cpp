@@ -64,7 +64,11 @@ void bind_potential(py::module_& m) {
           "(ny, nx) uint8: 0 forbidden (P = 0), 1 excluded (not connected), 2 active, 3 start, "
           "4 goal")
       .def_property_readonly(
-          "start_cell", [](const Potential& p) { return cell_tuple(p.start); }, "(i, j)")
+          "start_cell", [](const Potential& p) { return cell_tuple(p.start); },
+          "(i, j); (-1, -1) in the start-free settings")
+      .def_property_readonly(
+          "setting", [](const Potential& p) { return std::string(hpf_setting_name(p.setting)); },
+          "the HPF setting V solves: 'neumann', 'neumann-inflow', 'dirichlet' or 'biharmonic'")
       .def_property_readonly(
           "goal_cell", [](const Potential& p) { return cell_tuple(p.goal); }, "(i, j)")
       .def_readonly("unknowns", &Potential::unknowns)

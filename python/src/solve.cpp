@@ -9,6 +9,7 @@
 #include "bindings.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/planner.hpp"
+#include "ghpf/setting_potential.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"
 #include "solve_guard.hpp"
@@ -19,28 +20,41 @@ namespace {
 using Pair = std::pair<double, double>;
 
 Potential solve(const py::handle& p, const py::handle& start, const py::handle& goal,
-                std::optional<double> resolution, std::optional<Pair> origin, double gamma,
-                double floor, const std::string& solver, double tol, double abs_tol, int max_iter,
-                py::object progress) {
+                std::optional<double> resolution, std::optional<Pair> origin,
+                const std::string& setting, double gamma, double floor, const std::string& solver,
+                double tol, double abs_tol, int max_iter, py::object progress) {
   const FitnessArg map(p, resolution, origin);
-  const PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
+  PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
+  options.setting = setting_from(setting);
   const GridGeometry& g = map.map().geometry();
-  const CellIndex start_cell = locate(g, point_from(start, "start"), "start");
   const CellIndex goal_cell = locate(g, point_from(goal, "goal"), "goal");
   SolveGuard guard(std::move(progress));
+  if (!needs_start(options.setting)) {
+    // Start-free (Fig. 7): no source; a start, if given, is only checked to lie on the map.
+    if (!start.is_none()) locate(g, point_from(start, "start"), "start");
+    return guarded(guard, [&](const SolveControl& control) {
+      return solve_goal_potential(map.map(), goal_cell, options, control);
+    });
+  }
+  if (start.is_none()) {
+    throw Error(ErrorCode::kUsage, "start: the neumann setting needs a start (its source)");
+  }
+  const CellIndex start_cell = locate(g, point_from(start, "start"), "start");
   return guarded(guard, [&](const SolveControl& control) {
     return solve_potential(map.map(), start_cell, goal_cell, options, control);
   });
 }
 
 PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handle& goal,
-                   std::optional<double> resolution, std::optional<Pair> origin, double gamma,
-                   double floor, const std::string& solver, double tol, double abs_tol,
-                   int max_iter, py::object progress, double step_cells, double min_step_cells,
+                   std::optional<double> resolution, std::optional<Pair> origin,
+                   const std::string& setting, double gamma, double floor,
+                   const std::string& solver, double tol, double abs_tol, int max_iter,
+                   py::object progress, double step_cells, double min_step_cells,
                    double stall_cells, double goal_radius_cells) {
   const FitnessArg map(p, resolution, origin);
   PlanOptions options;
   options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
+  options.potential.setting = setting_from(setting);
   options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
   const Vec2 from = point_from(start, "start");
   const Vec2 to = point_from(goal, "goal");
@@ -100,9 +114,10 @@ void bind_solve(py::module_& m) {
   const PotentialOptions pd;
   const TraceOptions td;
   m.def("solver_names", &solver_names, "Names of the linear solvers: 'mg', 'cg'.");
-  m.def("solve", &solve, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
+  m.def("solve", &solve, py::arg("p"), py::arg("start").none(true), py::arg("goal"), py::kw_only(),
         py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
-        py::arg("gamma") = pd.gamma, py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+        py::arg("setting") = std::string(hpf_setting_name(pd.setting)), py::arg("gamma") = pd.gamma,
+        py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
         py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
         py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
         R"(Solves div(P grad V) = 0 with V = 1 at the start cell, V = 0 at the goal cell and no
@@ -111,7 +126,11 @@ flux through the map edge (eq. 10). Returns a Potential (numpy.asarray(it) is V)
 p: a ghpf.Map (used in place), or a 2D array indexed [row j, column i], row 0 the south edge
   (copied once; placed by resolution, metres per cell, default 1, and origin, (x, y) metres of
   the lower-left corner, default (0, 0)).
-start, goal: (x, y) world metres.
+start, goal: (x, y) world metres; start may be None in the start-free settings.
+setting: the HPF setting of Fig. 7 (docs/settings.md): 'neumann' (eq. 10: source at the start,
+  sink at the goal, no flux through the edge), or the start-free 'neumann-inflow' (equal inflow
+  through the map edge), 'dirichlet' (V = 1 on the edge and at P = 0 faces) and 'biharmonic'
+  (del^4 V = 0, clamped; only solver 'mg', at most 512^2 unknowns), each with V = 0 at the goal.
 gamma: sharper paths, solve with the conductivity sigma = P**gamma (dimensionless, in [1, 16];
   1 is eq. 10 as it stands; positive P**gamma is kept >= 1e-30 so P > 0 cells stay admissible).
 floor: solve with max(P**gamma, floor), a field inside P = 0 regions (0 keeps them forbidden).
@@ -123,14 +142,16 @@ The GIL is released during the solve; Ctrl-C stops it with KeyboardInterrupt.
 Raises UsageError, InvalidMapError, InvalidProblemError, NoPathError, NotConvergedError.)");
   m.def("plan", &plan_py, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
         py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
-        py::arg("gamma") = pd.gamma, py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+        py::arg("setting") = std::string(hpf_setting_name(pd.setting)), py::arg("gamma") = pd.gamma,
+        py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
         py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
         py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
         py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,
         py::arg("stall_cells") = td.stall_cells,
         py::arg("goal_radius_cells") = td.goal_radius_cells,
-        R"(Plans as `ghpf plan` does: solve (see solve, same options), trace dx/ds = u/|u| from
-start to goal (eq. 11), score the path (eq. 5). Returns a PlanResult with .path, an (N, 2)
+        R"(Plans as `ghpf plan` does: solve (see solve, same options, setting included; a start
+is needed for the path in every setting), trace dx/ds = u/|u| from start to goal (eq. 11), score
+the path (eq. 5). Returns a PlanResult with .path, an (N, 2)
 array of world metres, .metrics, .report and .potential.
 
 Trace options, in cells: step_cells (RK4 step), min_step_cells (smallest step before the

@@ -144,16 +144,6 @@ Products make_products(const PlanArgs& a, const FitnessMap& p, const PlanResult&
   return out;
 }
 
-std::vector<double> flatten(const Field<Vec2>& u) {
-  std::vector<double> data;
-  data.reserve(2 * u.size());
-  for (const Vec2& v : u.values()) {
-    data.push_back(v.x);
-    data.push_back(v.y);
-  }
-  return data;
-}
-
 using Written = std::vector<std::pair<std::string, std::string>>;
 
 void write_fields(const PlanArgs& a, const PlanResult& r, const Products& products,
@@ -169,7 +159,7 @@ void write_fields(const PlanArgs& a, const PlanResult& r, const Products& produc
     written.emplace_back("potential_sidecar", io::sidecar_path(a.potential_file).string());
   }
   if (!a.policy_file.empty()) {
-    io::write_npy(a.policy_file, flatten(*products.policy), {ny, nx, 2});
+    io::write_npy(a.policy_file, *products.policy);
     io::write_grid_sidecar(a.policy_file, g, {ny, nx, 2},
                            "policy u = -grad V at cell centres, [u_x, u_y]", "1/m");
     written.emplace_back("policy", a.policy_file);

@@ -122,16 +122,6 @@ void write_paths(const PlanArgs& a, const std::vector<Start>& starts,
   io::write_file_atomically(a.path_file, out.str());
 }
 
-std::vector<double> flatten(const Field<Vec2>& u) {
-  std::vector<double> data;
-  data.reserve(2 * u.size());
-  for (const Vec2& v : u.values()) {
-    data.push_back(v.x);
-    data.push_back(v.y);
-  }
-  return data;
-}
-
 using Written = std::vector<std::pair<std::string, std::string>>;
 
 Written write_outputs(const PlanArgs& a, const FitnessMap& p, const Potential& pot,
@@ -176,7 +166,7 @@ Written write_outputs(const PlanArgs& a, const FitnessMap& p, const Potential& p
     written.emplace_back("potential_sidecar", io::sidecar_path(a.potential_file).string());
   }
   if (!a.policy_file.empty()) {
-    io::write_npy(a.policy_file, flatten(*policy), {ny, nx, 2});
+    io::write_npy(a.policy_file, *policy);
     io::write_grid_sidecar(a.policy_file, g, {ny, nx, 2},
                            "policy u = -grad V at cell centres, [u_x, u_y]", "1/m");
     written.emplace_back("policy", a.policy_file);

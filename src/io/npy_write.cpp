@@ -38,4 +38,15 @@ void write_npy(const std::filesystem::path& path, const std::vector<double>& dat
   });
 }
 
+void write_npy(const std::filesystem::path& path, const Field<Vec2>& field) {
+  std::vector<double> data;
+  data.reserve(2 * field.size());
+  for (const Vec2& v : field.values()) {
+    data.push_back(v.x);
+    data.push_back(v.y);
+  }
+  const GridGeometry& g = field.geometry();
+  write_npy(path, data, {static_cast<std::size_t>(g.ny), static_cast<std::size_t>(g.nx), 2});
+}
+
 }  // namespace ghpf::io

@@ -27,6 +27,9 @@ NpyArray read_npy(const std::filesystem::path& path);
 void write_npy(const std::filesystem::path& path, const std::vector<double>& data,
                const std::vector<std::size_t>& shape);
 
+/// Writes a vector field (the policy u) as float64 (ny, nx, 2), [u_x, u_y] per cell.
+void write_npy(const std::filesystem::path& path, const Field<Vec2>& field);
+
 /// Sidecar path of an .npy file: "<file>.json" (V.npy -> V.npy.json).
 std::filesystem::path sidecar_path(const std::filesystem::path& npy);
 

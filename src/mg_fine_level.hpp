@@ -42,8 +42,8 @@ class FineLevel {
 
   int nx_ = 0, ny_ = 0, nz_ = 1;
   std::size_t layer_ = 0;
-  std::vector<float> east_, north_, up_, inv_diag_;  // inv_diag_ = 0 off the unknowns
-  std::vector<Index> aggregate_;                     // kNoAggregate: eliminated or not an unknown
+  LargeVector<float> east_, north_, up_, inv_diag_;  // inv_diag_ = 0 off the unknowns
+  LargeVector<Index> aggregate_;                     // kNoAggregate: eliminated or not an unknown
   std::vector<Index> eliminated_;                    // cells without an aggregate, unknowns
   std::vector<float> r_;                             // residual at the eliminated cells
   std::vector<std::pair<Index, float>> extra_;       // the nonzero diag_extra (Dirichlet)

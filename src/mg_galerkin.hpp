@@ -32,7 +32,7 @@ double graph_diagonal(const G& g, std::size_t i) {
 
 // Union-find with path halving.
 struct DisjointSets {
-  std::vector<Index> parent;
+  LargeVector<Index> parent;
   explicit DisjointSets(std::size_t n) : parent(n) {
     std::iota(parent.begin(), parent.end(), Index{0});
   }
@@ -58,9 +58,9 @@ struct DisjointSets {
 /// coarse operator is its exact Schur complement. Keeping such nodes as singletons stalled the
 /// coarsening (docs/solver.md).
 template <class G>
-std::size_t aggregate_nodes(const G& g, bool similar_scale, std::vector<Index>& agg) {
+std::size_t aggregate_nodes(const G& g, bool similar_scale, LargeVector<Index>& agg) {
   const std::size_t n = g.size();
-  std::vector<float> strongest(n, 0.0f);
+  LargeVector<float> strongest(n, 0.0f);
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.active(i)) continue;
@@ -68,7 +68,7 @@ std::size_t aggregate_nodes(const G& g, bool similar_scale, std::vector<Index>& 
     g.couplings(i, [&](std::size_t, double c) { s = std::max(s, c); });
     strongest[i] = static_cast<float>(s);
   }
-  std::vector<float> diag;
+  LargeVector<float> diag;
   if (similar_scale) {
     diag.assign(n, 0.0f);
     for (std::size_t i = 0; i < n; ++i) {
@@ -77,7 +77,7 @@ std::size_t aggregate_nodes(const G& g, bool similar_scale, std::vector<Index>& 
   }
   DisjointSets sets(n);
   enum : std::uint8_t { kAlone = 0, kJoined = 1, kEliminated = 2 };
-  std::vector<std::uint8_t> state(n, kAlone);
+  LargeVector<std::uint8_t> state(n, kAlone);
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.active(i)) continue;
     const auto bi = g.block(i);
@@ -129,7 +129,7 @@ std::size_t aggregate_nodes(const G& g, bool similar_scale, std::vector<Index>& 
   }
   strongest = {};
   agg.assign(n, kNoAggregate);
-  std::vector<Index> id(n, kNoAggregate);
+  LargeVector<Index> id(n, kNoAggregate);
   Index count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.active(i) || state[i] == kEliminated) continue;
@@ -142,14 +142,19 @@ std::size_t aggregate_nodes(const G& g, bool similar_scale, std::vector<Index>& 
 
 /// Pairwise aggregation (Notay's matching, without the block constraint): each node, in order,
 /// pairs with the unpaired neighbour it couples to most among those strong both ways (the
-/// strength test of aggregate_nodes); a node without one stays alone. Every active node gets an
-/// aggregate (none is eliminated). Used twice in a row where the block aggregation stalls (white
-/// noise P leaves chains that no 2 x 2 block holds: the levels shrink by only 10-25 % and the
-/// K-cycle, which visits level l 2^l times, then costs more on the deep levels than on level 1).
+/// strength test of aggregate_nodes); a node that finds none joins the pair of its strongest
+/// such neighbour as a third member, and only where there is none either it stays alone. Every
+/// active node gets an aggregate (none is eliminated). Used twice in a row where the block
+/// aggregation stalls (white noise P leaves chains that no 2 x 2 block holds: the levels shrink
+/// by only 10-25 % and the K-cycle, which visits level l 2^l times, then costs more on the deep
+/// levels than on level 1). Without the third members, coarse white-noise levels paired only
+/// 20 % of their nodes (47411 -> 37962 at 1024^2, one dominant coupling per node whose partner
+/// was taken); with them 47411 -> 19837 after two rounds, and the 1024^2 solve took 0.88 s
+/// instead of 1.35 s (one core, 13 iterations both).
 template <class G>
-std::size_t pair_nodes(const G& g, std::vector<Index>& agg) {
+std::size_t pair_nodes(const G& g, LargeVector<Index>& agg) {
   const std::size_t n = g.size();
-  std::vector<float> strongest(n, 0.0f);
+  LargeVector<float> strongest(n, 0.0f);
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.active(i)) continue;
     double s = 0.0;
@@ -157,18 +162,31 @@ std::size_t pair_nodes(const G& g, std::vector<Index>& agg) {
     strongest[i] = static_cast<float>(s);
   }
   agg.assign(n, kNoAggregate);
+  LargeVector<std::uint8_t> size(n, 0);  // members of each pair so far
   Index count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (!g.active(i) || agg[i] != kNoAggregate) continue;
-    double best = 0.0;
-    std::size_t pick = n;
+    double best = 0.0, best_taken = 0.0;
+    std::size_t pick = n, taken = n;
     g.couplings(i, [&](std::size_t j, double c) {
-      if (agg[j] == kNoAggregate && j != i && c > best && c >= kStrength * strongest[i]) {
-        best = c;
-        pick = j;
+      if (j == i || c < kStrength * strongest[i]) return;
+      if (agg[j] == kNoAggregate) {
+        if (c > best) {
+          best = c;
+          pick = j;
+        }
+      } else if (c > best_taken && size[agg[j]] == 2) {
+        best_taken = c;
+        taken = j;
       }
     });
+    if (pick == n && taken != n) {
+      agg[i] = agg[taken];
+      size[agg[i]] = 3;
+      continue;
+    }
     agg[i] = count;
+    size[count] = pick != n ? 2 : 1;
     if (pick != n) agg[pick] = count;
     ++count;
   }
@@ -177,7 +195,7 @@ std::size_t pair_nodes(const G& g, std::vector<Index>& agg) {
 
 /// The next level's Galerkin operator (see coarsen in mg_levels.hpp).
 template <class G>
-Level galerkin(const G& g, const std::vector<Index>& agg, std::size_t nc) {
+Level galerkin(const G& g, const LargeVector<Index>& agg, std::size_t nc) {
   const std::size_t n = g.size();
   Level c;
   c.n = nc;
@@ -186,14 +204,14 @@ Level galerkin(const G& g, const std::vector<Index>& agg, std::size_t nc) {
   c.by.assign(nc, 0);
   c.bz.assign(nc, 0);
   // Members of each aggregate, by counting sort.
-  std::vector<std::size_t> start(nc + 1, 0);
+  LargeVector<std::size_t> start(nc + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (agg[i] != kNoAggregate) ++start[agg[i] + 1];
   }
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<Index> members(start[nc]);
+  LargeVector<Index> members(start[nc]);
   {
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    LargeVector<std::size_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
       if (agg[i] != kNoAggregate) members[fill[agg[i]]++] = static_cast<Index>(i);
     }
@@ -203,9 +221,9 @@ Level galerkin(const G& g, const std::vector<Index>& agg, std::size_t nc) {
 #if defined(_OPENMP)
   threads = nc > 8192 ? omp_get_max_threads() : 1;
 #endif
-  std::vector<std::vector<Index>> cols(threads);
-  std::vector<std::vector<float>> vals(threads);
-  std::vector<std::vector<std::uint32_t>> lengths(threads);
+  std::vector<LargeVector<Index>> cols(threads);
+  std::vector<LargeVector<float>> vals(threads);
+  std::vector<LargeVector<std::uint32_t>> lengths(threads);
 #pragma omp parallel num_threads(threads)
   {
     int t = 0;

@@ -36,7 +36,19 @@ struct CsrGraph {
 void Level::prepare() {
   inv_diag.resize(n);
   diag.resize(n);
+  lower_end.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
+    // Columns below the row first (the order inside a row is free): the sweep from zero reads
+    // and scatters only those.
+    std::uint32_t mid = row[i];
+    for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+      if (col[k] < i) {
+        std::swap(col[k], col[mid]);
+        std::swap(val[k], val[mid]);
+        ++mid;
+      }
+    }
+    lower_end[i] = mid;
     double d = extra[i];
     for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) d -= val[k];
     if (!(d > 0.0)) throw Error(ErrorCode::kInternal, "mg: a coarse level has a zero diagonal");
@@ -72,34 +84,109 @@ void multiply(const Level& l, std::span<const float> x, std::span<float> y) {
   }
 }
 
+std::array<double, 3> multiply_dot(const Level& l, std::span<const float> x, std::span<float> y,
+                                   std::span<const float> u, std::span<const float> w) {
+  const std::size_t n = l.n;
+  const bool with_w = !w.empty();
+  double xy = 0.0, xu = 0.0, xw = 0.0;
+#pragma omp parallel for reduction(+ : xy, xu, xw) schedule(static) if (n > kParallelMin)
+  for (std::size_t i = 0; i < n; ++i) {
+    const float xi = x[i];
+    float s = l.extra[i] * xi;
+    for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) s -= l.val[k] * (xi - x[l.col[k]]);
+    y[i] = s;
+    xy += static_cast<double>(xi) * s;
+    xu += static_cast<double>(xi) * u[i];
+    if (with_w) xw += static_cast<double>(xi) * w[i];
+  }
+  return {xy, xu, xw};
+}
+
 namespace {
 
-// Gauss-Seidel over rows [begin, end) in the given direction; columns outside the range are
-// read from `outside` (the values before the sweep), so two threads never touch one entry.
+// Gauss-Seidel over rows [begin, end) in the given direction. kBlocked: columns outside the
+// range are read from `outside` (the values before the sweep), so two threads never touch one
+// entry; otherwise the range is the whole level and `outside` is not read.
+template <bool kBlocked>
 void gauss_seidel_rows(const Level& l, std::span<const float> b, std::span<float> x,
                        std::span<const float> outside, std::size_t begin, std::size_t end,
                        bool forward) {
   for (std::size_t step = begin; step < end; ++step) {
     const std::size_t i = forward ? step : begin + end - 1 - step;
     float s = b[i];
-    for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) {
-      const Index j = l.col[k];
-      s -= l.val[k] * (j >= begin && j < end ? x[j] : outside[j]);
+    if constexpr (kBlocked) {
+      for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) {
+        const Index j = l.col[k];
+        s -= l.val[k] * (j >= begin && j < end ? x[j] : outside[j]);
+      }
+    } else {
+      // Two partial sums: the row's products do not wait on one another.
+      float t = 0.0f;
+      std::uint32_t k = l.row[i];
+      const std::uint32_t hi = l.row[i + 1];
+      for (; k + 1 < hi; k += 2) {
+        s -= l.val[k] * x[l.col[k]];
+        t -= l.val[k + 1] * x[l.col[k + 1]];
+      }
+      if (k < hi) s -= l.val[k] * x[l.col[k]];
+      s += t;
     }
     x[i] = s * l.inv_diag[i];
   }
+}
+
+// Forward Gauss-Seidel from x = 0 over rows [begin, end), with r = b - A x of the result for
+// the couplings inside the range: after the sweep row i's own equation holds for the x_j,
+// j < i, so r_i = -sum_{j > i} a_ij x_j, which each later row j scatters into r_i as soon as
+// x_j is known (A is symmetric). Columns outside the range count as x = 0 in the sweep (the
+// hybrid Gauss-Seidel from zero); rows that have such columns are listed in `border` for the
+// caller to add those couplings once every thread is done.
+template <bool kBlocked>
+void forward_from_zero_rows(const Level& l, std::span<const float> b, std::span<float> x,
+                            std::span<float> r, std::size_t begin, std::size_t end,
+                            std::vector<Index>& border) {
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::uint32_t lo = l.row[i], mid = l.lower_end[i], hi = l.row[i + 1];
+    float s = b[i];
+    bool crosses = false;
+    if constexpr (kBlocked) {
+      for (std::uint32_t k = lo; k < mid; ++k) {
+        if (l.col[k] >= begin) {
+          s -= l.val[k] * x[l.col[k]];
+        } else {
+          crosses = true;
+        }
+      }
+      for (std::uint32_t k = mid; k < hi; ++k) crosses |= l.col[k] >= end;
+    } else {
+      for (std::uint32_t k = lo; k < mid; ++k) s -= l.val[k] * x[l.col[k]];
+    }
+    const float xi = s * l.inv_diag[i];
+    x[i] = xi;
+    r[i] = 0.0f;
+    for (std::uint32_t k = lo; k < mid; ++k) {
+      if (!kBlocked || l.col[k] >= begin) r[l.col[k]] -= l.val[k] * xi;
+    }
+    if (kBlocked && crosses) border.push_back(static_cast<Index>(i));
+  }
+}
+
+int threads_for(const Level& l) {
+#if defined(_OPENMP)
+  if (l.n > kParallelMin) return omp_get_max_threads();
+#else
+  (void)l;
+#endif
+  return 1;
 }
 
 }  // namespace
 
 void gauss_seidel(Level& l, std::span<const float> b, std::span<float> x, bool forward) {
   const std::size_t n = l.n;
-  int threads = 1;
-#if defined(_OPENMP)
-  if (n > kParallelMin) threads = omp_get_max_threads();
-#endif
+  const int threads = threads_for(l);
   if (threads <= 1) {
-    gauss_seidel_rows(l, b, x, x, 0, n, forward);
+    gauss_seidel_rows<false>(l, b, x, x, 0, n, forward);
     return;
   }
   // Hybrid Gauss-Seidel (as hypre's default relaxation): Gauss-Seidel inside each thread's
@@ -111,7 +198,36 @@ void gauss_seidel(Level& l, std::span<const float> b, std::span<float> x, bool f
   {
     const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
     const std::size_t count = static_cast<std::size_t>(threads);
-    gauss_seidel_rows(l, b, x, l.frozen, n * t / count, n * (t + 1) / count, forward);
+    gauss_seidel_rows<true>(l, b, x, l.frozen, n * t / count, n * (t + 1) / count, forward);
+  }
+}
+
+void smooth_from_zero(Level& l, std::span<const float> b, std::span<float> x,
+                      std::span<float> r) {
+  const std::size_t n = l.n;
+  const int threads = threads_for(l);
+  l.border.resize(static_cast<std::size_t>(threads));
+  if (threads <= 1) {
+    forward_from_zero_rows<false>(l, b, x, r, 0, n, l.border[0]);
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t count = static_cast<std::size_t>(threads);
+    const std::size_t begin = n * t / count, end = n * (t + 1) / count;
+    std::vector<Index>& border = l.border[t];
+    border.clear();
+    forward_from_zero_rows<true>(l, b, x, r, begin, end, border);
+#pragma omp barrier
+    for (const Index i : border) {
+      float s = r[i];
+      for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) {
+        const Index j = l.col[k];
+        if (j < begin || j >= end) s -= l.val[k] * x[j];
+      }
+      r[i] = s;
+    }
   }
 }
 

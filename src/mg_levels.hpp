@@ -4,9 +4,12 @@
 // nodes, Galerkin coarsening, Gauss-Seidel, and the dense solve of the coarsest level.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include "large_page_allocator.hpp"
 
 namespace ghpf::detail::mg {
 
@@ -25,16 +28,18 @@ constexpr double kWeak = 0.01;
 /// extra + the couplings, summed from positive terms so that a tiny extra survives rounding.
 struct Level {
   std::size_t n = 0;
-  std::vector<std::uint32_t> row{0};
-  std::vector<Index> col;
-  std::vector<float> val;
-  std::vector<float> extra;
-  std::vector<float> diag, inv_diag;
-  std::vector<std::int32_t> bx, by, bz;  ///< geometric block of each node
-  std::vector<Index> aggregate;          ///< node -> node of the next level, or kNoAggregate
+  LargeVector<std::uint32_t> row{0};
+  LargeVector<Index> col;
+  LargeVector<float> val;
+  LargeVector<float> extra;
+  LargeVector<float> diag, inv_diag;
+  LargeVector<std::uint32_t> lower_end;  ///< row i's columns below i are [row[i], lower_end[i])
+  LargeVector<std::int32_t> bx, by, bz;  ///< geometric block of each node
+  LargeVector<Index> aggregate;          ///< node -> node of the next level, or kNoAggregate
   /// rhs/sol hold this level's coarse problem; the rest is K-cycle scratch.
-  std::vector<float> rhs, sol, r, c1, v1, c2, v2, rt;
-  std::vector<float> frozen;  ///< x before a threaded Gauss-Seidel sweep
+  LargeVector<float> rhs, sol, r, c1, v1, c2, v2, rt;
+  LargeVector<float> frozen;  ///< x before a threaded Gauss-Seidel sweep
+  std::vector<std::vector<Index>> border;  ///< per thread: rows coupled across its row block
 
   /// Sets inv_diag from the couplings and extra, and sizes the vectors.
   void prepare();
@@ -54,6 +59,14 @@ Level coarsen(const Level& f, std::size_t nc);
 
 /// y = A x.
 void multiply(const Level& l, std::span<const float> x, std::span<float> y);
+
+/// y = A x, and returns {x.y, x.u, x.w} (x.w = 0 if w is empty) from the same pass.
+std::array<double, 3> multiply_dot(const Level& l, std::span<const float> x, std::span<float> y,
+                                   std::span<const float> u, std::span<const float> w);
+
+/// x = one forward Gauss-Seidel sweep from x = 0 for A x = b (hybrid across threads on large
+/// levels), and r = b - A x, in one pass over the matrix.
+void smooth_from_zero(Level& l, std::span<const float> b, std::span<float> x, std::span<float> r);
 
 /// One Gauss-Seidel sweep for A x = b, forward or backward (hybrid across threads on large
 /// levels: Jacobi between the threads' row blocks).

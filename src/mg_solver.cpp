@@ -9,6 +9,7 @@
 // the outer iteration is flexible CG in double precision (pcg.cpp), so the float hierarchy only
 // shapes the search directions, never the accuracy of the answer.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -98,12 +99,7 @@ class AggregationMultigrid final : public Preconditioner {
   void cycle(std::size_t lv, std::span<const float> b, std::span<float> x) {
     mg::Level& l = levels_[lv];
     mg::Level& c = levels_[lv + 1];
-    std::fill(x.begin(), x.end(), 0.0f);
-    mg::gauss_seidel(l, b, x, true);
-    mg::multiply(l, x, l.r);
-    const std::size_t n = l.n;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) l.r[i] = b[i] - l.r[i];
+    mg::smooth_from_zero(l, b, x, l.r);
     mg::restrict_to(l, l.r, c.rhs);
     coarse_solve(lv + 1);
     mg::prolong_add(l, c.sol, x);
@@ -123,9 +119,10 @@ class AggregationMultigrid final : public Preconditioner {
     }
     const std::size_t n = l.n;
     cycle(lv, l.rhs, l.c1);
-    mg::multiply(l, l.c1, l.v1);
-    const double rho1 = dot(l.c1, l.v1);
-    const double alpha1 = dot(l.c1, l.rhs);
+    // v1 = A c1 with c1.v1 and c1.rhs from the same pass over the matrix.
+    const std::array<double, 3> d1 = mg::multiply_dot(l, l.c1, l.v1, l.rhs, {});
+    const double rho1 = d1[0];
+    const double alpha1 = d1[1];
     if (!(rho1 > 0.0)) {
       std::fill(l.sol.begin(), l.sol.end(), 0.0f);
       return;
@@ -145,10 +142,10 @@ class AggregationMultigrid final : public Preconditioner {
       return;
     }
     cycle(lv, l.rt, l.c2);
-    mg::multiply(l, l.c2, l.v2);
-    const double gamma = dot(l.c2, l.v1);
-    const double beta = dot(l.c2, l.v2);
-    const double alpha2 = dot(l.c2, l.rt);
+    const std::array<double, 3> d2 = mg::multiply_dot(l, l.c2, l.v2, l.v1, l.rt);
+    const double beta = d2[0];
+    const double gamma = d2[1];
+    const double alpha2 = d2[2];
     const double rho2 = beta - gamma * gamma / rho1;
     if (!(rho2 > 0.0)) {
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
@@ -164,10 +161,10 @@ class AggregationMultigrid final : public Preconditioner {
   // Jacobi-preconditioned CG on a large coarsest level, to a relative residual of 1e-3.
   static void iterate_coarsest(mg::Level& l) {
     const std::size_t n = l.n;
-    std::vector<float>& r = l.r;
-    std::vector<float>& z = l.c1;
-    std::vector<float>& p = l.c2;
-    std::vector<float>& q = l.v1;
+    LargeVector<float>& r = l.r;
+    LargeVector<float>& z = l.c1;
+    LargeVector<float>& p = l.c2;
+    LargeVector<float>& q = l.v1;
     std::copy(l.rhs.begin(), l.rhs.end(), r.begin());
     std::fill(l.sol.begin(), l.sol.end(), 0.0f);
     for (std::size_t k = 0; k < n; ++k) p[k] = z[k] = r[k] * l.inv_diag[k];

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ghpf/error.hpp"
+#include "large_page_allocator.hpp"
 #include "parallel_threshold.hpp"
 
 namespace ghpf::detail {
@@ -40,7 +41,7 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
   const int max_iterations =
       params.max_iterations > 0 ? params.max_iterations : default_max_iterations;
 
-  std::vector<double> r(n), z(n), p(n), q(n);
+  LargeVector<double> r(n), z(n), p(n), q(n);
   const double b_norm = norm_unknowns(a, b);
   residual(a, b, x, r);
   double r_norm = norm_unknowns(a, r);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "mg_levels.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -33,10 +34,51 @@ struct CsrGraph {
 
 }  // namespace
 
+namespace {
+
+// A coupling below this fraction of both its rows' diagonals is dropped from a coarse level
+// (2^-24: below the float rounding of either diagonal, so neither row can tell it is there).
+// Schur complements of eliminated nodes leave many such couplings on the coarse levels of
+// P = 1e-6 obstacle volumes (rows of 100-400 entries down to 1e-25): without them the deep
+// levels coarsen further (128^3: 1419 nodes left after 10 levels before, 403 after 9) and
+// the solve took 3.2 s instead of 3.7 s (2 threads, 17 iterations both). A node never loses
+// its largest coupling this way unless its row sum dominates its diagonal.
+constexpr float kNegligible = 0x1p-24f;
+
+// Removes the couplings of l negligible to both their rows (l.diag must hold the diagonals).
+void drop_negligible(Level& l) {
+  std::uint32_t out = 0;
+  std::uint32_t begin = 0;
+  for (std::size_t i = 0; i < l.n; ++i) {
+    const std::uint32_t end = l.row[i + 1];
+    for (std::uint32_t k = begin; k < end; ++k) {
+      if (-l.val[k] >= kNegligible * std::min(l.diag[i], l.diag[l.col[k]])) {
+        l.col[out] = l.col[k];
+        l.val[out] = l.val[k];
+        ++out;
+      }
+    }
+    begin = end;
+    l.row[i + 1] = out;
+  }
+  l.col.resize(out);
+  l.val.resize(out);
+}
+
+double row_diagonal(const Level& l, std::size_t i) {
+  double d = l.extra[i];
+  for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) d -= l.val[k];
+  return d;
+}
+
+}  // namespace
+
 void Level::prepare() {
   inv_diag.resize(n);
   diag.resize(n);
   lower_end.resize(n);
+  for (std::size_t i = 0; i < n; ++i) diag[i] = static_cast<float>(row_diagonal(*this, i));
+  drop_negligible(*this);
   for (std::size_t i = 0; i < n; ++i) {
     // Columns below the row first (the order inside a row is free): the sweep from zero reads
     // and scatters only those.
@@ -49,8 +91,7 @@ void Level::prepare() {
       }
     }
     lower_end[i] = mid;
-    double d = extra[i];
-    for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) d -= val[k];
+    const double d = row_diagonal(*this, i);
     if (!(d > 0.0)) throw Error(ErrorCode::kInternal, "mg: a coarse level has a zero diagonal");
     diag[i] = static_cast<float>(d);
     inv_diag[i] = static_cast<float>(1.0 / d);

@@ -41,7 +41,8 @@ struct Level {
   LargeVector<float> frozen;  ///< x before a threaded Gauss-Seidel sweep
   std::vector<std::vector<Index>> border;  ///< per thread: rows coupled across its row block
 
-  /// Sets inv_diag from the couplings and extra, and sizes the vectors.
+  /// Drops the couplings negligible to both their rows, sets diag and inv_diag from the rest
+  /// and extra, and sizes the vectors.
   void prepare();
 };
 

@@ -2,7 +2,10 @@
 #include "mg_fine_level.hpp"
 
 #include <array>
+#include <cstdint>
+#include <string>
 
+#include "ghpf/error.hpp"
 #include "mg_galerkin.hpp"
 #include "parallel_threshold.hpp"
 
@@ -11,22 +14,25 @@ namespace ghpf::detail::mg {
 namespace {
 
 // The 5/7-point system seen through the graph interface of mg_galerkin.hpp (double faces).
+// Cell coordinates use 32-bit division (cells are mg::Index, below 2^32): the setup divides
+// several times per cell, and 64-bit division costs several times as much.
 struct GridGraph {
   const StencilSystem& s;
-  std::size_t nx, ny, layer;
+  std::uint32_t nx, ny, layer;
   bool up;
   explicit GridGraph(const StencilSystem& a)
       : s(a),
-        nx(static_cast<std::size_t>(a.nx)),
-        ny(static_cast<std::size_t>(a.ny)),
-        layer(a.layer()),
+        nx(static_cast<std::uint32_t>(a.nx)),
+        ny(static_cast<std::uint32_t>(a.ny)),
+        layer(static_cast<std::uint32_t>(a.layer())),
         up(a.has_up()) {}
   std::size_t size() const { return s.size(); }
   bool active(std::size_t c) const { return s.unknown[c] != 0; }
   double extra(std::size_t c) const { return s.diag_extra[c]; }
   template <class F>
   void couplings(std::size_t c, F&& f) const {
-    const std::size_t i = c % nx, j = c / nx % ny;
+    const auto c32 = static_cast<std::uint32_t>(c);
+    const std::uint32_t row = c32 / nx, i = c32 - row * nx, j = row % ny;
     auto visit = [&](std::size_t d, double g) {
       if (g > 0.0 && s.unknown[d]) f(d, g);
     };
@@ -40,14 +46,20 @@ struct GridGraph {
     }
   }
   std::array<std::int32_t, 3> block(std::size_t c) const {
-    return {static_cast<std::int32_t>(c % nx), static_cast<std::int32_t>(c / nx % ny),
-            static_cast<std::int32_t>(c / layer)};
+    const auto c32 = static_cast<std::uint32_t>(c);
+    const std::uint32_t row = c32 / nx;
+    return {static_cast<std::int32_t>(c32 - row * nx), static_cast<std::int32_t>(row % ny),
+            static_cast<std::int32_t>(c32 / layer)};
   }
 };
 
 }  // namespace
 
 FineLevel::FineLevel(const StencilSystem& s) : nx_(s.nx), ny_(s.ny), nz_(s.nz), layer_(s.layer()) {
+  if (s.size() >= kNoAggregate) {
+    throw Error(ErrorCode::kTooLarge, "mg: " + std::to_string(s.size()) +
+                                          " cells; the multigrid indexes cells in 32 bits");
+  }
   const GridGraph g(s);
   aggregates_ = aggregate_nodes(g, false, aggregate_);
   const std::size_t n = s.size();

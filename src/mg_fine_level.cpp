@@ -86,7 +86,7 @@ FineLevel::FineLevel(const StencilSystem& s) : nx_(s.nx), ny_(s.ny), nz_(s.nz), 
 }
 
 Level FineLevel::coarse_level(const StencilSystem& s) const {
-  return galerkin(GridGraph(s), aggregate_, aggregates_);
+  return galerkin(GridGraph(s), aggregate_, group_members(aggregate_, aggregates_), aggregates_);
 }
 
 template <class V>

@@ -193,29 +193,34 @@ std::size_t pair_nodes(const G& g, LargeVector<Index>& agg) {
   return count;
 }
 
+/// The nodes of each aggregate, by counting sort: aggregate a holds
+/// list[start[a]], ..., list[start[a + 1] - 1], rising.
+inline Members group_members(const LargeVector<Index>& agg, std::size_t nc) {
+  Members m;
+  m.start.assign(nc + 1, 0);
+  for (const Index a : agg) {
+    if (a != kNoAggregate) ++m.start[a + 1];
+  }
+  std::partial_sum(m.start.begin(), m.start.end(), m.start.begin());
+  m.list.resize(m.start[nc]);
+  LargeVector<Index> fill(m.start.begin(), m.start.end() - 1);
+  for (std::size_t i = 0; i < agg.size(); ++i) {
+    if (agg[i] != kNoAggregate) m.list[fill[agg[i]]++] = static_cast<Index>(i);
+  }
+  return m;
+}
+
 /// The next level's Galerkin operator (see coarsen in mg_levels.hpp).
 template <class G>
-Level galerkin(const G& g, const LargeVector<Index>& agg, std::size_t nc) {
-  const std::size_t n = g.size();
+Level galerkin(const G& g, const LargeVector<Index>& agg, const Members& groups, std::size_t nc) {
   Level c;
   c.n = nc;
   c.extra.assign(nc, 0.0f);
   c.bx.assign(nc, 0);
   c.by.assign(nc, 0);
   c.bz.assign(nc, 0);
-  // Members of each aggregate, by counting sort.
-  LargeVector<std::size_t> start(nc + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (agg[i] != kNoAggregate) ++start[agg[i] + 1];
-  }
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  LargeVector<Index> members(start[nc]);
-  {
-    LargeVector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (agg[i] != kNoAggregate) members[fill[agg[i]]++] = static_cast<Index>(i);
-    }
-  }
+  const LargeVector<Index>& start = groups.start;
+  const LargeVector<Index>& members = groups.list;
   // Rows are independent: each thread builds a contiguous range, then they are concatenated.
   int threads = 1;
 #if defined(_OPENMP)

@@ -108,7 +108,15 @@ std::size_t pair(Level& l) {
 }
 
 Level coarsen(const Level& f, std::size_t nc) {
-  return galerkin(CsrGraph{f}, f.aggregate, nc);
+  return galerkin(CsrGraph{f}, f.aggregate, group_members(f.aggregate, nc), nc);
+}
+
+void index_members(Level& l, std::size_t nc) {
+  l.members = group_members(l.aggregate, nc);
+  l.eliminated.clear();
+  for (std::size_t i = 0; i < l.n; ++i) {
+    if (l.aggregate[i] == kNoAggregate) l.eliminated.push_back(static_cast<Index>(i));
+  }
 }
 
 void multiply(const Level& l, std::span<const float> x, std::span<float> y) {
@@ -273,14 +281,17 @@ void smooth_from_zero(Level& l, std::span<const float> b, std::span<float> x,
 }
 
 void restrict_to(const Level& f, std::span<const float> r, std::span<float> rc) {
-  std::fill(rc.begin(), rc.end(), 0.0f);
-  for (std::size_t i = 0; i < f.n; ++i) {
-    const Index a = f.aggregate[i];
-    if (a != kNoAggregate) {
-      rc[a] += r[i];
-      continue;
-    }
-    // An eliminated node passes r_i g_ij / d_i to each neighbour's aggregate (P^T).
+  // Each aggregate gathers the residual of its members (threads own whole aggregates), then
+  // each eliminated node passes r_i g_ij / d_i to its neighbours' aggregates (P^T).
+  const std::size_t nc = rc.size();
+  const Members& m = f.members;
+#pragma omp parallel for schedule(static) if (f.n > kParallelMin)
+  for (std::size_t a = 0; a < nc; ++a) {
+    float s = 0.0f;
+    for (Index k = m.start[a]; k < m.start[a + 1]; ++k) s += r[m.list[k]];
+    rc[a] = s;
+  }
+  for (const Index i : f.eliminated) {
     const float w = r[i] * f.inv_diag[i];
     for (std::uint32_t k = f.row[i]; k < f.row[i + 1]; ++k) {
       const Index aj = f.aggregate[f.col[k]];

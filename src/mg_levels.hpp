@@ -23,6 +23,12 @@ constexpr double kStrength = 0.25;  ///< both-sided strength of connection
 /// eliminated instead of aggregated (a P = 1e-6 cell among free ones, a sealed pocket).
 constexpr double kWeak = 0.01;
 
+/// The nodes of each aggregate of a level (see group_members in mg_galerkin.hpp).
+struct Members {
+  LargeVector<Index> start;
+  LargeVector<Index> list;
+};
+
 /// One level: off-diagonal couplings in CSR (values are the negative conductances) and each
 /// row's sum `extra` (its coupling to eliminated Dirichlet data, >= 0). The diagonal is
 /// extra + the couplings, summed from positive terms so that a tiny extra survives rounding.
@@ -36,6 +42,8 @@ struct Level {
   LargeVector<std::uint32_t> lower_end;  ///< row i's columns below i are [row[i], lower_end[i])
   LargeVector<std::int32_t> bx, by, bz;  ///< geometric block of each node
   LargeVector<Index> aggregate;          ///< node -> node of the next level, or kNoAggregate
+  Members members;                       ///< the inverse of aggregate (set by index_members)
+  LargeVector<Index> eliminated;         ///< nodes without an aggregate
   /// rhs/sol hold this level's coarse problem; the rest is K-cycle scratch.
   LargeVector<float> rhs, sol, r, c1, v1, c2, v2, rt;
   LargeVector<float> frozen;  ///< x before a threaded Gauss-Seidel sweep
@@ -57,6 +65,9 @@ std::size_t pair(Level& l);
 /// The Galerkin operator P^T A P of the next level: piecewise-constant on aggregates, and the
 /// exact elimination (Schur complement) of every node without an aggregate.
 Level coarsen(const Level& f, std::size_t nc);
+
+/// Sets l.members and l.eliminated from l.aggregate (nc aggregates), for restrict_to.
+void index_members(Level& l, std::size_t nc);
 
 /// y = A x.
 void multiply(const Level& l, std::span<const float> x, std::span<float> y);

@@ -58,6 +58,7 @@ class AggregationMultigrid final : public Preconditioner {
         if (nc == 0 || nc > kStalled * static_cast<double>(f.n)) break;
         c = mg::coarsen(f, nc);
       }
+      mg::index_members(f, c->n);
       c->prepare();
       levels_.push_back(std::move(*c));
     }

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 // The default multigrid on maps large enough to reach its large-level code: coarse levels of
-// more than 32768 nodes (threaded hybrid Gauss-Seidel) and white noise, whose block aggregation
-// stalls below level 1 (double pairwise aggregation there). The small maps of test_solvers.cpp
-// never get there.
+// more than 32768 nodes (threaded hybrid Gauss-Seidel, the parallel restriction), white noise,
+// whose block aggregation stalls below level 1 (double pairwise aggregation with third members
+// there), and a P = 1e-6 obstacle volume, whose coarse levels fill with negligible Schur
+// complement couplings (dropped below 2^-24 of both diagonals). The small maps of
+// test_solvers.cpp never get there.
 #include <gtest/gtest.h>
 
 #include "field_checks.hpp"
 #include "ghpf/potential.hpp"
 #include "problems.hpp"
+#include "volumes.hpp"
 
 namespace ghpf {
 namespace {
@@ -42,6 +45,25 @@ TEST(Multigrid, LargeLevelsConvergeInFewIterations) {
     EXPECT_LE(pot.report.iterations, 25) << c.name;
     EXPECT_LE(testing::independent_relative_residual(c.p, pot), 2e-10) << c.name;
   }
+}
+
+// 30 % of the voxels at P = 1e-6: sealed pockets that leak only through weak faces, the case
+// whose coarse levels grow rows of hundreds of couplings down to 1e-25 (docs/solver.md).
+TEST(Multigrid, WeakObstacleVolumeConvergesInFewIterations) {
+  FitnessVolume p = testing::obstacle_volume(56, 56, 56, 31, 0.3, false);
+  for (double& v : p.storage()) v = v == 0.0 ? 1e-6 : v;
+  const VoxelIndex start{4, 4, 4}, goal{51, 51, 51};
+  p[start] = 1.0;
+  p[goal] = 1.0;
+  PotentialOptions o;
+  o.solver = "mg";
+  o.solver_params.rel_tol = 1e-10;
+  const VolumePotential pot = solve_potential(p, start, goal, o);
+  EXPECT_TRUE(pot.report.converged);
+  EXPECT_LE(pot.report.iterations, 25);
+  EXPECT_LE(testing::independent_relative_residual(p, pot), 2e-10);
+  // Discrete maximum principle: every V between the sink's 0 and the source's 1.
+  for (const double v : pot.v.storage()) ASSERT_TRUE(v >= 0.0 && v <= 1.0) << v;
 }
 
 }  // namespace

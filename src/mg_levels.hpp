@@ -38,9 +38,9 @@ struct Level {
   LargeVector<Index> col;
   LargeVector<float> val;
   LargeVector<float> extra;
-  LargeVector<float> diag, inv_diag;
+  LargeVector<float> diag, inv_diag;  ///< diag is freed once the hierarchy is built
   LargeVector<std::uint32_t> lower_end;  ///< row i's columns below i are [row[i], lower_end[i])
-  LargeVector<std::int32_t> bx, by, bz;  ///< geometric block of each node
+  LargeVector<std::int32_t> bx, by, bz;  ///< geometric block of each node (setup only)
   LargeVector<Index> aggregate;          ///< node -> node of the next level, or kNoAggregate
   Members members;                       ///< the inverse of aggregate (set by index_members)
   LargeVector<Index> eliminated;         ///< nodes without an aggregate

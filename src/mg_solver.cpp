@@ -66,6 +66,14 @@ class AggregationMultigrid final : public Preconditioner {
     // Where coarsening stalls above the dense size (not met on the benchmark maps), the
     // coarsest level is solved iteratively instead.
     if (levels_.back().n <= kCoarsestSize) coarsest_.factor(levels_.back());
+    // What only the setup needed (the geometric blocks for the next aggregation, the diagonals
+    // for the Cholesky factor) is freed before the iterations, which add the outer CG's vectors.
+    for (mg::Level& l : levels_) {
+      l.bx = {};
+      l.by = {};
+      l.bz = {};
+      l.diag = {};
+    }
   }
 
   // Two rounds of pairwise aggregation of f (f.aggregate composed to map f straight to the

@@ -57,8 +57,8 @@ inline void* map(std::size_t bytes) {
 #endif
   return reinterpret_cast<void*>(aligned);
 #else
-  void* p = std::aligned_alloc(kHugePageBytes, (bytes + kHugePageBytes - 1) / kHugePageBytes *
-                                                   kHugePageBytes);
+  void* p = std::aligned_alloc(kHugePageBytes,
+                               (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes);
   if (p == nullptr) throw std::bad_alloc();
   return p;
 #endif

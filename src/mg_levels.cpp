@@ -251,8 +251,7 @@ void gauss_seidel(Level& l, std::span<const float> b, std::span<float> x, bool f
   }
 }
 
-void smooth_from_zero(Level& l, std::span<const float> b, std::span<float> x,
-                      std::span<float> r) {
+void smooth_from_zero(Level& l, std::span<const float> b, std::span<float> x, std::span<float> r) {
   const std::size_t n = l.n;
   const int threads = threads_for(l);
   l.border.resize(static_cast<std::size_t>(threads));

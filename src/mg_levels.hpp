@@ -38,7 +38,7 @@ struct Level {
   LargeVector<Index> col;
   LargeVector<float> val;
   LargeVector<float> extra;
-  LargeVector<float> diag, inv_diag;  ///< diag is freed once the hierarchy is built
+  LargeVector<float> diag, inv_diag;     ///< diag is freed once the hierarchy is built
   LargeVector<std::uint32_t> lower_end;  ///< row i's columns below i are [row[i], lower_end[i])
   LargeVector<std::int32_t> bx, by, bz;  ///< geometric block of each node (setup only)
   LargeVector<Index> aggregate;          ///< node -> node of the next level, or kNoAggregate
@@ -46,7 +46,7 @@ struct Level {
   LargeVector<Index> eliminated;         ///< nodes without an aggregate
   /// rhs/sol hold this level's coarse problem; the rest is K-cycle scratch.
   LargeVector<float> rhs, sol, r, c1, v1, c2, v2, rt;
-  LargeVector<float> frozen;  ///< x before a threaded Gauss-Seidel sweep
+  LargeVector<float> frozen;               ///< x before a threaded Gauss-Seidel sweep
   std::vector<std::vector<Index>> border;  ///< per thread: rows coupled across its row block
 
   /// Drops the couplings negligible to both their rows, sets diag and inv_diag from the rest

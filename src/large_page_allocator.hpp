@@ -26,8 +26,14 @@
 
 namespace ghpf::detail {
 
-/// Arrays of at least this many bytes get their own huge-page mapping.
+/// Arrays of at least this many bytes get their own huge-page mapping. Under AddressSanitizer
+/// none do: ASan checks malloc blocks, not mappings of our own, and the sanitizer tree is
+/// there to check every array.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr std::size_t kLargeArrayBytes = static_cast<std::size_t>(-1);
+#else
 inline constexpr std::size_t kLargeArrayBytes = std::size_t{4} << 20;
+#endif
 inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
 namespace large_pages {

@@ -107,8 +107,9 @@ std::size_t pair(Level& l) {
   return pair_nodes(CsrGraph{l}, l.aggregate);
 }
 
-Level coarsen(const Level& f, std::size_t nc) {
-  return galerkin(CsrGraph{f}, f.aggregate, group_members(f.aggregate, nc), nc);
+Level coarsen(Level& f, std::size_t nc) {
+  index_members(f, nc);
+  return galerkin(CsrGraph{f}, f.aggregate, f.members, nc);
 }
 
 void index_members(Level& l, std::size_t nc) {

@@ -63,10 +63,11 @@ std::size_t aggregate(Level& l, bool similar_scale);
 std::size_t pair(Level& l);
 
 /// The Galerkin operator P^T A P of the next level: piecewise-constant on aggregates, and the
-/// exact elimination (Schur complement) of every node without an aggregate.
-Level coarsen(const Level& f, std::size_t nc);
+/// exact elimination (Schur complement) of every node without an aggregate. Sets f.members.
+Level coarsen(Level& f, std::size_t nc);
 
-/// Sets l.members and l.eliminated from l.aggregate (nc aggregates), for restrict_to.
+/// Sets l.members and l.eliminated from l.aggregate (nc aggregates), for restrict_to; coarsen
+/// does it too, so only an aggregation changed after coarsening needs it again.
 void index_members(Level& l, std::size_t nc);
 
 /// y = A x.

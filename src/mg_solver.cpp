@@ -58,7 +58,6 @@ class AggregationMultigrid final : public Preconditioner {
         if (nc == 0 || nc > kStalled * static_cast<double>(f.n)) break;
         c = mg::coarsen(f, nc);
       }
-      mg::index_members(f, c->n);
       c->prepare();
       levels_.push_back(std::move(*c));
     }
@@ -89,6 +88,7 @@ class AggregationMultigrid final : public Preconditioner {
     }
     mg::Level c = mg::coarsen(mid, n2);
     for (auto& a : f.aggregate) a = mid.aggregate[a];
+    mg::index_members(f, n2);  // f's members for the composed aggregation
     return c;
   }
 

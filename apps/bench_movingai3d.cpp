@@ -11,7 +11,7 @@
 #include "bench_suites.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/movingai3d.hpp"
-#include "ghpf/volume_window.hpp"
+#include "ghpf/grid/window.hpp"
 #include "problem_options.hpp"
 
 namespace ghpf::cli {
@@ -55,8 +55,8 @@ BenchRecord record_of(const std::string& map_file, std::size_t index,
   b.map = map_file;
   b.problem = index;
   b.planner = "ghpf";
-  b.ok = r.path.reached_goal && std::isfinite(r.metrics.risk);
-  if (!b.ok) b.error = r.path.reached_goal ? "infinite_risk" : "not_reached";
+  b.ok = r.path.reached_goal() && std::isfinite(r.metrics.risk);
+  if (!b.ok) b.error = r.path.reached_goal() ? "infinite_risk" : "not_reached";
   b.length = r.metrics.length;
   b.risk = r.metrics.risk;
   b.risk_ratio = r.metrics.risk / e.optimal_length;
@@ -65,7 +65,7 @@ BenchRecord record_of(const std::string& map_file, std::size_t index,
   b.max_curvature = r.metrics.max_curvature;
   b.min_fitness = r.metrics.min_fitness;
   b.time_s = r.times.total;
-  b.extra = {{"reached_goal", r.path.reached_goal},
+  b.extra = {{"reached_goal", r.path.reached_goal()},
              {"fallback_steps", r.path.fallback_steps},
              {"iterations", r.potential.report.iterations},
              {"relative_residual", r.potential.report.relative_residual},

@@ -7,8 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "ghpf/grid.hpp"
-#include "ghpf/volume.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::cli {
 

@@ -10,8 +10,8 @@
 #include "ghpf/error.hpp"
 #include "ghpf/io/atomic_file.hpp"
 #include "ghpf/io/npy.hpp"
-#include "ghpf/metrics.hpp"
-#include "ghpf/policy.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/path/policy.hpp"
 
 namespace ghpf::cli {
 namespace {

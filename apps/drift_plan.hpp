@@ -12,10 +12,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "ghpf/drift_metrics.hpp"
-#include "ghpf/drift_planner.hpp"
+#include "ghpf/metrics/drift_metrics.hpp"
+#include "ghpf/plan/drift_planner.hpp"
 #include "ghpf/io/drift_io.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 #include "progress.hpp"
 
 namespace ghpf::cli {

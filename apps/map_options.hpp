@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 #include "ghpf/maptools/layer.hpp"
 
 namespace ghpf::cli {

@@ -15,10 +15,10 @@
 #include "ghpf/io/npy.hpp"
 #include "ghpf/io/path_io.hpp"
 #include "ghpf/io/volume_loader.hpp"
-#include "ghpf/planner.hpp"
-#include "ghpf/policy.hpp"
+#include "ghpf/plan/planner.hpp"
+#include "ghpf/path/policy.hpp"
 #include "ghpf/render/plan_picture.hpp"
-#include "ghpf/solver.hpp"
+#include "ghpf/solver/solver.hpp"
 #include "plan_report.hpp"
 #include "progress.hpp"
 #include "setting_plan.hpp"
@@ -87,7 +87,7 @@ namespace {
 
 void require_reached(const TracedPath& path) {
   // trace_path guarantees arrival from any admissible start; failing that is a bug of ghpf.
-  if (!path.reached_goal) {
+  if (!path.reached_goal()) {
     throw Error(ErrorCode::kInternal, "the traced path stopped before the goal (" +
                                           std::to_string(path.points.size()) + " points)");
   }
@@ -114,7 +114,7 @@ PlanResult solve(const PlanArgs& a, const io::DriftLoadOptions& drift_load, cons
 
 struct Products {
   std::optional<Field<Vec2>> policy;
-  std::optional<io::RgbImage> picture;
+  std::optional<render::RgbImage> picture;
 };
 
 Products make_products(const PlanArgs& a, const FitnessMap& p, const PlanResult& r,

@@ -63,7 +63,7 @@ std::string summary_json(const PlanReport& r) {
       {"total_turning_rad", number(m.total_turning)},
       {"max_curvature_per_m", number(m.max_curvature)},
       {"points", m.points},
-      {"reached_goal", path.reached_goal},
+      {"reached_goal", path.reached_goal()},
       {"rk4_steps", path.rk4_steps},
       {"fallback_steps", path.fallback_steps},
       {"solver", v.report.solver},

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 #include "ghpf/io/map_loader.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 
 namespace ghpf::cli {
 

@@ -11,7 +11,7 @@
 #include "cli_values.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/movingai.hpp"
-#include "ghpf/solver.hpp"
+#include "ghpf/solver/solver.hpp"
 
 namespace ghpf::cli {
 

@@ -10,7 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "ghpf/io/map_loader.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 #include "plan_report.hpp"
 
 namespace ghpf::cli {

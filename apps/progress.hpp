@@ -5,7 +5,7 @@
 #include <chrono>
 #include <string_view>
 
-#include "ghpf/solver.hpp"
+#include "ghpf/solver/solver.hpp"
 
 namespace ghpf::cli {
 

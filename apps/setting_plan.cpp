@@ -15,12 +15,12 @@
 #include "ghpf/io/image.hpp"
 #include "ghpf/io/npy.hpp"
 #include "ghpf/io/path_io.hpp"
-#include "ghpf/metrics.hpp"
-#include "ghpf/path.hpp"
-#include "ghpf/planner.hpp"
-#include "ghpf/policy.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/path/tracer.hpp"
+#include "ghpf/plan/planner.hpp"
+#include "ghpf/path/policy.hpp"
 #include "ghpf/render/plan_picture.hpp"
-#include "ghpf/setting_potential.hpp"
+#include "ghpf/potential/setting_potential.hpp"
 #include "progress.hpp"
 #include "report_format.hpp"
 #include "starts_file.hpp"
@@ -93,7 +93,7 @@ std::string shortest(double v) {
 Json path_entry(const Start& s, const Traced& t, std::size_t index, const std::string& frame) {
   Json entry = {{"index", index}, {"start", {{"x", s.point.x}, {"y", s.point.y}}}};
   if (s.line > 0) entry["line"] = s.line;
-  entry["reached_goal"] = t.path.reached_goal;
+  entry["reached_goal"] = t.path.reached_goal();
   entry["path"] = Json::parse(io::path_json(t.path.points, frame));
   return entry;
 }
@@ -131,7 +131,7 @@ Written write_outputs(const PlanArgs& a, const FitnessMap& p, const Potential& p
   const bool arrows = !a.png_file.empty() && !a.no_arrows;
   std::optional<Field<Vec2>> policy;
   if (!a.policy_file.empty() || arrows) policy = PolicyField(pot).at_cell_centres();
-  std::optional<io::RgbImage> picture;
+  std::optional<render::RgbImage> picture;
   if (!a.png_file.empty()) {
     render::PlanScene scene;
     scene.fitness = &p;
@@ -197,7 +197,7 @@ Json start_json(const Start& s, const Traced& t, const GridGeometry& g, std::siz
   const CellIndex c = *g.cell_at(s.point);
   Json j = {{"index", index}, {"x", s.point.x}, {"y", s.point.y}, {"cell", {c.i, c.j}}};
   if (s.line > 0) j["line"] = s.line;
-  j["reached_goal"] = t.path.reached_goal;
+  j["reached_goal"] = t.path.reached_goal();
   j["length_m"] = number(t.metrics.length);
   j["risk"] = number(t.metrics.risk);
   j["min_fitness"] = number(t.metrics.min_fitness);
@@ -221,7 +221,7 @@ std::string summary_json(const Report& r) {
     doc["total_turning_rad"] = number(t.metrics.total_turning);
     doc["max_curvature_per_m"] = number(t.metrics.max_curvature);
     doc["points"] = t.metrics.points;
-    doc["reached_goal"] = t.path.reached_goal;
+    doc["reached_goal"] = t.path.reached_goal();
     doc["rk4_steps"] = t.path.rk4_steps;
     doc["fallback_steps"] = t.path.fallback_steps;
   }
@@ -272,7 +272,7 @@ std::string summary_line(const Report& r) {
     for (const Traced& x : t) {
       length += x.metrics.length;
       risk += x.metrics.risk;
-      reached += x.path.reached_goal ? 1 : 0;
+      reached += x.path.reached_goal() ? 1 : 0;
     }
     const double n = static_cast<double>(t.size());
     paths = format("%zu paths, %zu reached the goal, mean length ", t.size(), reached) +
@@ -327,7 +327,7 @@ int run_setting_plan(const PlanArgs& a, std::stop_token stop) {
   for (const Start& s : starts) {
     Traced t{tracer.trace(s.point, problem.goal.point), {}};
     // The tracer guarantees arrival from any admissible start; failing that is a bug.
-    if (!t.path.reached_goal) {
+    if (!t.path.reached_goal()) {
       throw Error(ErrorCode::kInternal, s.name + ": the traced path stopped before the goal");
     }
     t.metrics = evaluate_path(p, t.path.points);

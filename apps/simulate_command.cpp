@@ -13,7 +13,7 @@
 #include "ghpf/io/drift_io.hpp"
 #include "ghpf/io/image.hpp"
 #include "ghpf/render/plan_picture.hpp"
-#include "ghpf/simulate.hpp"
+#include "ghpf/plan/simulate.hpp"
 #include "report_format.hpp"
 
 namespace ghpf::cli {
@@ -53,7 +53,7 @@ SimulateOptions simulate_options(const SimulateArgs& a) {
 // first three replay agents), so an agent keeps its colour from trial to trial (draw_plan cycles
 // four colours after the red first path). The slots of missing agents hold the goal point alone,
 // a dot the goal marker covers.
-io::RgbImage picture(const SimulateArgs& a, const FitnessMap& p, const Potential& potential,
+render::RgbImage picture(const SimulateArgs& a, const FitnessMap& p, const Potential& potential,
                      const SimulationResult& r, Vec2 start, Vec2 goal) {
   render::PlanScene scene;
   scene.fitness = &p;
@@ -207,7 +207,7 @@ int SimulateCommand::run(std::stop_token stop) const {
   control.stop = std::move(stop);
   const PlanResult plan_result =
       plan(p, problem.start.point, problem.goal.point, plan_options(a), control);
-  if (!plan_result.path.reached_goal) {
+  if (!plan_result.path.reached_goal()) {
     throw Error(ErrorCode::kInternal, "the traced path stopped before the goal");
   }
 

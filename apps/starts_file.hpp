@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::cli {
 

@@ -18,7 +18,7 @@
 #include "ghpf/io/volume_loader.hpp"
 #include "ghpf/io/vtk.hpp"
 #include "ghpf/render/volume_picture.hpp"
-#include "ghpf/volume_planner.hpp"
+#include "ghpf/plan/planner.hpp"
 #include "progress.hpp"
 #include "volume_plan_report.hpp"
 
@@ -111,7 +111,7 @@ VolumeEndpoint at_voxel(const VolumeGeometry& g, VoxelIndex c, const char* name)
                     std::to_string(g.nx) + " x " + std::to_string(g.ny) + " x " +
                     std::to_string(g.nz) + " voxels)");
   }
-  return {g.voxel_center(c), c};
+  return {g.cell_center(c), c};
 }
 
 VolumeEndpoint resolve(const VolumeGeometry& g, const EndSpec& spec, const char* name) {
@@ -170,9 +170,9 @@ void write_policy(const PlanArgs& a, const VolumePotential& pot, Written& writte
   const VolumeGeometry& g = pot.v.geometry();
   if (lower_extension(a.policy_file) == ".npy") {
     std::vector<double> data;
-    data.reserve(3 * g.voxel_count());
-    for (std::size_t n = 0; n < g.voxel_count(); ++n) {
-      const Vec3 u = policy.at_voxel_centre(g.voxel_of_index(n));
+    data.reserve(3 * g.cell_count());
+    for (std::size_t n = 0; n < g.cell_count(); ++n) {
+      const Vec3 u = policy.at_cell_centre(g.cell_of_index(n));
       data.insert(data.end(), {u.x, u.y, u.z});
     }
     const std::vector<std::size_t> shape = {static_cast<std::size_t>(g.nz),
@@ -187,7 +187,7 @@ void write_policy(const PlanArgs& a, const VolumePotential& pot, Written& writte
   }
   std::vector<io::VtkCellArray> arrays;
   arrays.push_back({"u", 3, [&](std::size_t n, double* out) {
-                      const Vec3 u = policy.at_voxel_centre(g.voxel_of_index(n));
+                      const Vec3 u = policy.at_cell_centre(g.cell_of_index(n));
                       out[0] = u.x;
                       out[1] = u.y;
                       out[2] = u.z;
@@ -199,7 +199,7 @@ void write_policy(const PlanArgs& a, const VolumePotential& pot, Written& writte
 Written write_outputs(const PlanArgs& a, const io::LoadedVolume& map, const VolumePlanResult& r,
                       const Ends& ends) {
   // The picture is drawn before any file is written: a failure leaves nothing half done.
-  std::optional<io::RgbImage> picture;
+  std::optional<render::RgbImage> picture;
   if (!a.png_file.empty()) {
     render::VolumeScene scene;
     scene.fitness = &map.fitness;
@@ -267,7 +267,7 @@ int run_volume_plan(const PlanArgs& a, std::stop_token stop) {
   const VolumePlanResult result =
       plan(map.fitness, ends.start.point, ends.goal.point, plan_options, control);
   progress.solved(result.potential.report);
-  if (!result.path.reached_goal) {
+  if (!result.path.reached_goal()) {
     throw Error(ErrorCode::kInternal, "the traced path stopped before the goal");
   }
 

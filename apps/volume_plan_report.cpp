@@ -25,7 +25,7 @@ std::string summary_line(const VolumePlanReport& r) {
   return "ghpf: path " + metres(m.length) + ", risk " + metres(m.risk) +
          format(", min P %.2f, %d iterations (%s), residual %.1e, %zu voxels excluded",
                 m.min_fitness, v.report.iterations, v.report.solver.c_str(),
-                v.report.relative_residual, v.excluded_voxels) +
+                v.report.relative_residual, v.excluded_cells) +
          format(", solve %.2f s, trace %.2f s, total %.2f s", t.solve, t.trace, r.total_seconds);
 }
 
@@ -45,7 +45,7 @@ std::string summary_json(const VolumePlanReport& r) {
       {"total_turning_rad", number(m.total_turning)},
       {"max_curvature_per_m", number(m.max_curvature)},
       {"points", m.points},
-      {"reached_goal", path.reached_goal},
+      {"reached_goal", path.reached_goal()},
       {"rk4_steps", path.rk4_steps},
       {"fallback_steps", path.fallback_steps},
       {"solver", v.report.solver},
@@ -54,8 +54,8 @@ std::string summary_json(const VolumePlanReport& r) {
       {"tolerance", r.tolerance},
       {"converged", v.report.converged},
       {"unknowns", v.unknowns},
-      {"excluded_cells", v.excluded_voxels},
-      {"forbidden_cells", v.forbidden_voxels},
+      {"excluded_cells", v.excluded_cells},
+      {"forbidden_cells", v.forbidden_cells},
       {"times",
        {{"load_s", r.load_seconds},
         {"solve_s", t.solve},

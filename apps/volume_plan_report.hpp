@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "ghpf/io/volume_loader.hpp"
-#include "ghpf/volume_planner.hpp"
+#include "ghpf/plan/planner.hpp"
 
 namespace ghpf::cli {
 

@@ -6,7 +6,7 @@
 
 #include <chrono>
 
-#include "ghpf/drift_planner.hpp"
+#include "ghpf/plan/drift_planner.hpp"
 
 namespace ghpf::bench {
 namespace {

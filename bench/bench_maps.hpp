@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::bench {
 

@@ -7,7 +7,7 @@
 
 #include "ghpf/io/map_loader.hpp"
 #include "ghpf/io/movingai.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 
 namespace ghpf::bench {
 namespace {

@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_maps.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf::bench {
 namespace {

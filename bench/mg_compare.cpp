@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "ghpf/io/movingai.hpp"
-#include "ghpf/potential.hpp"
-#include "ghpf/solver.hpp"
+#include "ghpf/potential/potential.hpp"
+#include "ghpf/solver/solver.hpp"
 
 namespace {
 

@@ -24,7 +24,7 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/io/movingai3d.hpp"
-#include "ghpf/volume_window.hpp"
+#include "ghpf/grid/window.hpp"
 
 namespace {
 
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
           {"length_ratio", r.metrics.length / e.optimal_length},
           {"risk", r.metrics.risk},
           {"min_fitness", r.metrics.min_fitness},
-          {"reached_goal", r.path.reached_goal},
+          {"reached_goal", r.path.reached_goal()},
           {"fallback_steps", r.path.fallback_steps},
           {"iterations", r.potential.report.iterations},
           {"relative_residual", r.potential.report.relative_residual},

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "ghpf/error.hpp"
-#include "ghpf/solver.hpp"
+#include "ghpf/solver/solver.hpp"
 #include "table_case.hpp"
 #include "table_maps.hpp"
 

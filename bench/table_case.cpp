@@ -9,8 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "ghpf/potential.hpp"
-#include "ghpf/volume_potential.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf::bench {
 
@@ -184,8 +183,8 @@ CaseResult run_volume_case(TableKind kind, int n, const std::string& solver,
   std::unique_ptr<LinearSolver> linear = make_solver(solver);
   const VolumeProblem t = make_volume_problem(kind, n);
   VolumePotential roles;
-  classify_voxels(t.p, t.start, t.goal, 0.0, roles);
-  const AssembledSystem sys = assemble_volume_system(t.p, roles.state, 0.0);
+  classify_cells(t.p, t.start, t.goal, roles);
+  const AssembledSystem sys = assemble_system(face_conductances(t.p), roles.state);
   std::vector<double> x;
   CaseResult out = measured_solve(*linear, sys, params, x);
   out.independent_residual = independent_relative_residual(t.p, roles.state, x);

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-#include "ghpf/solver.hpp"
+#include "ghpf/solver/solver.hpp"
 #include "table_maps.hpp"
 
 namespace ghpf::bench {

@@ -13,7 +13,7 @@
 #include "ghpf/error.hpp"
 #include "ghpf/io/movingai.hpp"
 #include "ghpf/io/npy.hpp"
-#include "ghpf/volume_potential.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf::bench {
 
@@ -173,7 +173,7 @@ VolumeProblem make_volume_problem(TableKind kind, int n) {
     zeros[t.start] = zeros[t.goal] = 1.0;
     VolumePotential roles;
     try {
-      classify_voxels(zeros, t.start, t.goal, 0.0, roles);
+      classify_cells(zeros, t.start, t.goal, roles);
       return t;
     } catch (const Error& e) {
       if (e.code() != ErrorCode::kNoPath) throw;

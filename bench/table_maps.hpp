@@ -8,8 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ghpf/grid.hpp"
-#include "ghpf/volume.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::bench {
 

@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # From a fresh Debian 12 machine to a built ghpf in one command (README.md):
 #   bash scripts/bootstrap.sh demo   install missing packages, build Release, plan on the demo map
-#   bash scripts/bootstrap.sh test   install missing packages, build and ctest a Release tree, then
-#                                    an ASan+UBSan tree (GHPF_SANITIZE=ON, RelWithDebInfo)
+#   bash scripts/bootstrap.sh test   install missing packages, build and ctest a Release tree, an
+#                                    ASan+UBSan tree (GHPF_SANITIZE=ON, RelWithDebInfo) and a
+#                                    serial tree (GHPF_OPENMP=OFF, no hypre, no Python)
 #   bash scripts/bootstrap.sh deps   only install the missing packages
 # Exits non-zero if any step fails. GHPF_JOBS (default 2) sets build and ctest parallelism.
 set -euo pipefail
@@ -21,6 +22,7 @@ readonly PACKAGES=(
 readonly JOBS=${GHPF_JOBS:-2}
 readonly RELEASE_DIR=build/release
 readonly SANITIZE_DIR=build/sanitize
+readonly SERIAL_DIR=build/serial
 
 # The default demo (maps/README.md): across the Jacksboro fault DEM, slope-graded P, 90 m cells.
 readonly DEMO_MAP=maps/jacksboro/jacksboro.yaml
@@ -117,9 +119,23 @@ cmd_test() {
     sanitize_note="build failed"
   fi
 
+  # The second configuration a user may build: no OpenMP (the solver's serial paths) and no
+  # hypre, so that neither can stop compiling unseen. Benchmarks and Python stay in Release.
+  local serial_rc=0 serial_note=
+  configure "$SERIAL_DIR" -DCMAKE_BUILD_TYPE=Release -DGHPF_OPENMP=OFF -DGHPF_HYPRE=OFF \
+    -DGHPF_PYTHON=OFF -DGHPF_BUILD_BENCH=OFF
+  rm -f "$SERIAL_DIR/ctest.log"
+  if cmake --build "$SERIAL_DIR" -j "$JOBS"; then
+    run_ctest "$SERIAL_DIR" || serial_rc=$?
+  else
+    serial_rc=$?
+    serial_note="build failed"
+  fi
+
   say "release  (ctest rc $release_rc): $(summary_of "$RELEASE_DIR")"
   say "sanitize (rc $sanitize_rc): ${sanitize_note:-$(summary_of "$SANITIZE_DIR")}"
-  if [[ $release_rc -ne 0 || $sanitize_rc -ne 0 ]]; then
+  say "serial   (rc $serial_rc): ${serial_note:-$(summary_of "$SERIAL_DIR")}"
+  if [[ $release_rc -ne 0 || $sanitize_rc -ne 0 || $serial_rc -ne 0 ]]; then
     die "a build or a test failed"
   fi
 }

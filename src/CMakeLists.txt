@@ -2,41 +2,40 @@
 # ghpf::core: grid, operator, solvers, policy, tracing, metrics, baselines (A*, D* Lite, fast
 # marching). No third-party dependency but the optional hypre backend (cmake/GhpfHypre.cmake).
 add_library(ghpf_core
+  # cross-cutting: typed errors and size limits
   error.cpp
-  grid.cpp
   limits.cpp
-  validate.cpp
-  stencil.cpp
-  pcg.cpp
-  cg_solver.cpp
-  mg_levels.cpp
-  mg_fine_level.cpp
-  mg_solver.cpp
-  mg_csr_solver.cpp
-  solver_registry.cpp
-  potential.cpp
-  hpf_setting.cpp
-  setting_potential.cpp
-  biharmonic.cpp
-  policy.cpp
-  descent_tree.cpp
-  path.cpp
-  metrics.cpp
-  planner.cpp
-  simulate.cpp
-  drift_field.cpp
-  drift_resample.cpp
-  anderson_mixing.cpp
-  drift_planner.cpp
-  drift_metrics.cpp
-  volume.cpp
-  volume_potential.cpp
-  volume_policy.cpp
-  volume_descent.cpp
-  volume_path.cpp
-  volume_metrics.cpp
-  volume_planner.cpp
-  volume_window.cpp
+  # grid: geometry, fields, validation, windows of a volume
+  grid/validate.cpp
+  grid/window.cpp
+  # solver: the stencil system, the registry, CG and the aggregation multigrid
+  solver/stencil.cpp
+  solver/pcg.cpp
+  solver/cg_solver.cpp
+  solver/solver.cpp
+  solver/mg/levels.cpp
+  solver/mg/fine_level.cpp
+  solver/mg/mg_solver.cpp
+  # potential: assembly of eq. (10), the settings of Fig. 7, the drift field
+  potential/potential.cpp
+  potential/hpf_setting.cpp
+  potential/setting_potential.cpp
+  potential/biharmonic.cpp
+  potential/drift_field.cpp
+  potential/drift_resample.cpp
+  # path: the policy u = -grad V, the tracer and its fallback
+  path/policy.cpp
+  path/descent.cpp
+  path/tracer.cpp
+  # metrics: scores of a path (eq. 5) and of a drift plan (eq. 13)
+  metrics/metrics.cpp
+  metrics/drift_metrics.cpp
+  # plan: the front doors
+  plan/planner.cpp
+  plan/anderson_mixing.cpp
+  plan/drift_planner.cpp
+  plan/simulate.cpp
+  # baselines: A*, D* Lite, fast marching
   baselines/grid_graph.cpp
   baselines/astar.cpp
   baselines/dstar_lite.cpp
@@ -50,6 +49,8 @@ target_include_directories(ghpf_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(ghpf_core PUBLIC cxx_std_20)
+# Internal headers are named from src/ ("solver/pcg.hpp"), so their folders show the pipeline.
+target_include_directories(ghpf_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # BUILD_INTERFACE: the warning and sanitizer flags never reach the installed package.
 target_link_libraries(ghpf_core PRIVATE $<BUILD_INTERFACE:ghpf_build_flags>)
 if(GHPF_OPENMP)
@@ -62,11 +63,10 @@ endif()
 
 if(GHPF_HAVE_HYPRE)
   target_sources(ghpf_core PRIVATE
-    hypre/hypre_runtime.cpp
-    hypre/hypre_monitor.cpp
-    hypre/pfmg_solver.cpp
-    hypre/boomeramg_solver.cpp)
-  target_include_directories(ghpf_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    solver/hypre/hypre_runtime.cpp
+    solver/hypre/hypre_monitor.cpp
+    solver/hypre/pfmg_solver.cpp
+    solver/hypre/boomeramg_solver.cpp)
   target_link_libraries(ghpf_core PRIVATE ghpf_hypre_deps)
   set(GHPF_USES_HYPRE ON PARENT_SCOPE)  # the installed package must find hypre and MPI too
   target_compile_definitions(ghpf_core PRIVATE GHPF_HAVE_HYPRE=1)

@@ -8,7 +8,7 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/io/map_loader.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 
 namespace {
 
@@ -45,8 +45,8 @@ int main(int argc, char** argv) {
     const ghpf::PlanResult r = ghpf::plan(p, start, goal);
     std::printf("path %.2f m, risk %.2f m, %zu points, %d solver iterations, reached goal: %s\n",
                 r.metrics.length, r.metrics.risk, r.path.points.size(),
-                r.potential.report.iterations, r.path.reached_goal ? "yes" : "no");
-    return r.path.reached_goal ? 0 : 1;
+                r.potential.report.iterations, r.path.reached_goal() ? "yes" : "no");
+    return r.path.reached_goal() ? 0 : 1;
   } catch (const ghpf::Error& e) {
     std::fprintf(stderr, "minimal_plan: error: %s\n", e.what());
     return ghpf::exit_code(e.code());

@@ -8,8 +8,8 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/limits.hpp"
-#include "ghpf/potential.hpp"
-#include "ghpf/validate.hpp"
+#include "ghpf/potential/potential.hpp"
+#include "ghpf/grid/validate.hpp"
 
 namespace ghpf::python {
 namespace {

@@ -15,8 +15,8 @@
 #include "ghpf/baselines/dstar_lite.hpp"
 #include "ghpf/baselines/fast_marching.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/metrics.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/plan/planner.hpp"
 #include "maps.hpp"
 
 namespace ghpf::python {

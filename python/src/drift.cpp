@@ -7,7 +7,7 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "drift_array.hpp"
-#include "ghpf/drift_planner.hpp"
+#include "ghpf/plan/drift_planner.hpp"
 #include "ghpf/error.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"

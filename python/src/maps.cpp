@@ -100,8 +100,8 @@ void bind_map_class(py::module_& m) {
           "extent",
           [](const LoadedMap& map) {
             const GridGeometry& g = map.fitness.geometry();
-            return py::make_tuple(g.lower_left().x, g.upper_right().x, g.lower_left().y,
-                                  g.upper_right().y);
+            return py::make_tuple(g.lower_corner().x, g.upper_corner().x, g.lower_corner().y,
+                                  g.upper_corner().y);
           },
           "(x_min, x_max, y_min, y_max) in metres, as matplotlib's imshow(extent=...) takes it "
           "with origin='lower'")

@@ -7,7 +7,7 @@
 #include <optional>
 #include <utility>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::python {
 

@@ -6,7 +6,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "ghpf/metrics.hpp"
+#include "ghpf/metrics/metrics.hpp"
 #include "maps.hpp"
 
 namespace ghpf::python {

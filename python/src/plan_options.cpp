@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "ghpf/error.hpp"
-#include "ghpf/solver.hpp"
+#include "ghpf/solver/solver.hpp"
 
 namespace ghpf::python {
 

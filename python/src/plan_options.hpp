@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "ghpf/path.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/path/tracer.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf::python {
 

@@ -16,7 +16,7 @@
 #include "bindings.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/image.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 #include "ghpf/render/plan_picture.hpp"
 #include "maps.hpp"
 
@@ -26,10 +26,10 @@ namespace {
 namespace fs = std::filesystem;
 using Pair = std::pair<double, double>;
 
-py::array take_image(io::RgbImage&& image) {
-  auto owned = std::make_unique<io::RgbImage>(std::move(image));
-  const py::capsule owner(owned.get(), [](void* i) { delete static_cast<io::RgbImage*>(i); });
-  const io::RgbImage& im = *owned.release();  // the capsule owns it now
+py::array take_image(render::RgbImage&& image) {
+  auto owned = std::make_unique<render::RgbImage>(std::move(image));
+  const py::capsule owner(owned.get(), [](void* i) { delete static_cast<render::RgbImage*>(i); });
+  const render::RgbImage& im = *owned.release();  // the capsule owns it now
   const auto w = static_cast<py::ssize_t>(im.width);
   const auto h = static_cast<py::ssize_t>(im.height);
   return py::array(py::dtype::of<std::uint8_t>(), {h, w, py::ssize_t{3}},
@@ -99,7 +99,7 @@ py::array draw_plan_py(const py::handle& p, const py::handle& plan, const py::ha
   options.contour_count = contours;
   options.arrows = arrows;
   options.potential_colour = colour;
-  io::RgbImage image;
+  render::RgbImage image;
   {
     py::gil_scoped_release release;
     std::optional<Field<Vec2>> policy;
@@ -126,7 +126,7 @@ void write_png_py(const fs::path& file, const py::handle& image) {
                 "image must be a non-empty (H, W, 3) uint8 array of RGB, row 0 the top");
   }
   const auto c = py::array_t<std::uint8_t, py::array::c_style>::ensure(a);
-  io::RgbImage out;
+  render::RgbImage out;
   out.height = static_cast<int>(c.shape(0));
   out.width = static_cast<int>(c.shape(1));
   out.rgb.assign(c.data(), c.data() + c.size());

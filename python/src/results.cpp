@@ -7,7 +7,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 
 namespace ghpf::python {
 namespace {
@@ -101,7 +101,7 @@ void bind_trace(py::module_& m) {
           "path",
           [](py::object self) { return points_view(self.cast<TracedPath&>().points, self); },
           "read-only (N, 2) float64 array of (x, y) world metres, start first (no copy)")
-      .def_readonly("reached_goal", &TracedPath::reached_goal)
+      .def_property_readonly("reached_goal", &TracedPath::reached_goal)
       .def_readonly("rk4_steps", &TracedPath::rk4_steps, "continuous steps on the policy")
       .def_readonly("slide_steps", &TracedPath::slide_steps,
                     "of those, steps along one axis past an obstacle corner")

@@ -15,8 +15,8 @@
 #include "ghpf/baselines/astar.hpp"
 #include "ghpf/baselines/grid_graph.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/planner.hpp"
-#include "ghpf/simulate.hpp"
+#include "ghpf/plan/planner.hpp"
+#include "ghpf/plan/simulate.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"
 #include "solve_guard.hpp"
@@ -109,7 +109,7 @@ Simulation simulate_py(const py::handle& p, const py::handle& start, const py::h
   SolveGuard guard(std::move(progress));
   return guarded(guard, [&](const SolveControl& control) {
     Simulation s{plan(fitness, from, to, plan_options, control), {}};
-    if (!s.plan.path.reached_goal) {  // as `ghpf simulate`: trace_path reaches the goal
+    if (!s.plan.path.reached_goal()) {  // as `ghpf simulate`: trace_path reaches the goal
       throw Error(ErrorCode::kInternal, "the traced path stopped before the goal");
     }
     const std::vector<ReplayPath> replays =

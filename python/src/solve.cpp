@@ -8,8 +8,8 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/planner.hpp"
-#include "ghpf/setting_potential.hpp"
+#include "ghpf/plan/planner.hpp"
+#include "ghpf/potential/setting_potential.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"
 #include "solve_guard.hpp"
@@ -63,7 +63,7 @@ PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handl
     return plan(map.map(), from, to, options, control);
   });
   // As `ghpf plan`: trace_path guarantees arrival from any admissible start.
-  if (!r.path.reached_goal) {
+  if (!r.path.reached_goal()) {
     throw Error(ErrorCode::kInternal, "the traced path stopped before the goal (" +
                                           std::to_string(r.path.points.size()) + " points)");
   }

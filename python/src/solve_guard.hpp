@@ -12,7 +12,7 @@
 
 #include "ghpf/error.hpp"
 
-#include "ghpf/solver.hpp"
+#include "ghpf/solver/solver.hpp"
 
 namespace ghpf::python {
 

@@ -10,9 +10,10 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "ghpf/error.hpp"
+#include "ghpf/grid/validate.hpp"
 #include "ghpf/io/volume_loader.hpp"
 #include "ghpf/limits.hpp"
-#include "ghpf/volume_planner.hpp"
+#include "ghpf/plan/planner.hpp"
 #include "plan_options.hpp"
 #include "solve_guard.hpp"
 
@@ -153,7 +154,7 @@ void bind_volume_class(py::module_& m) {
       .def(
           "voxel_center",
           [](const LoadedVolume& v, int i, int j, int k) {
-            return tuple3(v.fitness.geometry().voxel_center({i, j, k}));
+            return tuple3(v.fitness.geometry().cell_center({i, j, k}));
           },
           py::arg("i"), py::arg("j"), py::arg("k"),
           "World point (x, y, z), metres, of the centre of voxel (i, j, k).");
@@ -181,8 +182,8 @@ void bind_volume_results(py::module_& m) {
       .def_property_readonly("goal_voxel",
                              [](const VolumePotential& p) { return voxel_tuple(p.goal); })
       .def_readonly("unknowns", &VolumePotential::unknowns)
-      .def_readonly("forbidden_voxels", &VolumePotential::forbidden_voxels)
-      .def_readonly("excluded_voxels", &VolumePotential::excluded_voxels)
+      .def_readonly("forbidden_voxels", &VolumePotential::forbidden_cells)
+      .def_readonly("excluded_voxels", &VolumePotential::excluded_cells)
       .def_readonly("report", &VolumePotential::report);
   py::class_<VolumePlanResult>(m, "VolumePlanResult", "plan_volume's answer.")
       .def_property_readonly(
@@ -192,7 +193,7 @@ void bind_volume_results(py::module_& m) {
           },
           "read-only (N, 3) float64 view, (x, y, z) world metres from start to goal")
       .def_property_readonly("reached_goal",
-                             [](const VolumePlanResult& r) { return r.path.reached_goal; })
+                             [](const VolumePlanResult& r) { return r.path.reached_goal(); })
       .def_readonly("metrics", &VolumePlanResult::metrics)
       .def_property_readonly(
           "report", [](VolumePlanResult& r) -> SolveReport& { return r.potential.report; },
@@ -232,7 +233,7 @@ VolumePlanResult plan_volume(const py::handle& p, const py::handle& start, const
   VolumePlanResult r = guarded(guard, [&](const SolveControl& control) {
     return plan(volume.volume(), from, to, options, control);
   });
-  if (!r.path.reached_goal) {
+  if (!r.path.reached_goal()) {
     throw Error(ErrorCode::kInternal, "the traced path stopped before the goal (" +
                                           std::to_string(r.path.points.size()) + " points)");
   }

@@ -8,9 +8,9 @@
 
 #include "ghpf/baselines/astar.hpp"
 #include "ghpf/baselines/fast_marching.hpp"
-#include "ghpf/path.hpp"
-#include "ghpf/policy.hpp"
-#include "ghpf/validate.hpp"
+#include "ghpf/path/tracer.hpp"
+#include "ghpf/path/policy.hpp"
+#include "ghpf/grid/validate.hpp"
 
 namespace ghpf::baselines {
 
@@ -101,7 +101,7 @@ PlannerRun Comparison::run_ghpf(const Field<double>* warm, const char* mode) {
     const PolicyField policy(v);
     TracedPath path = trace_path(v, policy, start_, goal_, options_.trace);
     r.seconds = seconds_since(t0);
-    if (!path.reached_goal) throw Error(ErrorCode::kInternal, "ghpf: the traced path stopped");
+    if (!path.reached_goal()) throw Error(ErrorCode::kInternal, "ghpf: the traced path stopped");
     r.iterations = v.report.iterations;
     r.path = std::move(path.points);
     r.metrics = evaluate_path(p_, r.path);

@@ -10,7 +10,7 @@
 #include "ghpf/baselines/fast_marching.hpp"
 #include "ghpf/baselines/grid_graph.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/metrics.hpp"
+#include "ghpf/metrics/metrics.hpp"
 
 namespace ghpf::baselines {
 

@@ -26,10 +26,10 @@ void place(DriftSource& out, const fs::path& file, const std::vector<std::size_t
   const Vec2 lo = sidecar ? sidecar->origin : map.origin;
   const double hx = sidecar                     ? sidecar->resolution
                     : nx == std::size_t(map.nx) ? map.resolution
-                                                : (map.upper_right().x - lo.x) / double(nx);
+                                                : (map.upper_corner().x - lo.x) / double(nx);
   const double hy = sidecar                     ? sidecar->resolution
                     : ny == std::size_t(map.ny) ? map.resolution
-                                                : (map.upper_right().y - lo.y) / double(ny);
+                                                : (map.upper_corner().y - lo.y) / double(ny);
   out.grid.xs.resize(nx);
   out.grid.ys.resize(ny);
   for (std::size_t i = 0; i < nx; ++i) out.grid.xs[i] = lo.x + (double(i) + 0.5) * hx;

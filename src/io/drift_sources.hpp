@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "ghpf/drift_field.hpp"
+#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/io/drift_io.hpp"
 
 namespace ghpf::io::detail {

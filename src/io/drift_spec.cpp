@@ -160,8 +160,8 @@ DriftField place_on_map(const DriftSource& source, const GridGeometry& map,
                 "--drift-region: expected LON0,LAT0,LON1,LAT1 with LON1 > "
                 "LON0 and LAT1 > LAT0");
   }
-  const Vec2 lo = map.lower_left();
-  const Vec2 hi = map.upper_right();
+  const Vec2 lo = map.lower_corner();
+  const Vec2 hi = map.upper_corner();
   const double sx = (box[2] - box[0]) / (hi.x - lo.x);
   const double sy = (box[3] - box[1]) / (hi.y - lo.y);
   return resample_drift(s, map, {box[0] - sx * lo.x, sx}, {box[1] - sy * lo.y, sy}, what);

@@ -7,8 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "ghpf/grid.hpp"
-#include "ghpf/volume.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::io::detail {
 

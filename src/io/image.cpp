@@ -43,7 +43,7 @@ Image read_image(const std::filesystem::path& path) {
   detail::fail(ErrorCode::kFormat, path, "not a PNG or PGM (P2/P5) image: unknown magic bytes");
 }
 
-void write_png(const std::filesystem::path& path, const RgbImage& image) {
+void write_png(const std::filesystem::path& path, const render::RgbImage& image) {
   check_raster(path, image.width, image.height, image.rgb.size(), 3);
   write_file_atomically(path,
                         detail::encode_png(image.width, image.height, 3, image.rgb.data(), path));

@@ -10,7 +10,7 @@
 #include "ghpf/io/movingai.hpp"
 #include "ghpf/io/nav2_map.hpp"
 #include "ghpf/io/npy.hpp"
-#include "ghpf/validate.hpp"
+#include "ghpf/grid/validate.hpp"
 #include "io_error.hpp"
 
 namespace ghpf::io {

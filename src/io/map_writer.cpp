@@ -11,7 +11,7 @@
 #include "ghpf/io/atomic_file.hpp"
 #include "ghpf/io/image.hpp"
 #include "ghpf/io/npy.hpp"
-#include "ghpf/validate.hpp"
+#include "ghpf/grid/validate.hpp"
 #include "io_error.hpp"
 
 namespace ghpf::io {

@@ -2,6 +2,8 @@
 // One entry point from any supported volume file to a validated P.
 #include "ghpf/io/volume_loader.hpp"
 
+#include "ghpf/grid/validate.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>

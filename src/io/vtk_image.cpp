@@ -161,7 +161,7 @@ void write_vtk_volume(const fs::path& path, const VolumeGeometry& g,
             shortest(g.origin.z) + "\n";
   const std::string h = shortest(g.resolution);
   header += "SPACING " + h + " " + h + " " + h + "\n";
-  header += "CELL_DATA " + std::to_string(g.voxel_count()) + "\n";
+  header += "CELL_DATA " + std::to_string(g.cell_count()) + "\n";
   write_file_atomically(path, [&](std::ostream& out) {
     out << header;
     for (const VtkCellArray& a : arrays) {
@@ -174,7 +174,7 @@ void write_vtk_volume(const fs::path& path, const VolumeGeometry& g,
       std::vector<char> buffer(kBlock * 8 * 3);
       double value[3];
       std::size_t used = 0;
-      for (std::size_t n = 0; n < g.voxel_count(); ++n) {
+      for (std::size_t n = 0; n < g.cell_count(); ++n) {
         a.value(n, value);
         for (int c = 0; c < a.components; ++c, used += 8) put_big_endian(value[c], &buffer[used]);
         if (used + 24 > buffer.size()) {
@@ -242,10 +242,10 @@ FitnessVolume read_vtk_fitness(const fs::path& path) {
   // Points at voxel centres (POINT_DATA): the volume's corner lies half a voxel below.
   const double shift = cells ? 0.0 : 0.5 * h[0];
   g.origin = {o[0] - shift, o[1] - shift, o[2] - shift};
-  if (section->second != g.voxel_count()) {
+  if (section->second != g.cell_count()) {
     in.fail(std::string(cells ? "CELL_DATA" : "POINT_DATA") + " count " +
             std::to_string(section->second) + " does not match DIMENSIONS (" +
-            std::to_string(g.voxel_count()) + ")");
+            std::to_string(g.cell_count()) + ")");
   }
   // The array named P, else the first one-component SCALARS.
   std::optional<FitnessVolume> chosen;
@@ -275,7 +275,7 @@ FitnessVolume read_vtk_fitness(const fs::path& path) {
     } else {
       in.fail("unsupported attribute '" + std::string(f[0]) + "' (SCALARS and VECTORS are read)");
     }
-    const std::size_t count = g.voxel_count() * static_cast<std::size_t>(components);
+    const std::size_t count = g.cell_count() * static_cast<std::size_t>(components);
     const bool wanted = components == 1 && !chosen && (name == "P" || !first);
     if (!wanted) {
       in.skip(binary, *type, count);

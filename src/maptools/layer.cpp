@@ -5,7 +5,7 @@
 #include <string>
 
 #include "ghpf/error.hpp"
-#include "ghpf/validate.hpp"
+#include "ghpf/grid/validate.hpp"
 
 namespace ghpf::maptools {
 

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "ghpf/error.hpp"
-#include "ghpf/metrics.hpp"
+#include "ghpf/metrics/metrics.hpp"
 
 namespace ghpf::maptools {
 namespace {

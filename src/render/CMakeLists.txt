@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # ghpf::render: pictures of plans (P, V, policy, paths) as RGB images. Rasterises on its own;
-# ghpf_io is linked only for the RgbImage type.
+# it owns its picture type (render/rgb_image.hpp) and needs no I/O library.
 add_library(ghpf_render
   arrow.cpp
   arrow_layer.cpp
@@ -19,4 +19,4 @@ add_library(ghpf_render
 )
 add_library(ghpf::render ALIAS ghpf_render)
 set_target_properties(ghpf_render PROPERTIES EXPORT_NAME render)
-target_link_libraries(ghpf_render PUBLIC ghpf_core ghpf_io PRIVATE $<BUILD_INTERFACE:ghpf_build_flags>)
+target_link_libraries(ghpf_render PUBLIC ghpf_core PRIVATE $<BUILD_INTERFACE:ghpf_build_flags>)

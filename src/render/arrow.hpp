@@ -3,7 +3,7 @@
 #pragma once
 
 #include "canvas.hpp"
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 #include "mask.hpp"
 
 namespace ghpf::render::detail {

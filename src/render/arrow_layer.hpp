@@ -3,8 +3,8 @@
 #pragma once
 
 #include "canvas.hpp"
-#include "ghpf/grid.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/grid/grid.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "map_samples.hpp"
 #include "picture_frame.hpp"
 

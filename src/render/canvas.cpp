@@ -30,8 +30,8 @@ void Canvas::blend(int x, int y, Rgb c, float alpha) {
   set(x, y, lerp(get(x, y), c, std::min(alpha, 1.0f)));
 }
 
-io::RgbImage Canvas::to_image() const {
-  io::RgbImage image;
+RgbImage Canvas::to_image() const {
+  RgbImage image;
   image.width = width_;
   image.height = height_;
   image.rgb.resize(rgb_.size());

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "colour.hpp"
-#include "ghpf/io/image.hpp"
+#include "ghpf/render/rgb_image.hpp"
 
 namespace ghpf::render::detail {
 
@@ -25,7 +25,7 @@ class Canvas {
   void blend(int x, int y, Rgb c, float alpha);
 
   /// Row 0 of the canvas becomes row 0 (the top) of the image.
-  io::RgbImage to_image() const;
+  RgbImage to_image() const;
 
  private:
   std::size_t offset(int x, int y) const {

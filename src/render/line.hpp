@@ -5,7 +5,7 @@
 #include <span>
 
 #include "canvas.hpp"
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 #include "mask.hpp"
 
 namespace ghpf::render::detail {

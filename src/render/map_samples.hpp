@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "ghpf/grid.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/grid/grid.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "picture_frame.hpp"
 
 namespace ghpf::render::detail {

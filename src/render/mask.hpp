@@ -10,7 +10,7 @@
 
 #include "canvas.hpp"
 #include "colour.hpp"
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::render::detail {
 

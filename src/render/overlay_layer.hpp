@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "canvas.hpp"
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 #include "picture_frame.hpp"
 
 namespace ghpf::render::detail {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::render::detail {
 

@@ -66,7 +66,7 @@ void validate(const PlanScene& scene, const PictureOptions& options) {
 
 }  // namespace
 
-io::RgbImage draw_plan(const PlanScene& scene, const PictureOptions& options) {
+RgbImage draw_plan(const PlanScene& scene, const PictureOptions& options) {
   validate(scene, options);
   const FitnessMap& fitness = *scene.fitness;
   const detail::PictureFrame frame(fitness.geometry(), options.max_side_px);

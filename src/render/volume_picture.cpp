@@ -80,7 +80,7 @@ Panel make_panel(const VolumeScene& scene, const Plane& plane) {
   return out;
 }
 
-io::RgbImage draw_panel(const VolumeScene& scene, const Plane& plane,
+RgbImage draw_panel(const VolumeScene& scene, const Plane& plane,
                         const PictureOptions& options) {
   const Panel panel = make_panel(scene, plane);
   PlanScene s;
@@ -96,7 +96,7 @@ io::RgbImage draw_panel(const VolumeScene& scene, const Plane& plane,
   return draw_plan(s, o);
 }
 
-void paste(io::RgbImage& into, const io::RgbImage& panel, int x0, int y0) {
+void paste(RgbImage& into, const RgbImage& panel, int x0, int y0) {
   for (int y = 0; y < panel.height; ++y) {
     std::copy_n(&panel.rgb[static_cast<std::size_t>(y) * panel.width * 3],
                 static_cast<std::size_t>(panel.width) * 3,
@@ -106,13 +106,13 @@ void paste(io::RgbImage& into, const io::RgbImage& panel, int x0, int y0) {
 
 }  // namespace
 
-io::RgbImage draw_volume_plan(const VolumeScene& scene, const PictureOptions& options) {
+RgbImage draw_volume_plan(const VolumeScene& scene, const PictureOptions& options) {
   if (scene.fitness == nullptr) throw Error(ErrorCode::kUsage, "draw_volume_plan: no volume");
   const VolumeGeometry& g = scene.fitness->geometry();
   // The slices go through the path's middle point (the start when there is no path).
   const Vec3 middle = scene.path.empty() ? scene.start : scene.path[scene.path.size() / 2];
-  const VoxelIndex c = g.voxel_at(middle).value_or(VoxelIndex{g.nx / 2, g.ny / 2, g.nz / 2});
-  const io::RgbImage panels[4] = {
+  const VoxelIndex c = g.cell_at(middle).value_or(VoxelIndex{g.nx / 2, g.ny / 2, g.nz / 2});
+  const RgbImage panels[4] = {
       draw_panel(scene, {0, 1, 2, c.k}, options),
       draw_panel(scene, {0, 1, 2, -1}, options),
       draw_panel(scene, {0, 2, 1, c.j}, options),
@@ -123,7 +123,7 @@ io::RgbImage draw_volume_plan(const VolumeScene& scene, const PictureOptions& op
   const int right = std::max(panels[1].width, panels[3].width);
   const int top = std::max(panels[0].height, panels[1].height);
   const int bottom = std::max(panels[2].height, panels[3].height);
-  io::RgbImage out;
+  RgbImage out;
   out.width = left + kGap + right;
   out.height = top + kGap + bottom;
   out.rgb.assign(static_cast<std::size_t>(out.width) * out.height * 3, 255);

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::testing {
 

@@ -9,7 +9,7 @@
 #include "core/problems.hpp"
 #include "ghpf/baselines/astar.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/metrics.hpp"
+#include "ghpf/metrics/metrics.hpp"
 
 namespace ghpf::baselines {
 namespace {

@@ -12,7 +12,7 @@
 #include "ghpf/baselines/astar.hpp"
 #include "ghpf/baselines/fast_marching.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/metrics.hpp"
+#include "ghpf/metrics/metrics.hpp"
 
 namespace ghpf::baselines {
 namespace {

@@ -12,7 +12,7 @@
 #include "ghpf/baselines/dstar_lite.hpp"
 #include "ghpf/baselines/fast_marching.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 
 namespace ghpf::baselines {
 namespace {

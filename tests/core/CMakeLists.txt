@@ -15,6 +15,7 @@ ghpf_add_test(core_tests
   test_setting_potential.cpp
   test_biharmonic.cpp
   test_plan_starts.cpp
+  test_dimensions.cpp
   LIBS ghpf::core)
 
 # The same solver test bodies on the hypre backend (when built), in an executable of its own: it

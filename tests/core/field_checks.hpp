@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ghpf/potential.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf::testing {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <random>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::testing {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "field_checks.hpp"
-#include "ghpf/stencil.hpp"
+#include "ghpf/solver/stencil.hpp"
 
 namespace ghpf::testing {
 

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ghpf/solver.hpp"
+#include "ghpf/solver/solver.hpp"
 
 namespace ghpf::testing {
 

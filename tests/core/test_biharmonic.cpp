@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ghpf/error.hpp"
-#include "ghpf/setting_potential.hpp"
+#include "ghpf/potential/setting_potential.hpp"
 #include "setting_maps.hpp"
 
 namespace ghpf {

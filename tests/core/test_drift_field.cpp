@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "ghpf/drift_field.hpp"
+#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/error.hpp"
 
 namespace ghpf {

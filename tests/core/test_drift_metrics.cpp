@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "ghpf/drift_metrics.hpp"
+#include "ghpf/metrics/drift_metrics.hpp"
 
 namespace ghpf {
 namespace {

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "core/field_checks.hpp"
-#include "ghpf/drift_metrics.hpp"
-#include "ghpf/drift_planner.hpp"
+#include "ghpf/metrics/drift_metrics.hpp"
+#include "ghpf/plan/drift_planner.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/metrics.hpp"
+#include "ghpf/metrics/metrics.hpp"
 
 namespace ghpf {
 namespace {
@@ -93,7 +93,7 @@ TEST(DriftPlanner, ObstaclesKeepPZeroAndAreNeverEntered) {
     const DriftField drift = random_drift(p.geometry(), seed, 6.0);
     const DriftPlanResult r = plan_with_drift(p, {3.5, 3.5}, {36.5, 36.5}, drift);
     ASSERT_TRUE(r.report.converged) << seed;
-    ASSERT_TRUE(r.aware.path.reached_goal) << seed;
+    ASSERT_TRUE(r.aware.path.reached_goal()) << seed;
     EXPECT_GT(r.aware.metrics.min_fitness, 0.0) << seed;
     EXPECT_TRUE(std::isfinite(r.aware.metrics.risk)) << seed;
     for (std::size_t c = 0; c < p.size(); ++c) {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <limits>
 
-#include "ghpf/drift_planner.hpp"
+#include "ghpf/plan/drift_planner.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/metrics.hpp"
-#include "ghpf/planner.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/plan/planner.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
 
 namespace ghpf {
@@ -108,7 +108,7 @@ TEST(Gamma, RiskIsScoredOnTheUsersMap) {
   PlanOptions o;
   o.potential.gamma = 4.0;
   const PlanResult r = plan(p, {1.5, 1.5}, {27.5, 26.5}, o);
-  ASSERT_TRUE(r.path.reached_goal);
+  ASSERT_TRUE(r.path.reached_goal());
   const PathMetrics on_p = evaluate_path(p, r.path.points);
   EXPECT_EQ(r.metrics.risk, on_p.risk);
   EXPECT_EQ(r.metrics.min_fitness, on_p.min_fitness);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <gtest/gtest.h>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf {
 namespace {
@@ -29,7 +29,7 @@ TEST(Grid, CellAtInvertsCellCentre) {
 
 TEST(Grid, EdgesAndOutside) {
   EXPECT_EQ(*kGeo.cell_at({2.0, -1.0}), (CellIndex{0, 0}));
-  EXPECT_EQ(*kGeo.cell_at(kGeo.upper_right()), (CellIndex{9, 4}));  // NE corner: last cell
+  EXPECT_EQ(*kGeo.cell_at(kGeo.upper_corner()), (CellIndex{9, 4}));  // NE corner: last cell
   EXPECT_FALSE(kGeo.cell_at({1.999, 0.0}).has_value());
   EXPECT_FALSE(kGeo.cell_at({3.0, 1.6}).has_value());
   EXPECT_FALSE(kGeo.cell_at({std::nan(""), 0.0}).has_value());

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "ghpf/metrics.hpp"
+#include "ghpf/metrics/metrics.hpp"
 #include "problems.hpp"
 
 namespace ghpf {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "field_checks.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
 #include "volumes.hpp"
 

@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "ghpf/error.hpp"
-#include "ghpf/metrics.hpp"
-#include "ghpf/path.hpp"
-#include "ghpf/policy.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/path/tracer.hpp"
+#include "ghpf/path/policy.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
 
 namespace ghpf {
@@ -41,7 +41,7 @@ void expect_reaches_goal_from_everywhere(const FitnessMap& p, CellIndex s, CellI
       // Start off-centre too, where the interpolated policy is least symmetric.
       const Vec2 from = g.cell_center({i, j}) + Vec2{0.2 * g.resolution, -0.15 * g.resolution};
       const TracedPath path = tracer.trace(from, goal);
-      ASSERT_TRUE(path.reached_goal) << what << " from " << i << "," << j;
+      ASSERT_TRUE(path.reached_goal()) << what << " from " << i << "," << j;
       ASSERT_EQ(path.points.back(), goal);
       const PathMetrics m = evaluate_path(mask, path.points);
       ASSERT_GT(m.min_fitness, 0.0)

@@ -9,10 +9,10 @@
 #include <random>
 
 #include "ghpf/io/movingai.hpp"
-#include "ghpf/metrics.hpp"
-#include "ghpf/path.hpp"
-#include "ghpf/policy.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/path/tracer.hpp"
+#include "ghpf/path/policy.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf {
 namespace {
@@ -61,7 +61,7 @@ TEST_P(MovingAiMaps, ReachesGoalFromSampledCellsWithoutEnteringBlockedCells) {
     PathTracer tracer(pot, policy);
     for (const CellIndex from : starts) {
       const TracedPath path = tracer.trace(p.geometry().cell_center(from), goal);
-      ASSERT_TRUE(path.reached_goal) << mc.map << " scenario " << k;
+      ASSERT_TRUE(path.reached_goal()) << mc.map << " scenario " << k;
       ASSERT_EQ(path.points.back(), goal);
       ASSERT_GT(evaluate_path(mask, path.points).min_fitness, 0.0)
           << mc.map << " scenario " << k << " from " << from.i << "," << from.j;

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ghpf/error.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 #include "setting_maps.hpp"
 
 namespace ghpf {
@@ -50,7 +50,7 @@ TEST_P(EveryStart, ReachesTheGoalAndAvoidsForbiddenCells) {
     ASSERT_EQ(r.metrics.size(), starts.size());
     for (std::size_t k = 0; k < starts.size(); ++k) {
       const TracedPath& path = r.paths[k];
-      EXPECT_TRUE(path.reached_goal) << k;
+      EXPECT_TRUE(path.reached_goal()) << k;
       EXPECT_EQ(path.points.front(), starts[k]);
       EXPECT_EQ(path.points.back(), goal);
       EXPECT_TRUE(avoids_forbidden(p, path.points)) << "seed " << seed << " start " << k;

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "ghpf/error.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/plan/planner.hpp"
 #include "problems.hpp"
 
 namespace ghpf {
@@ -14,7 +14,7 @@ TEST(Planner, PlansInWorldCoordinates) {
   p.geometry().origin = {-2.0, 1.0};
   const Vec2 s{-1.85, 1.25}, t{1.6, 3.7};
   const PlanResult r = plan(p, s, t);
-  EXPECT_TRUE(r.path.reached_goal);
+  EXPECT_TRUE(r.path.reached_goal());
   EXPECT_EQ(r.path.points.front(), s);
   EXPECT_EQ(r.path.points.back(), t);
   EXPECT_GT(r.metrics.length, norm(t - s) - 1e-9);

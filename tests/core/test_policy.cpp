@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "ghpf/policy.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/path/policy.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
 
 namespace ghpf {

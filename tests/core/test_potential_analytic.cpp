@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "ghpf/potential.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
 
 namespace ghpf {

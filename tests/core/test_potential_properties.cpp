@@ -8,7 +8,7 @@
 
 #include "field_checks.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
 
 namespace ghpf {

@@ -9,7 +9,7 @@
 
 #include "field_checks.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/setting_potential.hpp"
+#include "ghpf/potential/setting_potential.hpp"
 #include "setting_maps.hpp"
 
 namespace ghpf {

@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "ghpf/error.hpp"
-#include "ghpf/planner.hpp"
-#include "ghpf/simulate.hpp"
+#include "ghpf/plan/planner.hpp"
+#include "ghpf/plan/simulate.hpp"
 #include "problems.hpp"
 
 namespace ghpf {

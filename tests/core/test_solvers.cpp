@@ -9,8 +9,8 @@
 
 #include "field_checks.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/potential.hpp"
-#include "ghpf/solver.hpp"
+#include "ghpf/potential/potential.hpp"
+#include "ghpf/solver/solver.hpp"
 #include "problems.hpp"
 #include "solvers_under_test.hpp"
 

@@ -8,7 +8,7 @@
 #include <stop_token>
 
 #include "ghpf/error.hpp"
-#include "ghpf/solver.hpp"
+#include "ghpf/solver/solver.hpp"
 #include "problems_3d.hpp"
 #include "solvers_under_test.hpp"
 

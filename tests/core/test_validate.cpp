@@ -8,7 +8,7 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/limits.hpp"
-#include "ghpf/validate.hpp"
+#include "ghpf/grid/validate.hpp"
 
 namespace ghpf {
 namespace {

@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "ghpf/error.hpp"
-#include "ghpf/volume_metrics.hpp"
-#include "ghpf/volume_path.hpp"
-#include "ghpf/volume_planner.hpp"
-#include "ghpf/volume_policy.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/path/tracer.hpp"
+#include "ghpf/plan/planner.hpp"
+#include "ghpf/path/policy.hpp"
 #include "volumes.hpp"
 
 namespace ghpf {
@@ -32,15 +32,15 @@ int expect_reaches_goal_from_everywhere(const FitnessVolume& p, VoxelIndex s, Vo
   const VolumePolicy policy(pot);
   const FitnessVolume mask = admissible_mask(pot);
   const VolumeGeometry& g = p.geometry();
-  const Vec3 goal = g.voxel_center(t);
+  const Vec3 goal = g.cell_center(t);
   int checked = 0;
   for (std::size_t n = 0; n < p.size(); ++n) {
     if (!is_admissible(pot.state.storage()[n])) continue;
-    const VoxelIndex c = g.voxel_of_index(n);
+    const VoxelIndex c = g.cell_of_index(n);
     // Off-centre, where the interpolated policy is least symmetric.
-    const Vec3 from = g.voxel_center(c) + g.resolution * Vec3{0.2, -0.15, 0.1};
+    const Vec3 from = g.cell_center(c) + g.resolution * Vec3{0.2, -0.15, 0.1};
     const VolumePath path = trace_path(pot, policy, from, goal);
-    EXPECT_TRUE(path.reached_goal) << what << " from " << c.i << "," << c.j << "," << c.k;
+    EXPECT_TRUE(path.reached_goal()) << what << " from " << c.i << "," << c.j << "," << c.k;
     EXPECT_EQ(path.points.back(), goal);
     const PathMetrics m = evaluate_path(mask, path.points);
     EXPECT_GT(m.min_fitness, 0.0) << what << ": entered a non-admissible voxel from " << c.i << ","
@@ -167,9 +167,9 @@ TEST(VolumePolicy, NoComponentIntoWallsAndCentresAreFaceMeans) {
   const VolumePolicy policy(pot);
   const VolumeGeometry& g = p.geometry();
   for (std::size_t n = 0; n < p.size(); ++n) {
-    const VoxelIndex c = g.voxel_of_index(n);
+    const VoxelIndex c = g.cell_of_index(n);
     if (!is_admissible(pot.state[c])) {
-      EXPECT_EQ(norm(policy.at_voxel_centre(c)), 0.0);
+      EXPECT_EQ(norm(policy.at_cell_centre(c)), 0.0);
       continue;
     }
     for (int axis = 0; axis < 3; ++axis) {

@@ -7,10 +7,10 @@
 #include <filesystem>
 
 #include "ghpf/io/movingai3d.hpp"
-#include "ghpf/volume_metrics.hpp"
-#include "ghpf/volume_path.hpp"
-#include "ghpf/volume_policy.hpp"
-#include "ghpf/volume_potential.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/path/tracer.hpp"
+#include "ghpf/path/policy.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf {
 namespace {
@@ -54,7 +54,7 @@ VoxelIndex free_near(const FitnessVolume& p, VoxelIndex corner) {
   VoxelIndex best{};
   long best_d = -1;
   for (std::size_t n = 0; n < p.size(); ++n) {
-    const VoxelIndex c = g.voxel_of_index(n);
+    const VoxelIndex c = g.cell_of_index(n);
     const long d = long(c.i - corner.i) * (c.i - corner.i) +
                    long(c.j - corner.j) * (c.j - corner.j) +
                    long(c.k - corner.k) * (c.k - corner.k);
@@ -84,10 +84,10 @@ TEST(VolumePathMovingAi, A1DensestWindowFromSampledVoxels) {
   const VolumeGeometry& g = w.geometry();
   int traced = 0;
   for (std::size_t n = 0; n < w.size(); n += 97) {  // every 97th voxel: about 660 starts
-    const VoxelIndex c = g.voxel_of_index(n);
+    const VoxelIndex c = g.cell_of_index(n);
     if (!is_admissible(pot.state[c])) continue;
-    const VolumePath path = trace_path(pot, policy, g.voxel_center(c), g.voxel_center(t));
-    ASSERT_TRUE(path.reached_goal);
+    const VolumePath path = trace_path(pot, policy, g.cell_center(c), g.cell_center(t));
+    ASSERT_TRUE(path.reached_goal());
     const PathMetrics m = evaluate_path(mask, path.points);
     ASSERT_GT(m.min_fitness, 0.0) << "entered a wall from " << c.i << "," << c.j << "," << c.k;
     ++traced;

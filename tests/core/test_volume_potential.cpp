@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "ghpf/error.hpp"
-#include "ghpf/solver.hpp"
-#include "ghpf/volume_potential.hpp"
+#include "ghpf/solver/solver.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "solvers_under_test.hpp"
 #include "volumes.hpp"
 
@@ -39,7 +39,7 @@ TEST_P(EverySolverVolume, IndependentResidualAndMaximumPrincipleOnRandomVolumes)
           ASSERT_EQ(v, 1.0);
         }
       }
-      EXPECT_EQ(pot.unknowns + 2 + pot.excluded_voxels + pot.forbidden_voxels, p.size());
+      EXPECT_EQ(pot.unknowns + 2 + pot.excluded_cells + pot.forbidden_cells, p.size());
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ErrorCode::kNoPath) << seed;  // sealed ends at high obstacle density
     }
@@ -98,8 +98,8 @@ TEST(VolumePotential, RolesAndErrors) {
   EXPECT_EQ(pot.state(4, 3, 2), CellState::kExcluded);
   EXPECT_EQ(pot.v(4, 3, 2), 1.0);
   EXPECT_EQ(pot.state(3, 3, 2), CellState::kForbidden);
-  EXPECT_EQ(pot.excluded_voxels, 1u);
-  EXPECT_EQ(pot.forbidden_voxels, 6u);
+  EXPECT_EQ(pot.excluded_cells, 1u);
+  EXPECT_EQ(pot.forbidden_cells, 6u);
   EXPECT_EQ(pot.state(0, 0, 0), CellState::kSource);
   EXPECT_EQ(pot.state(5, 4, 3), CellState::kSink);
 
@@ -133,7 +133,7 @@ TEST(VolumePotential, RolesAndErrors) {
   PotentialOptions floored;
   floored.floor = 1e-3;
   const VolumePotential f = solve_potential(p, {0, 0, 0}, {4, 3, 2}, floored);
-  EXPECT_EQ(f.forbidden_voxels + f.excluded_voxels, 0u);
+  EXPECT_EQ(f.forbidden_cells + f.excluded_cells, 0u);
   EXPECT_LT(f.v(3, 3, 2), 1.0);
 }
 

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "ghpf/error.hpp"
-#include "ghpf/volume_metrics.hpp"
-#include "ghpf/volume_window.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/grid/window.hpp"
 #include "volumes.hpp"
 
 namespace ghpf {
@@ -30,11 +30,11 @@ TEST(VolumeWindow, CopiesTheGrownBoxAndKeepsWorldPoints) {
   EXPECT_EQ(w.p.geometry().nz, 7);
   EXPECT_EQ(w.p.geometry().resolution, 0.5);
   for (std::size_t n = 0; n < w.p.size(); ++n) {
-    const VoxelIndex local = w.p.geometry().voxel_of_index(n);
+    const VoxelIndex local = w.p.geometry().cell_of_index(n);
     const VoxelIndex whole{local.i + 1, local.j + 2, local.k};
     ASSERT_EQ(w.p[local], p[whole]);
-    const Vec3 a = w.p.geometry().voxel_center(local);
-    const Vec3 b = p.geometry().voxel_center(whole);
+    const Vec3 a = w.p.geometry().cell_center(local);
+    const Vec3 b = p.geometry().cell_center(whole);
     ASSERT_NEAR(norm(a - b), 0.0, 1e-12);
     ASSERT_EQ(w.local(whole), local);
   }
@@ -80,14 +80,14 @@ TEST(VolumeWindow, PlanOnAWindowIsInTheWholeVolumesFrame) {
   const VoxelPairPlan windowed = plan_voxel_pair(p, a, b, 5);  // i 0 .. 17, j 0 .. 9, k 0 .. 7
   EXPECT_EQ(windowed.voxels, std::size_t{18} * 10 * 8);
   for (const VoxelPairPlan* r : {&whole, &windowed}) {
-    ASSERT_TRUE(r->result.path.reached_goal);
+    ASSERT_TRUE(r->result.path.reached_goal());
     const Vec3 end = r->result.path.points.back();
-    EXPECT_NEAR(norm(end - p.geometry().voxel_center(b)), 0.0, 1e-9);
+    EXPECT_NEAR(norm(end - p.geometry().cell_center(b)), 0.0, 1e-9);
     const PathMetrics on_whole = evaluate_path(p, r->result.path.points);
     EXPECT_TRUE(std::isfinite(on_whole.risk));
     EXPECT_NEAR(on_whole.risk, r->result.metrics.risk, 1e-9 * on_whole.risk);
     EXPECT_GT(r->result.metrics.length,
-              norm(p.geometry().voxel_center(b) - p.geometry().voxel_center(a)));
+              norm(p.geometry().cell_center(b) - p.geometry().cell_center(a)));
   }
   try {
     (void)plan_voxel_pair(p, a, b, 2);  // k 0 .. 4: the wall seals the window

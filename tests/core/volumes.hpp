@@ -8,7 +8,7 @@
 #include <random>
 
 #include "field_checks.hpp"
-#include "ghpf/volume_potential.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf::testing {
 

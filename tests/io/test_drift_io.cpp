@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ghpf/drift_field.hpp"
+#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/io/drift_io.hpp"
 #include "ghpf/io/npy.hpp"
 #include "io/io_test_util.hpp"

@@ -111,7 +111,7 @@ TEST(Image, MissingFileIsAnIoError) {
 
 TEST(Png, WritePngThenReadGivesTheRgbSamples) {
   TempDir dir;
-  RgbImage rgb;
+  render::RgbImage rgb;
   rgb.width = 2;
   rgb.height = 2;
   rgb.rgb = {255, 0, 0, 0, 255, 0, 0, 0, 255, 10, 20, 30};
@@ -137,7 +137,7 @@ TEST(Png, WriteChecksItsArguments) {
   TempDir dir;
   expect_error([&] { write_gray(dir / "g.bmp", 1, 1, {0}); }, ErrorCode::kUsage, {".bmp"});
   expect_error([&] { write_gray(dir / "g.png", 2, 2, {0}); }, ErrorCode::kInternal);
-  RgbImage bad;
+  render::RgbImage bad;
   bad.width = 1;
   bad.height = 1;
   expect_error([&] { write_png(dir / "c.png", bad); }, ErrorCode::kInternal);

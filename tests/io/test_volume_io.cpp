@@ -64,7 +64,7 @@ TEST(MovingAi3d, SmallFilesAndErrors) {
   TempDir dir;
   write_bytes(dir / "a.3dmap", "voxel 4 3 2\n0 0 0\r\n3 2 1\n\n");
   const FitnessVolume p = read_movingai_3dmap(dir / "a.3dmap");
-  EXPECT_EQ(p.geometry().voxel_count(), 24u);
+  EXPECT_EQ(p.geometry().cell_count(), 24u);
   EXPECT_EQ(p(0, 0, 0), 0.0);
   EXPECT_EQ(p(3, 2, 1), 0.0);
   EXPECT_EQ(p(1, 0, 0), 1.0);
@@ -127,7 +127,7 @@ TEST(NpyVolume, ReadsZYXWithItsSidecar) {
 TEST(Vtk, WriteThenReadRoundTrips) {
   TempDir dir;
   VolumeGeometry g{5, 4, 3, 0.5, {-1.0, 2.0, 10.25}};
-  std::vector<double> v(g.voxel_count());
+  std::vector<double> v(g.cell_count());
   for (std::size_t n = 0; n < v.size(); ++n) v[n] = std::sin(double(n)) * 0.5 + 0.5;
   std::vector<VtkCellArray> arrays;
   arrays.push_back({"u", 3, [](std::size_t n, double* out) {

@@ -7,9 +7,9 @@
 #include <random>
 #include <string>
 
-#include "ghpf/path.hpp"
-#include "ghpf/policy.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/path/tracer.hpp"
+#include "ghpf/path/policy.hpp"
+#include "ghpf/potential/potential.hpp"
 #include "ghpf/render/plan_picture.hpp"
 #include "render/scenes.hpp"
 

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <functional>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 #include "ghpf/io/image.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf::render::test {
 
@@ -55,7 +55,7 @@ struct Pixel {
   friend bool operator==(Pixel, Pixel) = default;
 };
 
-inline Pixel pixel(const io::RgbImage& image, int x, int y) {
+inline Pixel pixel(const render::RgbImage& image, int x, int y) {
   const std::size_t k = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
                              static_cast<std::size_t>(x));
   return {image.rgb[k], image.rgb[k + 1], image.rgb[k + 2]};

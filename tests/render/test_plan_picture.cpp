@@ -30,13 +30,13 @@ PictureOptions plain(int max_side) {
   return o;
 }
 
-io::RgbImage draw_map(const FitnessMap& map, int max_side) {
+render::RgbImage draw_map(const FitnessMap& map, int max_side) {
   PlanScene scene;
   scene.fitness = &map;
   return draw_plan(scene, plain(max_side));
 }
 
-double mean_brightness(const io::RgbImage& image) {
+double mean_brightness(const render::RgbImage& image) {
   const double sum = std::accumulate(image.rgb.begin(), image.rgb.end(), 0.0);
   return sum / static_cast<double>(image.rgb.size());
 }
@@ -52,7 +52,7 @@ class RenderPictureSize : public ::testing::TestWithParam<SizeCase> {};
 TEST_P(RenderPictureSize, LongestSideIsMaxSideAndCellsStaySquare) {
   const SizeCase c = GetParam();
   const FitnessMap map = make_map(geometry(c.nx, c.ny), [](int, int) { return 1.0; });
-  const io::RgbImage image = draw_map(map, c.max_side);
+  const render::RgbImage image = draw_map(map, c.max_side);
   EXPECT_EQ(image.width, c.width);
   EXPECT_EQ(image.height, c.height);
   EXPECT_EQ(image.rgb.size(), static_cast<std::size_t>(c.width) * c.height * 3);
@@ -78,7 +78,7 @@ TEST(RenderPlanPicture, NorthWestCellAppearsTopLeft) {
   const int n = 4;
   const FitnessMap map =
       make_map(geometry(n, n), [&](int i, int j) { return i == 0 && j == n - 1 ? 1.0 : 0.0; });
-  const io::RgbImage image = draw_map(map, 40);  // 10 px per cell
+  const render::RgbImage image = draw_map(map, 40);  // 10 px per cell
   // The whole 10 x 10 block at the top-left is white and nothing else is: crisp, not blurred.
   for (int y = 0; y < 40; ++y) {
     for (int x = 0; x < 40; ++x) {
@@ -90,7 +90,7 @@ TEST(RenderPlanPicture, NorthWestCellAppearsTopLeft) {
 // --- world -> pixel mapping ---------------------------------------------------------------
 
 // Redness-weighted centre of the pixels along a column (or row): where the path's core lies.
-double red_centre(const io::RgbImage& image, int fixed, bool along_column) {
+double red_centre(const render::RgbImage& image, int fixed, bool along_column) {
   double sum = 0.0;
   double weight = 0.0;
   const int n = along_column ? image.height : image.width;
@@ -114,7 +114,7 @@ TEST(RenderPlanPicture, PathLandsWhereTheWorldToPixelMappingSays) {
     PlanScene scene;
     scene.fitness = &map;
     scene.paths = {{a, b, c}};
-    const io::RgbImage image = draw_plan(scene, plain(max_side));
+    const render::RgbImage image = draw_plan(scene, plain(max_side));
 
     const double py = (g.ny - (a.y - g.origin.y) / g.resolution) * scale;
     const double px = (b.x - g.origin.x) / g.resolution * scale;
@@ -148,7 +148,7 @@ TEST(RenderPlanPicture, ForbiddenCellsStayBlackAndExcludedCellsStayGrey) {
   PictureOptions options;
   options.max_side_px = 400;  // 10 px per cell
   options.contour_count = 12;
-  const io::RgbImage image = draw_plan(scene, options);
+  const render::RgbImage image = draw_plan(scene, options);
 
   // Right up to the wall's edge: arrows from admissible cells next to it are clipped there.
   for (int y = 0; y < 400; ++y) {
@@ -177,7 +177,7 @@ TEST(RenderPlanPicture, TintCanBeSwitchedOff) {
   scene.potential = &pot;
   PictureOptions options = plain(64);
   options.potential_colour = false;
-  const io::RgbImage image = draw_plan(scene, options);
+  const render::RgbImage image = draw_plan(scene, options);
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) ASSERT_EQ(pixel(image, x, y), kWhite);
   }
@@ -186,7 +186,7 @@ TEST(RenderPlanPicture, TintCanBeSwitchedOff) {
 // --- contours -----------------------------------------------------------------------------
 
 // Centres of the runs of pixels along row y that differ from the background colour.
-std::vector<double> line_centres(const io::RgbImage& image, int y, Pixel background) {
+std::vector<double> line_centres(const render::RgbImage& image, int y, Pixel background) {
   std::vector<double> centres;
   int first = -1;
   for (int x = 0; x <= image.width; ++x) {
@@ -241,7 +241,7 @@ TEST(RenderPlanPicture, DownsamplingAveragesAFineCheckerboardToMidGrey) {
   // Nearest-neighbour sampling would turn this into all black or all white.
   const FitnessMap map =
       make_map(geometry(2000, 1000), [](int i, int j) { return (i + j) % 2 ? 1.0 : 0.0; });
-  const io::RgbImage image = draw_map(map, 500);
+  const render::RgbImage image = draw_map(map, 500);
   EXPECT_NEAR(mean_brightness(image), 127.5, 0.6);
   for (const std::uint8_t v : image.rgb) ASSERT_TRUE(v == 127 || v == 128) << int{v};
 }
@@ -255,7 +255,7 @@ TEST(RenderPlanPicture, DownsamplingKeepsTheMeanBrightnessAtAFractionalScale) {
   });
   const double expected = 255.0 * std::accumulate(map.storage().begin(), map.storage().end(), 0.0) /
                           static_cast<double>(map.size());
-  const io::RgbImage image = draw_map(map, 1024);
+  const render::RgbImage image = draw_map(map, 1024);
   EXPECT_EQ(image.width, 1024);
   EXPECT_NEAR(mean_brightness(image), expected, 0.5);
 }
@@ -266,7 +266,7 @@ TEST(RenderPlanPicture, DownsamplingKeepsTheMeanBrightnessAtAFractionalScale) {
 struct Ink {
   double x = 0.0, y = 0.0, total = 0.0;
 };
-Ink ink(const io::RgbImage& image) {
+Ink ink(const render::RgbImage& image) {
   Ink out;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
@@ -283,7 +283,7 @@ Ink ink(const io::RgbImage& image) {
   return out;
 }
 
-io::RgbImage draw_policy(const FitnessMap& map, const Field<Vec2>& policy) {
+render::RgbImage draw_policy(const FitnessMap& map, const Field<Vec2>& policy) {
   PlanScene scene;
   scene.fitness = &map;
   scene.policy = &policy;
@@ -317,7 +317,7 @@ TEST(RenderPlanPicture, ArrowsPointAlongThePolicyNorthUp) {
 TEST(RenderPlanPicture, NoArrowsInForbiddenCellsWithoutAPotential) {
   const FitnessMap map = make_map(geometry(4, 4), [](int, int) { return 0.0; });
   const Field<Vec2> policy(map.geometry(), Vec2{1.0, 0.0});
-  const io::RgbImage image = draw_policy(map, policy);
+  const render::RgbImage image = draw_policy(map, policy);
   for (const std::uint8_t v : image.rgb) ASSERT_EQ(v, 0);
 }
 
@@ -337,7 +337,7 @@ TEST(RenderPlanPicture, StartAndGoalMarkersSitAtTheirPoints) {
   scene.goals = {goal};
   PictureOptions options;
   options.max_side_px = 600;  // 20 px per cell
-  const io::RgbImage image = draw_plan(scene, options);
+  const render::RgbImage image = draw_plan(scene, options);
   const auto at = [&](Vec2 w) {
     return pixel(image, static_cast<int>((w.x - g.origin.x) / g.resolution * 20),
                  static_cast<int>((g.ny - (w.y - g.origin.y) / g.resolution) * 20));

@@ -140,7 +140,7 @@ TEST(RenderRaster, BlendAndQuantise) {
   canvas.blend(0, 0, {1.0f, 1.0f, 1.0f}, 0.5f);
   canvas.blend(1, 0, {1.0f, 0.0f, 0.0f}, 2.0f);  // opacity is capped at 1
   canvas.blend(5, 5, {1.0f, 1.0f, 1.0f}, 1.0f);  // outside: ignored
-  const io::RgbImage image = canvas.to_image();
+  const render::RgbImage image = canvas.to_image();
   EXPECT_EQ(image.rgb, (std::vector<std::uint8_t>{128, 128, 128, 255, 0, 0}));
 }
 

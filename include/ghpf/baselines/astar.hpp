@@ -3,7 +3,7 @@
 #pragma once
 
 #include "ghpf/baselines/grid_graph.hpp"
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::baselines {
 

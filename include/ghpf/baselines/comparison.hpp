@@ -11,9 +11,9 @@
 
 #include "ghpf/baselines/dstar_lite.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/grid.hpp"
-#include "ghpf/metrics.hpp"
-#include "ghpf/planner.hpp"
+#include "ghpf/grid/grid.hpp"
+#include "ghpf/metrics/metrics.hpp"
+#include "ghpf/plan/planner.hpp"
 
 namespace ghpf::baselines {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "ghpf/baselines/grid_graph.hpp"
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::baselines {
 

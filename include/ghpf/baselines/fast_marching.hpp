@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::baselines {
 

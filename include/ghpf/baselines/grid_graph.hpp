@@ -7,7 +7,7 @@
 #include <span>
 #include <vector>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::baselines {
 

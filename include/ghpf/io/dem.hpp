@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::io {
 

@@ -6,7 +6,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
+#include "ghpf/render/rgb_image.hpp"
 
 namespace ghpf::io {
 
@@ -23,15 +24,8 @@ struct Image {
 /// (check_grid_size). Error(kIo) if unreadable, Error(kFormat) if malformed, naming the file.
 Image read_image(const std::filesystem::path& path);
 
-/// An 8-bit RGB picture, row 0 the TOP row, for writing.
-struct RgbImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgb;  ///< width*height*3
-};
-
-/// Writes an RGB PNG atomically (write_file_atomically).
-void write_png(const std::filesystem::path& path, const RgbImage& image);
+/// Writes the renderer's RGB picture as a PNG atomically (write_file_atomically).
+void write_png(const std::filesystem::path& path, const render::RgbImage& image);
 
 /// Writes an 8-bit greyscale PNG or PGM (chosen by extension), row 0 the top row, atomically.
 void write_gray(const std::filesystem::path& path, int width, int height,

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::io {
 

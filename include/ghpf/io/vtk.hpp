@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "ghpf/volume.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::io {
 

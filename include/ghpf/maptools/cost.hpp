@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 #include "ghpf/maptools/layer.hpp"
 
 namespace ghpf::maptools {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <string_view>
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::maptools {
 

@@ -2,7 +2,7 @@
 // Terrain to P: elevation -> slope -> fitness for a ground vehicle (paper Sec. I, Fig. 10).
 #pragma once
 
-#include "ghpf/grid.hpp"
+#include "ghpf/grid/grid.hpp"
 
 namespace ghpf::maptools {
 

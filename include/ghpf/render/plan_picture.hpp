@@ -5,9 +5,9 @@
 #include <span>
 #include <vector>
 
-#include "ghpf/grid.hpp"
-#include "ghpf/io/image.hpp"
-#include "ghpf/potential.hpp"
+#include "ghpf/grid/grid.hpp"
+#include "ghpf/render/rgb_image.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf::render {
 
@@ -31,6 +31,6 @@ struct PlanScene {
 };
 
 /// Renders the scene north-up (row 0 of the image is the north edge).
-io::RgbImage draw_plan(const PlanScene& scene, const PictureOptions& options = {});
+RgbImage draw_plan(const PlanScene& scene, const PictureOptions& options = {});
 
 }  // namespace ghpf::render

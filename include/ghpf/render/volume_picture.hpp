@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "ghpf/io/image.hpp"
+#include "ghpf/render/rgb_image.hpp"
 #include "ghpf/render/plan_picture.hpp"
-#include "ghpf/volume.hpp"
-#include "ghpf/volume_potential.hpp"
+#include "ghpf/grid/grid.hpp"
+#include "ghpf/potential/potential.hpp"
 
 namespace ghpf::render {
 
@@ -25,6 +25,6 @@ struct VolumeScene {
 /// through the same point. Every panel shows the whole path projected onto its plane, the
 /// start and the goal; the slices show P and V in that plane. `options.max_side_px` is the
 /// longest side of one panel; arrows are not drawn.
-io::RgbImage draw_volume_plan(const VolumeScene& scene, const PictureOptions& options = {});
+RgbImage draw_volume_plan(const VolumeScene& scene, const PictureOptions& options = {});
 
 }  // namespace ghpf::render

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: Apache-2.0
+// Path-in, numbers-out evaluation shared by every planner, on maps and in volumes.
+#pragma once
+
+#include <span>
+#include <type_traits>
+
+#include "ghpf/grid/grid.hpp"
+
+namespace ghpf {
+
+struct PathMetrics {
+  double length = 0.0;         ///< metres
+  double risk = 0.0;           ///< integral of 1/P ds over the path (eq. 5), metres; inf if it
+                               ///< crosses a P = 0 cell
+  double min_fitness = 1.0;    ///< smallest P of any cell the path crosses
+  double total_turning = 0.0;  ///< sum of |heading change| at the vertices, radians
+  double max_curvature = 0.0;  ///< largest turning angle / mean adjacent segment length, 1/m
+  std::size_t points = 0;
+};
+
+/// Scores a polyline in world metres against P (cell-wise constant, so the risk integral is
+/// exact: each segment is split where it crosses a cell boundary). Turning is the angle between
+/// consecutive non-degenerate segments. Points outside the grid count as P = 0.
+template <int D>
+PathMetrics evaluate_path(const Fitness<D>& p, std::span<const std::type_identity_t<Vec<D>>> path);
+
+/// The exact integral of 1/P ds along one straight segment between grid points a and b
+/// (continuous grid coordinates), in metres, with the smallest P it crosses: the evaluator's
+/// own rule, for planners that score candidate segments (inf through P = 0 or outside).
+struct SegmentRisk {
+  double risk = 0.0;
+  double length = 0.0;
+  double min_fitness = 1.0;
+};
+template <int D>
+SegmentRisk segment_risk(const Fitness<D>& p, const Vec<D>& a, const Vec<D>& b);
+
+}  // namespace ghpf

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: Apache-2.0
+// Tracing the path dx/ds = u / |u| (eq. 7, 11) from a start to the target, on a map or through a
+// volume, with one tracer and one fallback for both.
+#pragma once
+
+#include <vector>
+
+#include "ghpf/grid/grid.hpp"
+#include "ghpf/path/policy.hpp"
+#include "ghpf/potential/potential.hpp"
+
+namespace ghpf {
+
+struct TraceOptions {
+  double step_cells = 0.25;          ///< RK4 arc-length step, in cells
+  double min_step_cells = 1.0 / 64;  ///< a step is halved down to this before falling back
+  double stall_cells = 6.0;          ///< arc length (cells) without reaching a lower-V cell = stall
+  double goal_radius_cells = 1.0;    ///< stop when this close to the goal point
+  /// Stop after this much arc length (cells), short of the goal (TraceStatus::kLookAhead); 0 =
+  /// trace to the goal. A look-ahead for agents that follow the policy step by step
+  /// (simulate.hpp).
+  double max_length_cells = 0.0;
+};
+
+/// How a trace ended.
+enum class TraceStatus {
+  kReachedGoal,  ///< the path ends at the goal point (by the policy, the fallback, or both)
+  kLookAhead,    ///< stopped after TraceOptions::max_length_cells, short of the goal
+};
+
+/// A traced path in world metres, first point the start; the last point is the goal when it was
+/// reached.
+template <int D>
+struct BasicTracedPath {
+  std::vector<Vec<D>> points;
+  TraceStatus status = TraceStatus::kLookAhead;
+  int rk4_steps = 0;       ///< continuous steps on the interpolated policy
+  int slide_steps = 0;     ///< of those, steps along one axis past an obstacle edge or corner
+  int fallback_steps = 0;  ///< cell-to-cell steps of the descent fallback
+
+  bool reached_goal() const { return status == TraceStatus::kReachedGoal; }
+  bool used_fallback() const { return fallback_steps > 0; }
+};
+using TracedPath = BasicTracedPath<2>;
+using VolumePath = BasicTracedPath<3>;
+
+/// Traces many paths on one field (many starts, one solve). Keeps references to `potential`
+/// and `policy`, which must outlive it.
+///
+/// Guarantees, for every start in an admissible cell: the path never enters a cell that is not
+/// admissible (each step is checked by an exact cell walk of its segment, and a segment through
+/// a corner or an edge needs every cell around it), and it reaches the goal. Where the RK4
+/// trace stalls (saddles, flat V in dead ends, obstacle corners) it falls back to a descent
+/// search on the cell graph (8- / 26-connected, a move only where every cell of its bounding
+/// box is admissible, so no corner is cut) ordered by the highest V on the way and then by
+/// length. It ends in a cell below every V seen so far, so the trace cannot stall; by the
+/// discrete maximum principle such a cell exists from every admissible cell (the goal has V =
+/// 0). Only the cells the search reaches are stored. Throws Error(kInvalidProblem) if a start is
+/// not in an admissible cell.
+template <int D>
+class BasicPathTracer {
+ public:
+  BasicPathTracer(const BasicPotential<D>& potential, const Policy<D>& policy,
+                  TraceOptions options = {});
+  BasicTracedPath<D> trace(const Vec<D>& start, const Vec<D>& goal) const;
+
+ private:
+  const BasicPotential<D>& potential_;
+  const Policy<D>& policy_;
+  TraceOptions options_;
+};
+using PathTracer = BasicPathTracer<2>;
+using VolumePathTracer = BasicPathTracer<3>;
+
+/// One trace from `start` to `goal` (world metres): BasicPathTracer's guarantees.
+template <int D>
+BasicTracedPath<D> trace_path(const BasicPotential<D>& potential, const Policy<D>& policy,
+                              const Vec<D>& start, const Vec<D>& goal,
+                              const TraceOptions& options = {});
+
+}  // namespace ghpf

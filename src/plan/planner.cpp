@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "ghpf/plan/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "ghpf/error.hpp"
+#include "ghpf/potential/setting_potential.hpp"
+
+namespace ghpf {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+template <int D>
+void write_point(std::ostream& out, const Vec<D>& p) {
+  out << "(";
+  for (int axis = 0; axis < D; ++axis) out << (axis > 0 ? ", " : "") << p[axis];
+  out << ")";
+}
+
+}  // namespace
+
+std::string_view plan_status_name(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kReached:
+      return "reached";
+    case PlanStatus::kReachedWithFallback:
+      return "reached_with_fallback";
+    case PlanStatus::kStoppedShort:
+      return "stopped_short";
+  }
+  return "unknown";
+}
+
+void check_trace_options(const TraceOptions& o) {
+  const bool positive = o.step_cells > 0.0 && o.min_step_cells > 0.0 &&
+                        o.min_step_cells <= o.step_cells && o.stall_cells > 0.0 &&
+                        o.goal_radius_cells >= 0.0 && std::isfinite(o.step_cells) &&
+                        std::isfinite(o.stall_cells) && std::isfinite(o.goal_radius_cells);
+  if (!positive) {
+    throw Error(ErrorCode::kUsage,
+                "trace options: step, minimum step and stall length must be positive and finite "
+                "(minimum step <= step), the goal radius finite and >= 0");
+  }
+  if (!(o.max_length_cells >= 0.0)) {
+    throw Error(ErrorCode::kUsage, "trace options: the look-ahead length must be >= 0");
+  }
+}
+
+template <int D>
+Index<D> locate(const Geometry<D>& geometry, const Vec<D>& point, const char* what) {
+  const std::optional<Index<D>> c = geometry.cell_at(point);
+  if (!c) {
+    const Vec<D> lo = geometry.lower_corner();
+    const Vec<D> hi = geometry.upper_corner();
+    std::ostringstream msg;
+    msg << what << " ";
+    write_point(msg, point);
+    msg << " m is outside the " << kGridWord<D> << " ";
+    for (int axis = 0; axis < D; ++axis) {
+      msg << (axis > 0 ? " x " : "") << "[" << lo[axis] << ", " << hi[axis] << "]";
+    }
+    msg << " m";
+    throw Error(ErrorCode::kInvalidProblem, msg.str());
+  }
+  return *c;
+}
+
+template <int D>
+Index<D> check_path_start(const BasicPotential<D>& potential, const Vec<D>& point,
+                          std::string_view what) {
+  const std::string name(what);
+  const Index<D> c = locate(potential.v.geometry(), point, name.c_str());
+  std::ostringstream where;
+  where << name << " ";
+  write_point(where, point);
+  where << " m, " << kCellWord<D> << " " << index_text(c) << ",";
+  switch (potential.state[c]) {
+    case CellState::kForbidden:
+      throw Error(ErrorCode::kInvalidProblem, where.str() + " is forbidden (P = 0)");
+    case CellState::kExcluded:
+      throw Error(ErrorCode::kNoPath, "no path: " + where.str() +
+                                          " is not connected to the goal through " +
+                                          kCellWord<D> + "s with P > 0");
+    default:
+      return c;
+  }
+}
+
+template <int D>
+BasicMultiPlanResult<D> plan_starts(const Fitness<D>& p,
+                                    std::span<const std::type_identity_t<Vec<D>>> starts,
+                                    const Vec<D>& goal, const PlanOptions& options,
+                                    const SolveControl& control) {
+  if (options.potential.setting == HpfSetting::kNeumann) {
+    throw Error(ErrorCode::kUsage,
+                "the neumann setting's source is the start, so many starts need one solve each; "
+                "choose a start-free setting (neumann-inflow, dirichlet, biharmonic)");
+  }
+  check_trace_options(options.trace);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto name = [&](std::size_t k) {
+    return starts.size() == 1 ? std::string("start") : "start " + std::to_string(k + 1);
+  };
+  // Every start outside the grid is refused before the solve.
+  for (std::size_t k = 0; k < starts.size(); ++k) locate(p.geometry(), starts[k], name(k).c_str());
+  const Index<D> goal_cell = locate(p.geometry(), goal, "goal");
+  BasicMultiPlanResult<D> r;
+  r.potential = solve_goal_potential(p, goal_cell, options.potential, control);
+  r.times.solve = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    check_path_start(r.potential, starts[k], name(k));
+  }
+  const Policy<D> policy(r.potential);
+  const BasicPathTracer<D> tracer(r.potential, policy, options.trace);
+  for (const Vec<D>& s : starts) {
+    r.paths.push_back(tracer.trace(s, goal));
+    r.metrics.push_back(evaluate_path(p, r.paths.back().points));
+  }
+  r.times.trace = seconds_since(t1);
+  r.times.total = seconds_since(t0);
+  return r;
+}
+
+template <int D>
+BasicPlanResult<D> plan(const Fitness<D>& p, const Vec<D>& start, const Vec<D>& goal,
+                        const PlanOptions& options, const SolveControl& control) {
+  check_trace_options(options.trace);
+  if (options.potential.setting != HpfSetting::kNeumann) {
+    BasicMultiPlanResult<D> m =
+        plan_starts(p, std::span<const Vec<D>>(&start, 1), goal, options, control);
+    BasicPlanResult<D> r;
+    r.potential = std::move(m.potential);
+    r.path = std::move(m.paths.front());
+    r.metrics = m.metrics.front();
+    r.times = m.times;
+    r.status = plan_status(r.path);
+    return r;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const Index<D> start_cell = locate(p.geometry(), start, "start");
+  const Index<D> goal_cell = locate(p.geometry(), goal, "goal");
+  BasicPlanResult<D> r;
+  r.potential = solve_potential(p, start_cell, goal_cell, options.potential, control);
+  r.times.solve = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  const Policy<D> policy(r.potential);
+  r.path = trace_path(r.potential, policy, start, goal, options.trace);
+  r.times.trace = seconds_since(t1);
+  r.metrics = evaluate_path(p, r.path.points);
+  r.times.total = seconds_since(t0);
+  r.status = plan_status(r.path);
+  return r;
+}
+
+template Index<2> locate<2>(const Geometry<2>&, const Vec<2>&, const char*);
+template Index<3> locate<3>(const Geometry<3>&, const Vec<3>&, const char*);
+template Index<2> check_path_start<2>(const BasicPotential<2>&, const Vec<2>&, std::string_view);
+template Index<3> check_path_start<3>(const BasicPotential<3>&, const Vec<3>&, std::string_view);
+template BasicMultiPlanResult<2> plan_starts<2>(const Fitness<2>&, std::span<const Vec<2>>,
+                                                const Vec<2>&, const PlanOptions&,
+                                                const SolveControl&);
+template BasicMultiPlanResult<3> plan_starts<3>(const Fitness<3>&, std::span<const Vec<3>>,
+                                                const Vec<3>&, const PlanOptions&,
+                                                const SolveControl&);
+template BasicPlanResult<2> plan<2>(const Fitness<2>&, const Vec<2>&, const Vec<2>&,
+                                    const PlanOptions&, const SolveControl&);
+template BasicPlanResult<3> plan<3>(const Fitness<3>&, const Vec<3>&, const Vec<3>&,
+                                    const PlanOptions&, const SolveControl&);
+
+}  // namespace ghpf

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: Apache-2.0
+// hypre-pfmg: hypre's PCG with a PFMG V-cycle as preconditioner, on the Struct interface.
+#include <HYPRE_struct_ls.h>
+#include <_hypre_struct_mv.h>  // hypre_StructInnerProd, for the progress residual
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "solver/hypre/hypre_monitor.hpp"
+#include "solver/hypre/hypre_runtime.hpp"
+#include "solver/hypre/hypre_solvers.hpp"
+
+namespace ghpf::detail {
+
+namespace {
+
+// Stencil entries in the order the values are passed: centre, west, east, south, north, and in
+// 3D down, up. The grid is 2D when nz == 1, so PFMG never sees a trivial third direction.
+constexpr int kMaxEntries = 7;
+constexpr std::array<std::array<HYPRE_Int, 3>, kMaxEntries> kOffsets{
+    {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
+
+// The hypre objects of one solve, destroyed in reverse order of creation.
+struct StructObjects {
+  HYPRE_StructGrid grid = nullptr;
+  HYPRE_StructStencil stencil = nullptr;
+  HYPRE_StructMatrix matrix = nullptr;
+  HYPRE_StructVector b = nullptr;
+  HYPRE_StructVector x = nullptr;
+  HYPRE_StructSolver pcg = nullptr;
+  HYPRE_StructSolver pfmg = nullptr;
+  StructObjects() = default;
+  StructObjects(const StructObjects&) = delete;
+  StructObjects& operator=(const StructObjects&) = delete;
+  ~StructObjects() {
+    if (pcg) HYPRE_StructPCGDestroy(pcg);
+    if (pfmg) HYPRE_StructPFMGDestroy(pfmg);
+    if (x) HYPRE_StructVectorDestroy(x);
+    if (b) HYPRE_StructVectorDestroy(b);
+    if (matrix) HYPRE_StructMatrixDestroy(matrix);
+    if (stencil) HYPRE_StructStencilDestroy(stencil);
+    if (grid) HYPRE_StructGridDestroy(grid);
+    HYPRE_ClearAllErrors();
+  }
+};
+
+// The data the preconditioner wrapper needs; hypre passes it back as the "solver" handle.
+struct MonitoredPfmg {
+  HYPRE_StructSolver pfmg;
+  PcgMonitor* monitor;
+};
+
+HYPRE_Int monitored_pfmg_solve(HYPRE_StructSolver self, HYPRE_StructMatrix a, HYPRE_StructVector r,
+                               HYPRE_StructVector z) {
+  auto* m = reinterpret_cast<MonitoredPfmg*>(self);
+  const double r_norm = m->monitor->wants_residual() ? std::sqrt(hypre_StructInnerProd(r, r)) : 0.0;
+  if (!m->monitor->on_precondition(r_norm)) return HYPRE_StructVectorSetConstantValues(z, 0.0);
+  return HYPRE_StructPFMGSolve(m->pfmg, a, r, z);
+}
+
+HYPRE_Int monitored_pfmg_setup(HYPRE_StructSolver self, HYPRE_StructMatrix a, HYPRE_StructVector b,
+                               HYPRE_StructVector x) {
+  return HYPRE_StructPFMGSetup(reinterpret_cast<MonitoredPfmg*>(self)->pfmg, a, b, x);
+}
+
+int dimension(const StencilSystem& a) {
+  return a.nz > 1 ? 3 : 2;
+}
+
+// Calls f(j, k, lower, upper) for every grid row of cells: the box hypre's Set/GetBoxValues take.
+template <class F>
+void for_each_row(const StencilSystem& a, F&& f) {
+  for (int k = 0; k < a.nz; ++k) {
+    for (int j = 0; j < a.ny; ++j) {
+      HYPRE_Int lower[3] = {0, j, k};
+      HYPRE_Int upper[3] = {a.nx - 1, j, k};
+      f(j, k, lower, upper);
+    }
+  }
+}
+
+void assemble(StructObjects& h, MPI_Comm comm, const StencilSystem& a, std::span<const double> b,
+              std::span<const double> x) {
+  const int dim = dimension(a);
+  const int entries = 2 * dim + 1;
+  HYPRE_Int lower[3] = {0, 0, 0};
+  HYPRE_Int upper[3] = {a.nx - 1, a.ny - 1, a.nz - 1};
+  check_hypre(HYPRE_StructGridCreate(comm, dim, &h.grid), "StructGridCreate");
+  check_hypre(HYPRE_StructGridSetExtents(h.grid, lower, upper), "StructGridSetExtents");
+  check_hypre(HYPRE_StructGridAssemble(h.grid), "StructGridAssemble");
+  check_hypre(HYPRE_StructStencilCreate(dim, entries, &h.stencil), "StructStencilCreate");
+  for (int e = 0; e < entries; ++e) {
+    HYPRE_Int offset[3] = {kOffsets[e][0], kOffsets[e][1], kOffsets[e][2]};
+    check_hypre(HYPRE_StructStencilSetElement(h.stencil, e, offset), "StructStencilSetElement");
+  }
+  check_hypre(HYPRE_StructMatrixCreate(comm, h.grid, h.stencil, &h.matrix), "StructMatrixCreate");
+  check_hypre(HYPRE_StructMatrixInitialize(h.matrix), "StructMatrixInitialize");
+  check_hypre(HYPRE_StructVectorCreate(comm, h.grid, &h.b), "StructVectorCreate");
+  check_hypre(HYPRE_StructVectorCreate(comm, h.grid, &h.x), "StructVectorCreate");
+  check_hypre(HYPRE_StructVectorInitialize(h.b), "StructVectorInitialize");
+  check_hypre(HYPRE_StructVectorInitialize(h.x), "StructVectorInitialize");
+
+  // One grid row at a time, so the staging buffers stay small.
+  HYPRE_Int entry_index[kMaxEntries] = {0, 1, 2, 3, 4, 5, 6};
+  const auto e_count = static_cast<std::size_t>(entries);
+  std::vector<double> values(e_count * static_cast<std::size_t>(a.nx));
+  std::vector<double> b_row(a.nx), x_row(a.nx);
+  const std::size_t n = static_cast<std::size_t>(a.nx);
+  const std::size_t s = a.layer();
+  const bool up = a.has_up();
+  for_each_row(a, [&](int j, int k, HYPRE_Int* lo, HYPRE_Int* hi) {
+    const std::size_t base = (static_cast<std::size_t>(k) * a.ny + j) * n;
+    for (int i = 0; i < a.nx; ++i) {
+      const std::size_t c = base + static_cast<std::size_t>(i);
+      double* v = &values[e_count * static_cast<std::size_t>(i)];
+      std::fill(v, v + entries, 0.0);
+      if (!a.unknown[c]) {  // identity row, decoupled: every face of c is 0
+        v[0] = 1.0;
+        b_row[i] = x_row[i] = 0.0;
+        continue;
+      }
+      v[0] = a.diagonal(c);
+      v[1] = i > 0 ? -a.east[c - 1] : 0.0;
+      v[2] = -a.east[c];
+      v[3] = j > 0 ? -a.north[c - n] : 0.0;
+      v[4] = -a.north[c];
+      if (dim == 3 && up) {
+        v[5] = k > 0 ? -a.up[c - s] : 0.0;
+        v[6] = -a.up[c];
+      }
+      b_row[i] = b[c];
+      x_row[i] = x[c];
+    }
+    check_hypre(
+        HYPRE_StructMatrixSetBoxValues(h.matrix, lo, hi, entries, entry_index, values.data()),
+        "StructMatrixSetBoxValues");
+    check_hypre(HYPRE_StructVectorSetBoxValues(h.b, lo, hi, b_row.data()),
+                "StructVectorSetBoxValues");
+    check_hypre(HYPRE_StructVectorSetBoxValues(h.x, lo, hi, x_row.data()),
+                "StructVectorSetBoxValues");
+  });
+  check_hypre(HYPRE_StructMatrixAssemble(h.matrix), "StructMatrixAssemble");
+  check_hypre(HYPRE_StructVectorAssemble(h.b), "StructVectorAssemble");
+  check_hypre(HYPRE_StructVectorAssemble(h.x), "StructVectorAssemble");
+}
+
+void copy_solution(const StructObjects& h, const StencilSystem& a, std::span<double> x) {
+  std::vector<double> row(a.nx);
+  const std::size_t n = static_cast<std::size_t>(a.nx);
+  for_each_row(a, [&](int j, int k, HYPRE_Int* lo, HYPRE_Int* hi) {
+    check_hypre(HYPRE_StructVectorGetBoxValues(h.x, lo, hi, row.data()),
+                "StructVectorGetBoxValues");
+    const std::size_t base = (static_cast<std::size_t>(k) * a.ny + j) * n;
+    for (int i = 0; i < a.nx; ++i) {
+      if (a.unknown[base + i]) x[base + i] = row[i];
+    }
+  });
+}
+
+}  // namespace
+
+SolveReport HyprePfmgCgSolver::solve(const StencilSystem& a, std::span<const double> b,
+                                     std::span<double> x, const SolverParams& params,
+                                     const SolveControl& control) {
+  SolveStart start = start_solve(name(), a, b, x, params, control);
+  if (start.already_converged()) return start.report;
+
+  MPI_Comm comm = hypre_communicator();  // MPI start-up is not setup of this solve
+  const auto t0 = std::chrono::steady_clock::now();
+  StructObjects h;
+  assemble(h, comm, a, b, x);
+
+  // One PFMG V-cycle from a zero guess per application, otherwise hypre's PFMG defaults, set
+  // here so they are on record: Galerkin coarse operators, one pre- and one post-sweep of
+  // weighted Jacobi (symmetric, as CG needs), relaxation skipped where the coarsening allows.
+  // Symmetric red-black Gauss-Seidel (relax type 2) was faster on white noise but gave NaN on
+  // maps with exact zeros (tests/core/test_solvers.cpp, obstacles_zero).
+  check_hypre(HYPRE_StructPFMGCreate(comm, &h.pfmg), "StructPFMGCreate");
+  HYPRE_StructPFMGSetMaxIter(h.pfmg, 1);
+  HYPRE_StructPFMGSetTol(h.pfmg, 0.0);
+  HYPRE_StructPFMGSetZeroGuess(h.pfmg);
+  HYPRE_StructPFMGSetRAPType(h.pfmg, 0);
+  HYPRE_StructPFMGSetRelaxType(h.pfmg, 1);
+  HYPRE_StructPFMGSetNumPreRelax(h.pfmg, 1);
+  HYPRE_StructPFMGSetNumPostRelax(h.pfmg, 1);
+  HYPRE_StructPFMGSetSkipRelax(h.pfmg, 1);
+
+  PcgMonitor run_monitor(control, start.b_norm);
+  MonitoredPfmg wrapped{h.pfmg, &run_monitor};
+  check_hypre(HYPRE_StructPCGCreate(comm, &h.pcg), "StructPCGCreate");
+  HYPRE_StructPCGSetTol(h.pcg, params.rel_tol);
+  HYPRE_StructPCGSetAbsoluteTol(h.pcg, params.abs_tol);
+  HYPRE_StructPCGSetMaxIter(
+      h.pcg, params.max_iterations > 0 ? params.max_iterations : kHypreDefaultMaxIterations);
+  HYPRE_StructPCGSetTwoNorm(h.pcg, 1);  // ||r||_2 against ||b||_2: ghpf's stopping rule
+  HYPRE_PCGSetRecomputeResidual(reinterpret_cast<HYPRE_Solver>(h.pcg), 1);
+  HYPRE_StructPCGSetPrecond(h.pcg, monitored_pfmg_solve, monitored_pfmg_setup,
+                            reinterpret_cast<HYPRE_StructSolver>(&wrapped));
+  check_hypre(HYPRE_StructPCGSetup(h.pcg, h.matrix, h.b, h.x), "StructPCGSetup");
+  const auto t1 = std::chrono::steady_clock::now();
+
+  check_hypre_solve(HYPRE_StructPCGSolve(h.pcg, h.matrix, h.b, h.x), "StructPCGSolve");
+  run_monitor.rethrow_if_stopped();
+  HYPRE_Int iterations = 0;
+  HYPRE_StructPCGGetNumIterations(h.pcg, &iterations);
+  copy_solution(h, a, x);
+  const auto t2 = std::chrono::steady_clock::now();
+
+  start.report.iterations = iterations;
+  start.report.setup_seconds = std::chrono::duration<double>(t1 - t0).count();
+  start.report.solve_seconds = std::chrono::duration<double>(t2 - t1).count();
+  finish_solve(start, a, b, x);
+  return start.report;
+}
+
+}  // namespace ghpf::detail

@@ -1,0 +1,229 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "solver/mg/fine_level.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "ghpf/error.hpp"
+#include "solver/mg/galerkin.hpp"
+#include "solver/parallel_threshold.hpp"
+
+namespace ghpf::detail::mg {
+
+namespace {
+
+// The 5/7-point system seen through the graph interface of mg_galerkin.hpp (double faces).
+// Cell coordinates use 32-bit division (cells are mg::Index, below 2^32): the setup divides
+// several times per cell, and 64-bit division costs several times as much.
+struct GridGraph {
+  const StencilSystem& s;
+  std::uint32_t nx, ny, layer;
+  bool up;
+  explicit GridGraph(const StencilSystem& a)
+      : s(a),
+        nx(static_cast<std::uint32_t>(a.nx)),
+        ny(static_cast<std::uint32_t>(a.ny)),
+        layer(static_cast<std::uint32_t>(a.layer())),
+        up(a.has_up()) {}
+  std::size_t size() const { return s.size(); }
+  bool active(std::size_t c) const { return s.unknown[c] != 0; }
+  double extra(std::size_t c) const { return s.diag_extra[c]; }
+  template <class F>
+  void couplings(std::size_t c, F&& f) const {
+    const auto c32 = static_cast<std::uint32_t>(c);
+    const std::uint32_t row = c32 / nx, i = c32 - row * nx, j = row % ny;
+    auto visit = [&](std::size_t d, double g) {
+      if (g > 0.0 && s.unknown[d]) f(d, g);
+    };
+    if (i > 0) visit(c - 1, s.east[c - 1]);
+    if (i + 1 < nx) visit(c + 1, s.east[c]);
+    if (j > 0) visit(c - nx, s.north[c - nx]);
+    if (j + 1 < ny) visit(c + nx, s.north[c]);
+    if (up) {
+      if (c >= layer) visit(c - layer, s.up[c - layer]);
+      if (c + layer < s.size()) visit(c + layer, s.up[c]);
+    }
+  }
+  std::array<std::int32_t, 3> block(std::size_t c) const {
+    const auto c32 = static_cast<std::uint32_t>(c);
+    const std::uint32_t row = c32 / nx;
+    return {static_cast<std::int32_t>(c32 - row * nx), static_cast<std::int32_t>(row % ny),
+            static_cast<std::int32_t>(c32 / layer)};
+  }
+};
+
+}  // namespace
+
+FineLevel::FineLevel(const StencilSystem& s) : nx_(s.nx), ny_(s.ny), nz_(s.nz), layer_(s.layer()) {
+  if (s.size() >= kNoAggregate) {
+    throw Error(ErrorCode::kTooLarge, "mg: " + std::to_string(s.size()) +
+                                          " cells; the multigrid indexes cells in 32 bits");
+  }
+  const GridGraph g(s);
+  aggregates_ = aggregate_nodes(g, false, aggregate_);
+  const std::size_t n = s.size();
+  const bool up = s.has_up();
+  east_.resize(n);
+  north_.resize(n);
+  if (up) up_.resize(n);
+  inv_diag_.resize(n);
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
+  for (std::size_t c = 0; c < n; ++c) {
+    // Faces that touch a non-unknown are 0 by the StencilSystem contract.
+    east_[c] = static_cast<float>(s.east[c]);
+    north_[c] = static_cast<float>(s.north[c]);
+    if (up) up_[c] = static_cast<float>(s.up[c]);
+    inv_diag_[c] = s.unknown[c] ? static_cast<float>(1.0 / graph_diagonal(g, c)) : 0.0f;
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (s.unknown[c] && aggregate_[c] == kNoAggregate) eliminated_.push_back(static_cast<Index>(c));
+    if (s.unknown[c] && s.diag_extra[c] != 0.0) {
+      extra_.emplace_back(static_cast<Index>(c), static_cast<float>(s.diag_extra[c]));
+    }
+  }
+  r_.assign(eliminated_.empty() ? 0 : n, 0.0f);
+}
+
+Level FineLevel::coarse_level(const StencilSystem& s) const {
+  return galerkin(GridGraph(s), aggregate_, group_members(aggregate_, aggregates_), aggregates_);
+}
+
+template <class V>
+double FineLevel::neighbour_sum(std::size_t c, int i, int j, int k, const V& x) const {
+  const std::size_t sx = static_cast<std::size_t>(nx_);
+  double s = 0.0;
+  if (i > 0) s += east_[c - 1] * x(c - 1);
+  if (i + 1 < nx_) s += east_[c] * x(c + 1);
+  if (j > 0) s += north_[c - sx] * x(c - sx);
+  if (j + 1 < ny_) s += north_[c] * x(c + sx);
+  if (!up_.empty()) {
+    if (k > 0) s += up_[c - layer_] * x(c - layer_);
+    if (k + 1 < nz_) s += up_[c] * x(c + layer_);
+  }
+  return s;
+}
+
+void FineLevel::sweep(int colour, std::span<const double> b, std::span<double> x) const {
+  const int rows = ny_ * nz_;
+  auto value = [&](std::size_t d) { return x[d]; };
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
+  for (int row = 0; row < rows; ++row) {
+    const int j = row % ny_, k = row / ny_;
+    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
+    for (int i = (colour + j + k) & 1; i < nx_; i += 2) {
+      const std::size_t c = base + static_cast<std::size_t>(i);
+      if (inv_diag_[c] == 0.0f) continue;
+      x[c] = (b[c] + neighbour_sum(c, i, j, k, value)) * inv_diag_[c];
+    }
+  }
+}
+
+void FineLevel::presmooth(std::span<const double> b, std::span<double> x) const {
+  const int rows = ny_ * nz_;
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
+  for (int row = 0; row < rows; ++row) {
+    const int j = row % ny_, k = row / ny_;
+    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
+    for (int i = 0; i < nx_; ++i) {
+      const std::size_t c = base + static_cast<std::size_t>(i);
+      // Red cells from x = 0 see only zero neighbours: x = b / d exactly.
+      x[c] = ((i + j + k) & 1) == 0 ? b[c] * inv_diag_[c] : 0.0;
+    }
+  }
+  sweep(1, b, x);
+}
+
+void FineLevel::postsmooth(std::span<const double> b, std::span<double> x) const {
+  sweep(1, b, x);
+  sweep(0, b, x);
+}
+
+void FineLevel::restrict_residual(std::span<const double> b, std::span<const double> x,
+                                  std::span<float> rc) {
+  std::fill(rc.begin(), rc.end(), 0.0f);
+  // Aggregates lie inside 2 x 2 (x 2) blocks, so a thread that owns whole rows of blocks owns
+  // their aggregates: no two threads add into the same coarse entry.
+  const int block_rows = (ny_ + 1) / 2 * ((nz_ + 1) / 2);
+  const int by = (ny_ + 1) / 2;
+  const bool keep = !r_.empty();
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
+  for (int br = 0; br < block_rows; ++br) {
+    const int j0 = 2 * (br % by), k0 = 2 * (br / by);
+    for (int k = k0; k < std::min(k0 + 2, nz_); ++k) {
+      for (int j = j0; j < std::min(j0 + 2, ny_); ++j) {
+        const std::size_t base = (static_cast<std::size_t>(k) * static_cast<std::size_t>(ny_) +
+                                  static_cast<std::size_t>(j)) *
+                                 static_cast<std::size_t>(nx_);
+        for (int i = 0; i < nx_; ++i) {
+          const std::size_t c = base + static_cast<std::size_t>(i);
+          if (inv_diag_[c] == 0.0f) continue;
+          // Flux form, b - sum g (x_c - x_n), exact for a constant x (see mg_levels.cpp
+          // multiply); the Dirichlet part is added below.
+          const double xc = x[c];
+          auto difference = [&](std::size_t d) { return x[d] - xc; };
+          const double r = b[c] + neighbour_sum(c, i, j, k, difference);
+          const Index a = aggregate_[c];
+          if (a != kNoAggregate) {
+            rc[a] += static_cast<float>(r);
+          } else if (keep) {
+            r_[c] = static_cast<float>(r);
+          }
+        }
+      }
+    }
+  }
+  for (const auto& [c, e] : extra_) {
+    const Index a = aggregate_[c];
+    const float r = -e * static_cast<float>(x[c]);
+    if (a != kNoAggregate) {
+      rc[a] += r;
+    } else {
+      r_[c] += r;
+    }
+  }
+  // An eliminated cell passes r g_cn / d_c to each neighbour's aggregate (P^T); few cells.
+  const std::size_t sx = static_cast<std::size_t>(nx_);
+  for (const Index e : eliminated_) {
+    const std::size_t c = e;
+    const int i = static_cast<int>(c % sx), j = static_cast<int>(c / sx % ny_),
+              k = static_cast<int>(c / layer_);
+    const float w = r_[c] * inv_diag_[c];
+    auto push = [&](std::size_t d, float g) {
+      const Index a = aggregate_[d];
+      if (g > 0.0f && a != kNoAggregate) rc[a] += g * w;
+    };
+    if (i > 0) push(c - 1, east_[c - 1]);
+    if (i + 1 < nx_) push(c + 1, east_[c]);
+    if (j > 0) push(c - sx, north_[c - sx]);
+    if (j + 1 < ny_) push(c + sx, north_[c]);
+    if (!up_.empty()) {
+      if (k > 0) push(c - layer_, up_[c - layer_]);
+      if (k + 1 < nz_) push(c + layer_, up_[c]);
+    }
+  }
+}
+
+void FineLevel::prolong_add(std::span<const float> e, std::span<double> x) const {
+  const int rows = ny_ * nz_;
+  auto correction = [&](std::size_t d) {
+    const Index a = aggregate_[d];
+    return a == kNoAggregate ? 0.0 : static_cast<double>(e[a]);
+  };
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
+  for (int row = 0; row < rows; ++row) {
+    const int j = row % ny_, k = row / ny_;
+    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
+    for (int i = 0; i < nx_; ++i) {
+      const std::size_t c = base + static_cast<std::size_t>(i);
+      const Index a = aggregate_[c];
+      if (a != kNoAggregate) {
+        x[c] += e[a];
+      } else if (inv_diag_[c] != 0.0f) {
+        x[c] += neighbour_sum(c, i, j, k, correction) * inv_diag_[c];
+      }
+    }
+  }
+}
+
+}  // namespace ghpf::detail::mg

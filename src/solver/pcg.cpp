@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "solver/pcg.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ghpf/error.hpp"
+#include "solver/large_page_allocator.hpp"
+#include "solver/parallel_threshold.hpp"
+
+namespace ghpf::detail {
+
+double dot(std::span<const double> a, std::span<const double> b) {
+  double s = 0.0;
+  const std::size_t n = a.size();
+#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kParallelMin)
+  for (std::size_t k = 0; k < n; ++k) s += a[k] * b[k];
+  return s;
+}
+
+namespace {
+
+void check_stop(const SolveControl& control, int iteration) {
+  if (control.stop.stop_requested()) {
+    throw Error(ErrorCode::kCancelled, "solve cancelled at iteration " + std::to_string(iteration));
+  }
+}
+
+}  // namespace
+
+SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span<double> x,
+                    Preconditioner& m, const SolverParams& params, const SolveControl& control,
+                    std::string_view solver_name, int default_max_iterations) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t n = a.size();
+  SolveReport report;
+  report.solver = std::string(solver_name);
+  const int max_iterations =
+      params.max_iterations > 0 ? params.max_iterations : default_max_iterations;
+
+  LargeVector<double> r(n), z(n), p(n), q(n);
+  const double b_norm = norm_unknowns(a, b);
+  residual(a, b, x, r);
+  double r_norm = norm_unknowns(a, r);
+  report.initial_residual = r_norm;
+  const double target = std::max(params.rel_tol * b_norm, params.abs_tol);
+  auto finish = [&](bool converged) {
+    report.final_residual = r_norm;
+    report.relative_residual = b_norm > 0.0 ? r_norm / b_norm : r_norm;
+    report.converged = converged;
+    report.solve_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return report;
+  };
+  if (r_norm <= target || b_norm == 0.0) return finish(true);
+
+  m.apply(r, z);
+  std::copy(z.begin(), z.end(), p.begin());
+  double rz = dot(r, z);
+  int restarts = 0;
+  for (int it = 1; it <= max_iterations; ++it) {
+    check_stop(control, it);
+    apply(a, p, q);
+    const double pq = dot(p, q);
+    if (!(pq > 0.0)) break;  // breakdown: p has no energy left (converged to rounding)
+    const double alpha = rz / pq;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (std::size_t k = 0; k < n; ++k) {
+      x[k] += a.unknown[k] ? alpha * p[k] : 0.0;
+      r[k] -= alpha * q[k];
+    }
+    report.iterations = it;
+    r_norm = norm_unknowns(a, r);
+    if (control.progress) control.progress(it, b_norm > 0 ? r_norm / b_norm : r_norm);
+    if (r_norm <= target) {
+      // Confirm with the true residual; rounding in the recurrence can drift from it.
+      residual(a, b, x, r);
+      r_norm = norm_unknowns(a, r);
+      if (r_norm <= target) return finish(true);
+      if (++restarts > 5) return finish(false);
+      m.apply(r, z);
+      std::copy(z.begin(), z.end(), p.begin());
+      rz = dot(r, z);
+      continue;
+    }
+    m.apply(r, z);
+    // Flexible CG (Polak-Ribiere beta) stays correct when the preconditioner varies:
+    // beta = z.(r - r_old) / rz, and r - r_old = -alpha q, so no copy of the old r is kept.
+    double rz_new = 0.0;
+    double zq = 0.0;
+#pragma omp parallel for reduction(+ : rz_new, zq) schedule(static) if (n > kParallelMin)
+    for (std::size_t k = 0; k < n; ++k) {
+      rz_new += z[k] * r[k];
+      zq += z[k] * q[k];
+    }
+    const double beta = -alpha * zq / rz;
+    rz = rz_new;
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
+    for (std::size_t k = 0; k < n; ++k) p[k] = z[k] + beta * p[k];
+  }
+  residual(a, b, x, r);
+  r_norm = norm_unknowns(a, r);
+  return finish(r_norm <= target);
+}
+
+}  // namespace ghpf::detail

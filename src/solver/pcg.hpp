@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: Apache-2.0
+// Flexible preconditioned conjugate gradients shared by the solvers (internal header).
+#pragma once
+
+#include <chrono>
+#include <span>
+#include <string_view>
+
+#include "ghpf/solver/solver.hpp"
+#include "ghpf/solver/stencil.hpp"
+
+namespace ghpf::detail {
+
+/// z = M^-1 r over the unknowns; must leave z = 0 elsewhere. May be nonlinear (a K-cycle),
+/// which is why the outer iteration is the flexible (Polak-Ribiere) form of CG.
+class Preconditioner {
+ public:
+  virtual ~Preconditioner() = default;
+  virtual void apply(std::span<const double> r, std::span<double> z) = 0;
+};
+
+/// Runs flexible PCG from the x given. The stopping test uses the true residual b - A x
+/// (recomputed when the recurrence claims convergence), so the reported residual is honest.
+SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span<double> x,
+                    Preconditioner& m, const SolverParams& params, const SolveControl& control,
+                    std::string_view solver_name, int default_max_iterations);
+
+double dot(std::span<const double> a, std::span<const double> b);
+
+/// Builds the preconditioner M from A (timed as setup), then runs run_pcg with it.
+template <class M>
+SolveReport solve_preconditioned(const StencilSystem& a, std::span<const double> b,
+                                 std::span<double> x, const SolverParams& params,
+                                 const SolveControl& control, std::string_view solver_name,
+                                 int default_max_iterations) {
+  const auto t0 = std::chrono::steady_clock::now();
+  M m(a);
+  const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SolveReport report = run_pcg(a, b, x, m, params, control, solver_name, default_max_iterations);
+  report.setup_seconds = setup;
+  return report;
+}
+
+}  // namespace ghpf::detail

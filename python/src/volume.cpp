@@ -74,7 +74,7 @@ LoadedVolume volume_from_array(const py::handle& array, double resolution, Tripl
                 "P must be a non-empty 3D array indexed [layer k, row j, column i], got shape " +
                     py::str(source.attr("shape")).cast<std::string>());
   }
-  check_grid_size(source.shape(2) * source.shape(1), source.shape(0), "P");
+  check_volume_size(source.shape(2), source.shape(1), source.shape(0), "P");
   VolumeGeometry g;
   g.nz = static_cast<int>(source.shape(0));
   g.ny = static_cast<int>(source.shape(1));

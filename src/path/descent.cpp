@@ -1,12 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "path/descent.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
-#include <unordered_map>
-
-#include "ghpf/error.hpp"
 
 namespace ghpf::detail {
 
@@ -17,7 +14,7 @@ bool admissible(const BasicPotential<D>& p, const Index<D>& c) {
   return p.state.geometry().contains(c) && is_admissible(p.state[c]);
 }
 
-// Calls f(n, offset) for each of the 3^D - 1 neighbours n of c, the last axis outermost.
+// Calls f(n, offset) for each of the 3^D - 1 neighbours n of c, the first axis innermost.
 template <int D, class F>
 void for_each_neighbour(const Index<D>& c, F&& f) {
   Index<D> offset{};
@@ -41,10 +38,9 @@ void for_each_neighbour(const Index<D>& c, F&& f) {
 
 template <int D>
 bool move_is_clear(const BasicPotential<D>& potential, const Index<D>& from, const Index<D>& to) {
-  // Every cell of the bounding box: the corners of the box are the cells that differ from
-  // `from` in any subset of the moved axes.
-  const int corners = 1 << D;
-  for (int mask = 1; mask < corners; ++mask) {
+  // Every cell of the bounding box: the cells that take `to`'s coordinate on any subset of the
+  // axes and `from`'s on the others.
+  for (int mask = 1; mask < (1 << D); ++mask) {
     Index<D> c = from;
     for (int axis = 0; axis < D; ++axis) {
       if (mask & (1 << axis)) c[axis] = to[axis];
@@ -55,16 +51,16 @@ bool move_is_clear(const BasicPotential<D>& potential, const Index<D>& from, con
 }
 
 template <int D>
-std::vector<Index<D>> descent_path(const BasicPotential<D>& potential, const Index<D>& from,
-                                   double below, bool to_goal) {
-  const Geometry<D>& g = potential.state.geometry();
+std::vector<std::int64_t> build_descent_tree(const BasicPotential<D>& potential) {
+  const Geometry<D>& g = potential.v.geometry();
   const std::vector<double>& v = potential.v.storage();
-  struct Node {
-    double ridge;
-    double length;
-    std::size_t parent;
-    bool done;
-  };
+  const std::size_t n = g.cell_count();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> ridge(n, kInf);
+  std::vector<double> length(n, kInf);
+  std::vector<std::int64_t> parent(n, -1);
+  std::vector<std::uint8_t> done(n, 0);
+
   struct Entry {
     double ridge;
     double length;
@@ -73,53 +69,40 @@ std::vector<Index<D>> descent_path(const BasicPotential<D>& potential, const Ind
       return ridge != o.ridge ? ridge > o.ridge : length > o.length;
     }
   };
-  std::unordered_map<std::size_t, Node> nodes;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
-  const std::size_t origin = g.index(from);
   const std::size_t goal = g.index(potential.goal);
-  nodes[origin] = {v[origin], 0.0, origin, false};
-  heap.push({v[origin], 0.0, origin});
+  ridge[goal] = v[goal];
+  length[goal] = 0.0;
+  parent[goal] = static_cast<std::int64_t>(goal);
+  heap.push({ridge[goal], 0.0, goal});
   while (!heap.empty()) {
     const Entry e = heap.top();
     heap.pop();
-    Node& node = nodes[e.cell];
-    if (node.done) continue;
-    node.done = true;
-    const bool target = e.cell == goal || (!to_goal && e.cell != origin && v[e.cell] < below);
-    if (target) {
-      std::vector<Index<D>> path;
-      for (std::size_t c = e.cell; c != origin; c = nodes[c].parent) {
-        path.push_back(g.cell_of_index(c));
-      }
-      std::reverse(path.begin(), path.end());
-      return path;
-    }
+    if (done[e.cell]) continue;
+    done[e.cell] = 1;
     const Index<D> c = g.cell_of_index(e.cell);
-    for_each_neighbour(c, [&](const Index<D>& n, const Index<D>& offset) {
-      if (!admissible(potential, n) || !move_is_clear(potential, c, n)) return;
-      const std::size_t d = g.index(n);
+    for_each_neighbour(c, [&](const Index<D>& m, const Index<D>& offset) {
+      if (!admissible(potential, m) || !move_is_clear(potential, c, m)) return;
+      const std::size_t k = g.index(m);
+      if (done[k]) return;
       int moved = 0;
       for (int axis = 0; axis < D; ++axis) moved += offset[axis] * offset[axis];
-      const double ridge = std::max(e.ridge, v[d]);
-      const double length = e.length + std::sqrt(static_cast<double>(moved));
-      const auto [it, fresh] = nodes.try_emplace(d, Node{ridge, length, e.cell, false});
-      Node& m = it->second;
-      if (!fresh) {
-        if (m.done || !(ridge < m.ridge || (ridge == m.ridge && length < m.length))) return;
-        m = {ridge, length, e.cell, false};
+      const double r = std::max(e.ridge, v[k]);
+      const double len = e.length + (moved == 1 ? 1.0 : std::sqrt(static_cast<double>(moved)));
+      if (r < ridge[k] || (r == ridge[k] && len < length[k])) {
+        ridge[k] = r;
+        length[k] = len;
+        parent[k] = static_cast<std::int64_t>(e.cell);
+        heap.push({r, len, k});
       }
-      heap.push({ridge, length, d});
     });
   }
-  throw Error(ErrorCode::kInternal, std::string("descent search found no lower ") +
-                                        kCellWord<D> + " from an admissible one");
+  return parent;
 }
 
 template bool move_is_clear<2>(const BasicPotential<2>&, const Index<2>&, const Index<2>&);
 template bool move_is_clear<3>(const BasicPotential<3>&, const Index<3>&, const Index<3>&);
-template std::vector<Index<2>> descent_path<2>(const BasicPotential<2>&, const Index<2>&, double,
-                                               bool);
-template std::vector<Index<3>> descent_path<3>(const BasicPotential<3>&, const Index<3>&, double,
-                                               bool);
+template std::vector<std::int64_t> build_descent_tree<2>(const BasicPotential<2>&);
+template std::vector<std::int64_t> build_descent_tree<3>(const BasicPotential<3>&);
 
 }  // namespace ghpf::detail

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// Internal header: the fallback of the tracer, a descent search on the cell graph.
+// Internal header: the fallback of the tracer, a descent tree on the cell graph that reaches the
+// goal from every admissible cell. It cannot stall.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "ghpf/potential/potential.hpp"
@@ -14,13 +16,13 @@ namespace ghpf::detail {
 template <int D>
 bool move_is_clear(const BasicPotential<D>& potential, const Index<D>& from, const Index<D>& to);
 
-/// The cells after `from` of a path to the first cell with V < `below` (or to the goal when
-/// `to_goal`), found by a Dijkstra from `from` ordered by (max V on the way, length) over clear
-/// moves. By the discrete maximum principle every admissible cell has such a path (the goal has
-/// V = 0), along the lowest ridge of V; on a plateau (flat V in a dead end) it is the shortest
-/// way out. Only the cells the search reaches are stored. Error(kInternal) if none is found.
+/// parent[c] is the next cell from c towards the goal over clear moves (move_is_clear). Built by
+/// a Dijkstra from the goal ordered by (max V along the path, length): every path follows the
+/// lowest ridge of V to the goal, which in exact arithmetic is a monotone descent (discrete
+/// maximum principle), and where V is flat (dead ends) it takes the shortest way out.
+/// parent[goal] = goal; -1 for cells that are not admissible. Memory: 25 bytes a cell while it
+/// is built (after the solve has freed its own), 8 kept.
 template <int D>
-std::vector<Index<D>> descent_path(const BasicPotential<D>& potential, const Index<D>& from,
-                                   double below, bool to_goal);
+std::vector<std::int64_t> build_descent_tree(const BasicPotential<D>& potential);
 
 }  // namespace ghpf::detail

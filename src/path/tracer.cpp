@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "ghpf/error.hpp"
 #include "path/descent.hpp"
@@ -18,8 +20,13 @@ constexpr double kFlat = 1e-13;
 template <int D>
 class Tracer {
  public:
-  Tracer(const BasicPotential<D>& potential, const Policy<D>& policy, const TraceOptions& options)
-      : potential_(potential), policy_(policy), options_(options), g_(potential.v.geometry()) {}
+  Tracer(const BasicPotential<D>& potential, const Policy<D>& policy, const TraceOptions& options,
+         std::vector<std::int64_t>& tree)
+      : potential_(potential),
+        policy_(policy),
+        options_(options),
+        g_(potential.v.geometry()),
+        tree_(tree) {}
 
   BasicTracedPath<D> run(const Vec<D>& start_world, const Vec<D>& goal_world) {
     pos_ = g_.world_to_grid(start_world);
@@ -214,19 +221,31 @@ class Tracer {
     return std::nullopt;
   }
 
-  // Follows the descent search cell by cell to a cell below every V seen so far (or to the
-  // goal). Each move is clear (its bounding box is admissible), so it stays inside admissible
-  // cells from any point of the first cell.
+  // Follows the descent tree cell by cell until a cell strictly below every V seen so far (or
+  // the goal). Each move is clear (its bounding box is admissible), so it stays inside
+  // admissible cells from any point of the first cell.
   void descend(bool to_goal) {
-    const Index<D> from = *g_.cell_at_grid(pos_);
-    for (const Index<D>& c : detail::descent_path(potential_, from, best_, to_goal)) {
+    if (tree_.empty()) tree_ = detail::build_descent_tree(potential_);
+    std::size_t c = g_.index(*g_.cell_at_grid(pos_));
+    const std::size_t goal = g_.index(potential_.goal);
+    while (c != goal) {
+      const std::int64_t next = tree_[c];
+      if (next < 0) {
+        throw Error(ErrorCode::kInternal,
+                    std::string("descent tree does not cover an admissible ") + kCellWord<D>);
+      }
+      c = static_cast<std::size_t>(next);
+      const Index<D> cell = g_.cell_of_index(c);
       Vec<D> centre{};
-      for (int axis = 0; axis < D; ++axis) centre[axis] = c[axis] + 0.5;
+      for (int axis = 0; axis < D; ++axis) centre[axis] = cell[axis] + 0.5;
       arc_ += norm(centre - pos_);
       pos_ = centre;
-      out_.points.push_back(g_.cell_center(c));
+      out_.points.push_back(g_.cell_center(cell));
       ++out_.fallback_steps;
-      best_ = std::min(best_, potential_.v[c]);
+      if (!to_goal && potential_.v[cell] < best_) {
+        best_ = potential_.v[cell];
+        return;
+      }
     }
   }
 
@@ -249,7 +268,8 @@ class Tracer {
   Vec<D> pos_{};
   Vec<D> goal_{};
   double best_ = 1.0;
-  double arc_ = 0.0;  // arc length traced so far, cells
+  double arc_ = 0.0;                 // arc length traced so far, cells
+  std::vector<std::int64_t>& tree_;  // built on the first stall, shared by later traces
   BasicTracedPath<D> out_;
 };
 
@@ -261,8 +281,8 @@ BasicPathTracer<D>::BasicPathTracer(const BasicPotential<D>& potential, const Po
     : potential_(potential), policy_(policy), options_(options) {}
 
 template <int D>
-BasicTracedPath<D> BasicPathTracer<D>::trace(const Vec<D>& start, const Vec<D>& goal) const {
-  return Tracer<D>(potential_, policy_, options_).run(start, goal);
+BasicTracedPath<D> BasicPathTracer<D>::trace(const Vec<D>& start, const Vec<D>& goal) {
+  return Tracer<D>(potential_, policy_, options_, descent_tree_).run(start, goal);
 }
 
 template <int D>

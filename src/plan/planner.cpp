@@ -118,7 +118,7 @@ BasicMultiPlanResult<D> plan_starts(const Fitness<D>& p,
     check_path_start(r.potential, starts[k], name(k));
   }
   const Policy<D> policy(r.potential);
-  const BasicPathTracer<D> tracer(r.potential, policy, options.trace);
+  BasicPathTracer<D> tracer(r.potential, policy, options.trace);
   for (const Vec<D>& s : starts) {
     r.paths.push_back(tracer.trace(s, goal));
     r.metrics.push_back(evaluate_path(p, r.paths.back().points));

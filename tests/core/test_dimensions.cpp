@@ -71,7 +71,7 @@ Fitness<D> admissible_mask(const BasicPotential<D>& pot) {
 template <int D>
 int expect_reaches_goal_from_everywhere(const BasicPotential<D>& pot, const Vec<D>& goal) {
   const Policy<D> policy(pot);
-  const BasicPathTracer<D> tracer(pot, policy);
+  BasicPathTracer<D> tracer(pot, policy);
   const Fitness<D> mask = admissible_mask(pot);
   const Geometry<D>& g = pot.v.geometry();
   Vec<D> offset{};

@@ -3,6 +3,7 @@
 // volume, with one tracer and one fallback for both.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "ghpf/grid/grid.hpp"
@@ -51,23 +52,23 @@ using VolumePath = BasicTracedPath<3>;
 /// admissible (each step is checked by an exact cell walk of its segment, and a segment through
 /// a corner or an edge needs every cell around it), and it reaches the goal. Where the RK4
 /// trace stalls (saddles, flat V in dead ends, obstacle corners) it falls back to a descent
-/// search on the cell graph (8- / 26-connected, a move only where every cell of its bounding
-/// box is admissible, so no corner is cut) ordered by the highest V on the way and then by
-/// length. It ends in a cell below every V seen so far, so the trace cannot stall; by the
-/// discrete maximum principle such a cell exists from every admissible cell (the goal has V =
-/// 0). Only the cells the search reaches are stored. Throws Error(kInvalidProblem) if a start is
-/// not in an admissible cell.
+/// tree on the cell graph (8- / 26-connected, a move only where every cell of its bounding box
+/// is admissible, so no corner is cut), built once on the first stall by a Dijkstra from the
+/// goal ordered by the highest V on the way and then by length: it follows the tree to a cell
+/// below every V seen so far, so the trace cannot stall, and the tree reaches the goal from
+/// every admissible cell. Throws Error(kInvalidProblem) if a start is not in an admissible cell.
 template <int D>
 class BasicPathTracer {
  public:
   BasicPathTracer(const BasicPotential<D>& potential, const Policy<D>& policy,
                   TraceOptions options = {});
-  BasicTracedPath<D> trace(const Vec<D>& start, const Vec<D>& goal) const;
+  BasicTracedPath<D> trace(const Vec<D>& start, const Vec<D>& goal);
 
  private:
   const BasicPotential<D>& potential_;
   const Policy<D>& policy_;
   TraceOptions options_;
+  std::vector<std::int64_t> descent_tree_;  // built on the first stall, kept for later traces
 };
 using PathTracer = BasicPathTracer<2>;
 using VolumePathTracer = BasicPathTracer<3>;

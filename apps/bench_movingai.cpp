@@ -59,7 +59,9 @@ class MovingAiSuite final : public BenchSuite {
   bool selected() const override { return command_->parsed(); }
   const BenchCommonArgs& common() const override { return args_.common; }
   void check() const override {}
-  std::string reference() const override { return "the least-risk path of A*, D* Lite and FMM"; }
+  std::string reference() const override {
+    return "the least-risk path of least_risk (16-connected, exact), A*, D* Lite and FMM";
+  }
 
   void run(const Sink& sink, std::stop_token stop) const override {
     const FitnessMap binary = io::read_movingai_map(args_.map);

@@ -33,7 +33,7 @@ std::string table_text(const ComparisonTable& t) {
                   1e3 * r.seconds);
   }
   if (optimum) {
-    out += format("optimum (least risk of A*, D* Lite, FMM): %.2f m\n", *optimum);
+    out += format("optimum (least risk of least_risk, A*, D* Lite, FMM): %.2f m\n", *optimum);
   } else {
     out += "optimum: none (no reference planner found a path)\n";
   }

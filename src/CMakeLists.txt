@@ -42,6 +42,7 @@ add_library(ghpf_core
   baselines/dstar_lite.cpp
   baselines/fast_marching.cpp
   baselines/geodesic.cpp
+  baselines/least_risk.cpp
   baselines/comparison.cpp
 )
 add_library(ghpf::core ALIAS ghpf_core)

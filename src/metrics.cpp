@@ -20,6 +20,20 @@ double fitness_at(const FitnessMap& p, Vec2 g) {
 // Adds the exact integral of 1/P ds along one segment (grid coordinates in, metres out): P is
 // constant per cell, so the segment is cut where it crosses a cell boundary.
 void integrate_segment(const FitnessMap& p, Vec2 a, Vec2 b, double resolution, PathMetrics& m) {
+  const double seg_len = norm(b - a) * resolution;
+  for (const SegmentPiece& piece : segment_pieces(a, b)) {
+    const double len = piece.fraction * seg_len;
+    if (len <= 0.0) continue;
+    const double pv = fitness_at(p, piece.mid);
+    m.min_fitness = std::min(m.min_fitness, pv);
+    m.risk += pv > 0.0 ? len / pv : std::numeric_limits<double>::infinity();
+  }
+  m.length += seg_len;
+}
+
+}  // namespace
+
+std::vector<SegmentPiece> segment_pieces(Vec2 a, Vec2 b) {
   std::vector<double> cuts{0.0, 1.0};
   const Vec2 d = b - a;
   for (int axis = 0; axis < 2; ++axis) {
@@ -34,19 +48,15 @@ void integrate_segment(const FitnessMap& p, Vec2 a, Vec2 b, double resolution, P
     }
   }
   std::sort(cuts.begin(), cuts.end());
-  const double seg_len = norm(d) * resolution;
+  std::vector<SegmentPiece> pieces;
+  pieces.reserve(cuts.size() - 1);
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-    const double piece = (cuts[k + 1] - cuts[k]) * seg_len;
-    if (piece <= 0.0) continue;
-    const Vec2 mid = a + (0.5 * (cuts[k] + cuts[k + 1])) * d;
-    const double pv = fitness_at(p, mid);
-    m.min_fitness = std::min(m.min_fitness, pv);
-    m.risk += pv > 0.0 ? piece / pv : std::numeric_limits<double>::infinity();
+    const double fraction = cuts[k + 1] - cuts[k];
+    if (fraction <= 0.0) continue;
+    pieces.push_back({a + (0.5 * (cuts[k] + cuts[k + 1])) * d, fraction});
   }
-  m.length += seg_len;
+  return pieces;
 }
-
-}  // namespace
 
 PathMetrics evaluate_path(const FitnessMap& p, std::span<const Vec2> path) {
   PathMetrics m;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "ghpf/grid.hpp"
 
@@ -17,6 +18,19 @@ struct PathMetrics {
   double max_curvature = 0.0;  ///< largest turning angle / mean adjacent segment length, 1/m
   std::size_t points = 0;
 };
+
+/// One piece of a straight segment inside one cell: `mid` is the piece's midpoint (grid
+/// coordinates, it names the cell) and `fraction` its share of the segment's length.
+struct SegmentPiece {
+  Vec2 mid;
+  double fraction = 0.0;
+};
+
+/// The segment a -> b (grid coordinates) cut where it crosses a cell boundary, in order; pieces
+/// of zero length (a crossing exactly through a corner) are dropped. With P constant per cell,
+/// the sum of fraction x length / P over the pieces is the exact risk integral of eq. (5):
+/// evaluate_path and the least-risk reference (baselines/least_risk.hpp) both score by it.
+std::vector<SegmentPiece> segment_pieces(Vec2 a, Vec2 b);
 
 /// Scores a polyline in world metres against the map P (cell-wise constant, so the risk
 /// integral is exact: each segment is split at cell boundaries). Points outside the map count as

@@ -8,6 +8,7 @@
 
 #include "ghpf/baselines/astar.hpp"
 #include "ghpf/baselines/fast_marching.hpp"
+#include "ghpf/baselines/least_risk.hpp"
 #include "ghpf/path.hpp"
 #include "ghpf/policy.hpp"
 #include "ghpf/validate.hpp"
@@ -51,7 +52,8 @@ PlannerRun attempt(const std::string& planner, const char* mode,
 }  // namespace
 
 const std::vector<std::string>& comparison_planners() {
-  static const std::vector<std::string> kPlanners{"ghpf", "astar", "dstar_lite", "fmm1", "fmm2"};
+  static const std::vector<std::string> kPlanners{"ghpf", "astar", "dstar_lite",
+                                                  "fmm1", "fmm2",  "least_risk"};
   return kPlanners;
 }
 
@@ -136,6 +138,18 @@ PlannerRun Comparison::run_astar() {
   });
 }
 
+PlannerRun Comparison::run_least_risk() {
+  return attempt("least_risk", "fresh", [&](PlannerRun& r) {
+    const auto t0 = Clock::now();
+    const GridPath path = least_risk(p_, start_cell_, goal_cell_);
+    r.seconds = seconds_since(t0);
+    r.own_cost = path.cost;
+    r.expanded = path.expanded;
+    r.path = world_path(p_.geometry(), path.cells, start_, goal_);
+    r.metrics = evaluate_path(p_, r.path);
+  });
+}
+
 PlannerRun Comparison::run_fmm(int order) {
   return attempt(order == 1 ? "fmm1" : "fmm2", "fresh", [&](PlannerRun& r) {
     const auto t0 = Clock::now();
@@ -155,6 +169,7 @@ std::vector<PlannerRun> Comparison::run() {
   dstar_.reset();  // a fresh search on the current map
   runs.push_back(run_dstar("fresh"));
   for (const int order : {1, 2}) runs.push_back(run_fmm(order));
+  runs.push_back(run_least_risk());
   return runs;
 }
 
@@ -199,6 +214,7 @@ std::vector<PlannerRun> Comparison::rerun() {
   runs.push_back(run_astar());
   runs.push_back(dstar_ ? run_dstar("incremental") : run_dstar("fresh"));
   for (const int order : {1, 2}) runs.push_back(run_fmm(order));
+  runs.push_back(run_least_risk());
   return runs;
 }
 

@@ -4,6 +4,7 @@ ghpf_add_test(baselines_tests
   test_astar.cpp
   test_dstar_lite.cpp
   test_fast_marching.cpp
+  test_least_risk.cpp
   test_no_path.cpp
   LIBS ghpf::core)
 

@@ -320,9 +320,9 @@ ghpf_cli_test(volume_too_large EXIT 8 ARGS plan --map ${gen}/huge.3dmap ${box_en
 include(${CMAKE_CURRENT_SOURCE_DIR}/map_tools.cmake)
 
 # ---- ghpf compare -----------------------------------------------------------------------------
-set(planner_rows "ghpf +[0-9.]+ .*\nastar +[0-9.]+ .*\ndstar_lite +[0-9.]+ .*\nfmm1 +[0-9.]+ .*\nfmm2 +[0-9.]+ ")
+set(planner_rows "ghpf +[0-9.]+ .*\nastar +[0-9.]+ .*\ndstar_lite +[0-9.]+ .*\nfmm1 +[0-9.]+ .*\nfmm2 +[0-9.]+ .*\nleast_risk +[0-9.]+ ")
 ghpf_cli_test(compare_table EXIT 0 ARGS compare --map ${yaml} ${ok_ends}
-  STDOUT "^ghpf compare: .*wall_gap.yaml \\(20 x 12 cells, 0.1 m\\).*\nplanner +length m +risk m +risk/opt +min P +turning rad +max curv 1/m +time ms\n${planner_rows}.*optimum \\(least risk of A\\*, D\\* Lite, FMM\\): [0-9.]+ m\n$")
+  STDOUT "^ghpf compare: .*wall_gap.yaml \\(20 x 12 cells, 0.1 m\\).*\nplanner +length m +risk m +risk/opt +min P +turning rad +max curv 1/m +time ms\n${planner_rows}.*optimum \\(least risk of least_risk, A\\*, D\\* Lite, FMM\\): [0-9.]+ m\n$")
 ghpf_cli_test(compare_json EXIT 0 ARGS compare --map ${yaml} ${ok_ends} --json
   STDOUT "^{[^\n]*}\n$"
   JSON_KEYS schema optimum.risk planners.0.planner planners.0.length planners.0.risk
@@ -359,7 +359,7 @@ file(WRITE ${gen}/two_rooms.scen "version 1\n0\ttwo_rooms.map\t20\t12\t2\t9\t17\
      "0\ttwo_rooms.map\t20\t12\t1\t1\t4\t10\t10.24264069\n")
 file(WRITE ${gen}/small.scen "version 1\n0\tsmall.map\t4\t4\t0\t0\t1\t1\t1.41421356\n")
 ghpf_cli_test(bench_table EXIT 0 ARGS bench movingai ${data}/wall_gap.map ${data}/wall_gap.scen
-  STDOUT "^planner +success +risk/opt +p95 +len/opt +p95 +turning rad +median ms +total s\nghpf +2/2 .*\nastar +2/2 .*\nfmm2 +2/2 [^\n]*\nrisk/opt")
+  STDOUT "^planner +success +risk/opt +p95 +len/opt +p95 +turning rad +median ms +total s\nghpf +2/2 .*\nastar +2/2 .*\nfmm2 +2/2 [^\n]*\nleast_risk +2/2 [^\n]*\nrisk/opt")
 ghpf_cli_test(bench_jsonl EXIT 0 ARGS bench movingai ${data}/wall_gap.map ${data}/wall_gap.scen
   --count 1 --jsonl runs.jsonl --json
   CREATES runs.jsonl FILE_REGEX runs.jsonl "^{\"suite\":\"movingai\",.*\"planner\":\"astar\",\"ok\":true,.*\"scen_optimal\":20.72792206"

@@ -19,7 +19,7 @@ namespace ghpf::baselines {
 
 /// One planner's attempt at one problem.
 struct PlannerRun {
-  std::string planner;  ///< "ghpf", "astar", "dstar_lite", "fmm1", "fmm2"
+  std::string planner;  ///< "ghpf", "astar", "dstar_lite", "fmm1", "fmm2", "least_risk"
   std::string mode;     ///< "fresh", or after a change "incremental" (D* Lite), "warm" (GHPF)
   bool ok = false;
   ErrorCode error = ErrorCode::kInternal;  ///< when !ok
@@ -36,9 +36,10 @@ struct PlannerRun {
 /// The planners compare() runs, in table order.
 const std::vector<std::string>& comparison_planners();
 
-/// The least evaluated risk among the reference planners that succeeded (A*, D* Lite, FMM), the
-/// "optimum" of the risk / optimum column; nullopt if none did. On binary maps FMM's geodesic
-/// gives it (the continuous shortest path), on cell-wise noisy maps often A* (docs/benchmarks.md).
+/// The least evaluated risk among the reference planners that succeeded (least_risk, A*, D* Lite,
+/// FMM), the "optimum" of the risk / optimum column; nullopt if none did. least_risk (the exact
+/// 16-connected optimum, least_risk.hpp) gives it almost everywhere; on binary maps FMM's
+/// continuous geodesic can be a little shorter still (docs/benchmarks.md).
 std::optional<double> reference_risk(const std::vector<PlannerRun>& runs);
 
 /// The same for length: the length of the path that gave reference_risk.
@@ -73,6 +74,7 @@ class Comparison {
   PlannerRun run_dstar(const char* mode);
   PlannerRun run_astar();
   PlannerRun run_fmm(int order);
+  PlannerRun run_least_risk();
 
   FitnessMap p_;
   Vec2 start_, goal_;

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "ghpf/baselines/least_risk.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+
+#include "ghpf/metrics.hpp"
+
+namespace ghpf::baselines {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+LongMove make_move(int di, int dj) {
+  LongMove m;
+  m.di = di;
+  m.dj = dj;
+  // The segment from the centre of cell (0, 0) to that of (di, dj), cut by the evaluator's own
+  // code, so that an edge costs exactly what evaluate_path charges for it.
+  const Vec2 a{0.5, 0.5};
+  const Vec2 b{0.5 + di, 0.5 + dj};
+  const double len = std::hypot(static_cast<double>(di), static_cast<double>(dj));
+  for (const SegmentPiece& piece : segment_pieces(a, b)) {
+    m.cells.push_back({static_cast<int>(std::floor(piece.mid.x)),
+                       static_cast<int>(std::floor(piece.mid.y)), piece.fraction * len});
+  }
+  return m;
+}
+
+}  // namespace
+
+const std::array<LongMove, 16>& long_moves() {
+  static const std::array<LongMove, 16> kMoves{
+      make_move(1, 0),   make_move(0, 1),   make_move(-1, 0),  make_move(0, -1),
+      make_move(1, 1),   make_move(-1, 1),  make_move(-1, -1), make_move(1, -1),
+      make_move(2, 1),   make_move(1, 2),   make_move(-1, 2),  make_move(-2, 1),
+      make_move(-2, -1), make_move(-1, -2), make_move(1, -2),  make_move(2, -1)};
+  return kMoves;
+}
+
+double long_move_cost(const FitnessMap& p, CellIndex c, const LongMove& m) {
+  if (std::abs(m.di) == 1 && std::abs(m.dj) == 1 &&
+      !(passable(p, {c.i + m.di, c.j}) && passable(p, {c.i, c.j + m.dj}))) {
+    return kInf;
+  }
+  double cost = 0.0;
+  for (const LongMove::Piece& piece : m.cells) {
+    const CellIndex k{c.i + piece.di, c.j + piece.dj};
+    if (!passable(p, k)) return kInf;
+    cost += piece.length / p[k];
+  }
+  return cost * p.geometry().resolution;
+}
+
+GridPath least_risk(const FitnessMap& p, CellIndex start, CellIndex goal) {
+  check_problem(p, start, goal);
+  const GridGeometry& g = p.geometry();
+  const auto heuristic = [&](CellIndex c) {
+    return g.resolution *
+           std::hypot(static_cast<double>(c.i - goal.i), static_cast<double>(c.j - goal.j));
+  };
+  std::vector<double> cost(g.cell_count(), kInf);
+  std::vector<std::int64_t> parent(g.cell_count(), -1);
+  std::vector<std::uint8_t> closed(g.cell_count(), 0);
+  using Entry = std::pair<std::pair<double, double>, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  const std::size_t s = g.index(start);
+  const std::size_t t = g.index(goal);
+  cost[s] = 0.0;
+  open.push({{heuristic(start), -0.0}, s});
+  GridPath out;
+  while (!open.empty()) {
+    const std::size_t k = open.top().second;
+    open.pop();
+    if (closed[k]) continue;  // stale: k was reached more cheaply since
+    closed[k] = 1;
+    ++out.expanded;
+    if (k == t) break;
+    const CellIndex c = g.cell_of_index(k);
+    for (const LongMove& m : long_moves()) {
+      const CellIndex n{c.i + m.di, c.j + m.dj};
+      if (!g.contains(n)) continue;
+      const std::size_t kn = g.index(n);
+      if (closed[kn]) continue;
+      const double e = long_move_cost(p, c, m);
+      if (!(e < kInf)) continue;
+      const double candidate = cost[k] + e;
+      if (candidate < cost[kn]) {
+        cost[kn] = candidate;
+        parent[kn] = static_cast<std::int64_t>(k);
+        open.push({{candidate + heuristic(n), -candidate}, kn});
+      }
+    }
+  }
+  if (!closed[t]) throw_no_path("least-risk", start, goal);
+  for (std::int64_t k = static_cast<std::int64_t>(t); k >= 0; k = parent[k]) {
+    out.cells.push_back(g.cell_of_index(static_cast<std::size_t>(k)));
+    if (k == static_cast<std::int64_t>(s)) break;
+  }
+  std::reverse(out.cells.begin(), out.cells.end());
+  out.cost = cost[t];
+  return out;
+}
+
+}  // namespace ghpf::baselines

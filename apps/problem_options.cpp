@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "problem_options.hpp"
 
+#include "ghpf/potential/screened_potential.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -176,6 +178,18 @@ void add_solver_options(CLI::App& command, SolverArgs& args) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str()
       ->type_name("N");
+  command
+      .add_option("--objective", args.objective,
+                  "harmonic: the paper's field (eq. 10); risk: a screened field whose paths "
+                  "approach the least risk (eq. 5)")
+      ->check(CLI::IsMember({"harmonic", "risk"}))
+      ->capture_default_str();
+  command
+      .add_option("--epsilon", args.epsilon,
+                  "The risk objective's screening length, cells (0 = 3.5)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str()
+      ->type_name("CELLS");
 }
 
 io::MapLoadOptions map_load_options(const ProblemArgs& a) {
@@ -230,6 +244,13 @@ PlanOptions plan_options(const SolverArgs& a) {
   options.potential.solver = a.solver;
   options.potential.solver_params.rel_tol = a.tolerance;
   options.potential.solver_params.max_iterations = a.max_iterations;
+  options.potential.objective = a.objective == "risk" ? Objective::kRisk : Objective::kHarmonic;
+  options.potential.epsilon_cells = a.epsilon;
+  if (options.potential.objective == Objective::kRisk) {
+    check_risk_options(options.potential);  // --gamma / --floor with risk: the usage error, once
+  } else if (a.epsilon != 0.0) {
+    throw Error(ErrorCode::kUsage, "--epsilon is the risk objective's: give --objective risk");
+  }
   return options;
 }
 

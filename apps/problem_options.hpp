@@ -32,13 +32,15 @@ struct ProblemArgs {
   int scen_index = 0;
 };
 
-/// --gamma, --floor, --solver, --tol, --max-iter.
+/// --gamma, --floor, --solver, --tol, --max-iter, --objective, --epsilon.
 struct SolverArgs {
   double gamma = 1.0;
   double floor = 0.0;
   std::string solver = "mg";
   double tolerance = 1e-10;
   int max_iterations = 0;
+  std::string objective = "harmonic";  ///< harmonic (eq. 10) or risk (screened, low risk)
+  double epsilon = 0.0;  ///< the risk objective's screening length, cells; 0 = default
 };
 
 /// `volumes`: also offer the 3D map kinds (movingai3d, vtk) that `ghpf plan` takes.

@@ -51,7 +51,8 @@ struct Traced {
 };
 
 void check_request(const PlanArgs& a, HpfSetting setting) {
-  if (!a.starts_file.empty() && setting == HpfSetting::kNeumann) {
+  // The risk objective is start-free in any case: one solve towards the goal serves them all.
+  if (!a.starts_file.empty() && setting == HpfSetting::kNeumann && a.objective != "risk") {
     throw Error(ErrorCode::kUsage,
                 "--starts: the neumann setting's source is the start, so every start would need "
                 "a solve of its own; choose --setting neumann-inflow, dirichlet or biharmonic");

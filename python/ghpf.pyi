@@ -268,6 +268,8 @@ def solve(
     abs_tol: float = 0.0,
     max_iter: int = 0,
     progress: Progress = None,
+    objective: str = "harmonic",  # or 'risk': screened, V = least risk to the goal (start-free)
+    epsilon: float = 0.0,  # cells; the risk objective's screening length, 0 = 3.5
 ) -> Potential:
     """div(P grad V) = 0, V(start) = 1, V(goal) = 0 (eq. 10); start/goal (x, y) metres."""
 
@@ -290,6 +292,8 @@ def plan(
     min_step_cells: float = 0.015625,
     stall_cells: float = 6.0,
     goal_radius_cells: float = 1.0,
+    objective: str = "harmonic",  # or 'risk'
+    epsilon: float = 0.0,  # cells, 0 = 3.5
 ) -> PlanResult:
     """Solve, trace (eq. 11) and score (eq. 5) as `ghpf plan`."""
 

@@ -15,6 +15,7 @@ add_library(ghpf_core
   mg_csr_solver.cpp
   solver_registry.cpp
   potential.cpp
+  potential/screened_potential.cpp
   hpf_setting.cpp
   setting_potential.cpp
   biharmonic.cpp

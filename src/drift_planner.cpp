@@ -25,6 +25,11 @@ constexpr double kMinDamping = 1.0 / 64;
 constexpr double kDampingGrowth = 1.5;
 
 void check_options(const DriftOptions& o) {
+  // Eq. (16)-(17) reshape the harmonic field's conductivity; the screened field of the risk
+  // objective is another equation, and what a drift should do to it is not defined.
+  if (o.potential.objective != Objective::kHarmonic) {
+    throw Error(ErrorCode::kUsage, "drift: the drift planner solves eq. 16 (objective harmonic)");
+  }
   // Eq. (16)-(17) multiply P by the utility; what P^gamma should mean there is not defined.
   if (o.potential.gamma != 1.0) {
     throw Error(ErrorCode::kUsage, "drift: gamma must be 1 (the drift planner solves eq. 16 on P)");

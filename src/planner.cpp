@@ -49,7 +49,8 @@ CellIndex check_path_start(const Potential& potential, Vec2 point, std::string_v
 
 MultiPlanResult plan_starts(const FitnessMap& p, std::span<const Vec2> starts, Vec2 goal,
                             const PlanOptions& options, const SolveControl& control) {
-  if (options.potential.setting == HpfSetting::kNeumann) {
+  if (options.potential.setting == HpfSetting::kNeumann &&
+      options.potential.objective != Objective::kRisk) {
     throw Error(ErrorCode::kUsage,
                 "the neumann setting's source is the start, so many starts need one solve each; "
                 "choose a start-free setting (neumann-inflow, dirichlet, biharmonic)");
@@ -81,7 +82,10 @@ MultiPlanResult plan_starts(const FitnessMap& p, std::span<const Vec2> starts, V
 
 PlanResult plan(const FitnessMap& p, Vec2 start, Vec2 goal, const PlanOptions& options,
                 const SolveControl& control) {
-  if (options.potential.setting != HpfSetting::kNeumann) {
+  // The start-free fields (the settings other than neumann, and the risk objective) are solved
+  // towards the goal and traced from the start.
+  if (options.potential.setting != HpfSetting::kNeumann ||
+      options.potential.objective == Objective::kRisk) {
     MultiPlanResult m = plan_starts(p, std::span<const Vec2>(&start, 1), goal, options, control);
     PlanResult r;
     r.potential = std::move(m.potential);

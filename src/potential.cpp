@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ghpf/error.hpp"
+#include "ghpf/potential/screened_potential.hpp"
 #include "ghpf/validate.hpp"
 #include "potential_detail.hpp"
 
@@ -101,6 +102,10 @@ using detail::check_endpoint;
 using detail::harmonic_mean;
 using detail::reachable;
 
+std::string_view objective_name(Objective objective) {
+  return objective == Objective::kRisk ? "risk" : "harmonic";
+}
+
 FitnessMap conductivity(const FitnessMap& p, double gamma, double floor) {
   check_conductivity_options(gamma, floor);
   FitnessMap out = p;
@@ -172,6 +177,25 @@ Potential solve_potential(const FitnessMap& p_in, CellIndex start, CellIndex goa
                           const PotentialOptions& options, const SolveControl& control,
                           const Field<double>* warm_start) {
   validate_fitness(p_in);
+  if (options.objective == Objective::kRisk) {
+    // The screened field needs no start: it is solved towards the goal, the start is checked
+    // as the harmonic solve checks it.
+    check_risk_options(options);
+    const GridGeometry& g = p_in.geometry();
+    if (start == goal && g.contains(start)) {
+      throw Error(ErrorCode::kInvalidProblem,
+                  "start and goal lie in the same cell " + cell_text(start) + "; nothing to plan");
+    }
+    check_endpoint(g, p_in, start, "start");
+    check_endpoint(g, p_in, goal, "goal");
+    Potential out = solve_screened_potential(p_in, goal, options, control);
+    if (out.state[start] == CellState::kExcluded) {
+      throw Error(ErrorCode::kNoPath, "no path: goal cell " + cell_text(goal) +
+                                          " is not connected to start cell " + cell_text(start) +
+                                          " through cells with P > 0");
+    }
+    return out;
+  }
   check_conductivity_options(options.gamma, options.floor);
   if (options.setting != HpfSetting::kNeumann) {
     std::string msg = "solve_potential solves the neumann setting; ";

@@ -8,6 +8,7 @@
 
 #include "biharmonic.hpp"
 #include "ghpf/error.hpp"
+#include "ghpf/potential/screened_potential.hpp"
 #include "ghpf/validate.hpp"
 #include "potential_detail.hpp"
 
@@ -87,6 +88,9 @@ void require_converged(const SolveReport& report, const PotentialOptions& option
 Potential solve_goal_potential(const FitnessMap& p_in, CellIndex goal,
                                const PotentialOptions& options, const SolveControl& control) {
   validate_fitness(p_in);
+  if (options.objective == Objective::kRisk) {
+    return solve_screened_potential(p_in, goal, options, control);
+  }
   if (options.setting == HpfSetting::kNeumann) {
     throw Error(ErrorCode::kUsage,
                 "the neumann setting needs a start (its source): use solve_potential");

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ghpf/error.hpp"
+#include "ghpf/potential/screened_potential.hpp"
 
 namespace ghpf {
 
@@ -144,6 +145,13 @@ AssembledSystem assemble_volume_system(const FitnessVolume& p, const VolumeField
 VolumePotential solve_potential(const FitnessVolume& p, VoxelIndex start, VoxelIndex goal,
                                 const PotentialOptions& options, const SolveControl& control) {
   validate_fitness(p);
+  if (options.objective == Objective::kRisk) {
+    check_risk_options(options);
+    VolumePotential probe;
+    classify_voxels(p, start, goal, 0.0, probe);  // the harmonic solve's endpoint checks
+    VolumePotential out = solve_screened_potential(p, goal, options, control);
+    return out;
+  }
   if (!(options.floor >= 0.0 && options.floor <= 1.0)) {
     throw Error(ErrorCode::kUsage, "floor must lie in [0, 1]");
   }

@@ -37,8 +37,8 @@ struct PlanResult {
 CellIndex locate(const GridGeometry& geometry, Vec2 point, const char* what);
 
 /// Plans from world points (metres): solve eq. (10), trace eq. (11), score (eq. 5). With a
-/// start-free options.potential.setting, solves that setting towards the goal instead
-/// (solve_goal_potential) and traces from the start the same way.
+/// start-free options.potential.setting, or objective kRisk, solves that field towards the goal
+/// instead (solve_goal_potential) and traces from the start the same way.
 PlanResult plan(const FitnessMap& p, Vec2 start, Vec2 goal, const PlanOptions& options = {},
                 const SolveControl& control = {});
 
@@ -55,11 +55,11 @@ struct MultiPlanResult {
   PlanTimes times;                   ///< trace: all paths together
 };
 
-/// Solves a start-free setting (options.potential.setting other than kNeumann) once and traces
-/// one path per start (world metres; none is fine: the field and policy only). Starts are
-/// checked with check_path_start, named "start K" (K from 1; "start" when there is one). kNeumann
-/// is Error(kUsage): its source is the start, so it needs one solve per start (call plan() for
-/// each).
+/// Solves a start-free field (options.potential.setting other than kNeumann, or objective kRisk)
+/// once and traces one path per start (world metres; none is fine: the field and policy only).
+/// Starts are checked with check_path_start, named "start K" (K from 1; "start" when there is
+/// one). kNeumann with objective kHarmonic is Error(kUsage): its source is the start, so it
+/// needs one solve per start (call plan() for each).
 MultiPlanResult plan_starts(const FitnessMap& p, std::span<const Vec2> starts, Vec2 goal,
                             const PlanOptions& options = {}, const SolveControl& control = {});
 

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ghpf/grid.hpp"
@@ -27,6 +28,20 @@ inline bool is_admissible(CellState s) {
   return s == CellState::kActive || s == CellState::kSource || s == CellState::kSink;
 }
 
+/// What the field is built to do (docs/conventions.md).
+enum class Objective : std::uint8_t {
+  /// The paper's gamma-harmonic field, eq. (10), in the chosen HpfSetting (the default).
+  kHarmonic = 0,
+  /// Low risk: the screened Poisson (Varadhan) field u - eps^2 div(P^2 grad u) = 0, u = 1 at the
+  /// goal, steered on v = -eps ln u, which tends to the least risk (eq. 5) to the goal as eps
+  /// and h / eps shrink (potential/screened_potential.hpp). Start-free: one solve serves every
+  /// start.
+  kRisk = 1,
+};
+
+/// "harmonic" / "risk".
+std::string_view objective_name(Objective objective);
+
 struct PotentialOptions {
   /// Sharper paths: the conductivity is sigma = P^gamma, gamma in [1, kMaxGamma]. gamma > 1
   /// concentrates the current in high-P channels (the 1/P risk of eq. 5 penalises low P more than
@@ -41,6 +56,11 @@ struct PotentialOptions {
   /// settings go through solve_goal_potential (setting_potential.hpp) or plan(). Last, so that
   /// aggregate initialisers written before it still compile.
   HpfSetting setting = HpfSetting::kNeumann;
+  /// kRisk replaces eq. (10) with the screened field (needs gamma 1, floor 0, setting kNeumann:
+  /// Error kUsage otherwise). Last, for the same reason as `setting`.
+  Objective objective = Objective::kHarmonic;
+  /// The screening length of kRisk, in cells; 0 = kDefaultRiskEpsilonCells (3.5).
+  double epsilon_cells = 0.0;
 };
 
 /// The largest gamma PotentialOptions accepts; beyond it P^gamma is 0 or 1 for any map that

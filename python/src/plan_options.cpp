@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "ghpf/error.hpp"
+#include "ghpf/potential/screened_potential.hpp"
 #include "ghpf/solver.hpp"
 
 namespace ghpf::python {
@@ -39,6 +40,20 @@ PotentialOptions potential_options(double floor, const std::string& solver, doub
   o.solver_params.abs_tol = abs_tol;
   o.solver_params.max_iterations = max_iter;
   return o;
+}
+
+void set_objective(PotentialOptions& options, const std::string& objective, double epsilon) {
+  if (objective == "risk") {
+    options.objective = Objective::kRisk;
+  } else if (objective != "harmonic") {
+    throw Error(ErrorCode::kUsage, "objective: unknown '" + objective + "' (harmonic, risk)");
+  }
+  options.epsilon_cells = epsilon;
+  if (options.objective == Objective::kRisk) {
+    check_risk_options(options);
+  } else if (epsilon != 0.0) {
+    throw Error(ErrorCode::kUsage, "epsilon is the risk objective's: give objective='risk'");
+  }
 }
 
 HpfSetting setting_from(const std::string& name) {

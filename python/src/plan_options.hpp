@@ -17,6 +17,11 @@ void require_positive(double value, const char* name);
 PotentialOptions potential_options(double floor, const std::string& solver, double tol,
                                    double abs_tol, int max_iter, double gamma = 1.0);
 
+/// Sets options.objective from 'harmonic' / 'risk' and options.epsilon_cells (cells, 0 =
+/// default), Error(kUsage) naming the keyword for anything else or for a combination the risk
+/// objective does not take (check_risk_options).
+void set_objective(PotentialOptions& options, const std::string& objective, double epsilon);
+
 /// The HPF setting of a name (neumann, neumann-inflow, dirichlet, biharmonic), or Error(kUsage)
 /// naming the `setting` keyword.
 HpfSetting setting_from(const std::string& name);

@@ -22,14 +22,16 @@ using Pair = std::pair<double, double>;
 Potential solve(const py::handle& p, const py::handle& start, const py::handle& goal,
                 std::optional<double> resolution, std::optional<Pair> origin,
                 const std::string& setting, double gamma, double floor, const std::string& solver,
-                double tol, double abs_tol, int max_iter, py::object progress) {
+                double tol, double abs_tol, int max_iter, py::object progress,
+                const std::string& objective, double epsilon) {
   const FitnessArg map(p, resolution, origin);
   PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
   options.setting = setting_from(setting);
+  set_objective(options, objective, epsilon);
   const GridGeometry& g = map.map().geometry();
   const CellIndex goal_cell = locate(g, point_from(goal, "goal"), "goal");
   SolveGuard guard(std::move(progress));
-  if (!needs_start(options.setting)) {
+  if (!needs_start(options.setting) || options.objective == Objective::kRisk) {
     // Start-free (Fig. 7): no source; a start, if given, is only checked to lie on the map.
     if (!start.is_none()) locate(g, point_from(start, "start"), "start");
     return guarded(guard, [&](const SolveControl& control) {
@@ -50,11 +52,13 @@ PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handl
                    const std::string& setting, double gamma, double floor,
                    const std::string& solver, double tol, double abs_tol, int max_iter,
                    py::object progress, double step_cells, double min_step_cells,
-                   double stall_cells, double goal_radius_cells) {
+                   double stall_cells, double goal_radius_cells, const std::string& objective,
+                   double epsilon) {
   const FitnessArg map(p, resolution, origin);
   PlanOptions options;
   options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
   options.potential.setting = setting_from(setting);
+  set_objective(options.potential, objective, epsilon);
   options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
   const Vec2 from = point_from(start, "start");
   const Vec2 to = point_from(goal, "goal");
@@ -120,6 +124,8 @@ void bind_solve(py::module_& m) {
         py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
         py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
         py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
+        py::arg("objective") = std::string(objective_name(pd.objective)),
+        py::arg("epsilon") = pd.epsilon_cells,
         R"(Solves div(P grad V) = 0 with V = 1 at the start cell, V = 0 at the goal cell and no
 flux through the map edge (eq. 10). Returns a Potential (numpy.asarray(it) is V).
 
@@ -138,6 +144,11 @@ solver: 'mg' (aggregation multigrid CG) or 'cg' (Jacobi CG).
 tol, abs_tol: stop at ||b - A x|| <= max(tol ||b||, abs_tol); max_iter: 0 = solver default.
 progress: None or callable(iteration, relative_residual), called with the GIL; whatever it
   raises stops the solve and propagates.
+objective: 'harmonic' (the above, the default) or 'risk': the screened field u - eps^2
+  div(P^2 grad u) = 0, u = 1 at the goal, V = -eps ln u (metres of risk to the goal, 0 there),
+  whose paths approach the least risk of eq. 5; start-free (start may be None), needs gamma 1,
+  floor 0, setting 'neumann'; solver and tol are not used.
+epsilon: the risk objective's screening length eps in cells (0 = 3.5).
 The GIL is released during the solve; Ctrl-C stops it with KeyboardInterrupt.
 Raises UsageError, InvalidMapError, InvalidProblemError, NoPathError, NotConvergedError.)");
   m.def("plan", &plan_py, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
@@ -149,6 +160,8 @@ Raises UsageError, InvalidMapError, InvalidProblemError, NoPathError, NotConverg
         py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,
         py::arg("stall_cells") = td.stall_cells,
         py::arg("goal_radius_cells") = td.goal_radius_cells,
+        py::arg("objective") = std::string(objective_name(pd.objective)),
+        py::arg("epsilon") = pd.epsilon_cells,
         R"(Plans as `ghpf plan` does: solve (see solve, same options, setting included; a start
 is needed for the path in every setting), trace dx/ds = u/|u| from start to goal (eq. 11), score
 the path (eq. 5). Returns a PlanResult with .path, an (N, 2)
@@ -156,7 +169,7 @@ array of world metres, .metrics, .report and .potential.
 
 Trace options, in cells: step_cells (RK4 step), min_step_cells (smallest step before the
 descent fallback), stall_cells (arc length without descent that counts as a stall),
-goal_radius_cells (stop this close to the goal).)");
+goal_radius_cells (stop this close to the goal). objective, epsilon: as in solve.)");
   m.def("trace", &trace_py, py::arg("potential"), py::arg("start"), py::arg("goal"), py::kw_only(),
         py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,
         py::arg("stall_cells") = td.stall_cells,

@@ -14,9 +14,15 @@ namespace {
 // Level coordinate f = V * (levels + 1) at a pixel; NaN where the pixel does not take part.
 std::vector<float> level_field(const MapSamples& s, int levels) {
   std::vector<float> f(s.v.size(), std::numeric_limits<float>::quiet_NaN());
+  // V of eq. (10) lies in [0, 1]; the risk objective's V is metres of risk to the goal, so its
+  // levels are spread over [0, max V] instead.
+  float top = 1.0f;
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    if (s.admissible[k] >= 0.5f && std::isfinite(s.v[k])) top = std::max(top, s.v[k]);
+  }
   for (std::size_t k = 0; k < f.size(); ++k) {
     if (s.admissible[k] >= 0.5f && !std::isnan(s.v[k])) {
-      f[k] = s.v[k] * static_cast<float>(levels + 1);
+      f[k] = s.v[k] / top * static_cast<float>(levels + 1);
     }
   }
   return f;

@@ -498,6 +498,28 @@ ghpf_cli_test(bench3d_usage_gamma EXIT 2 ARGS bench movingai3d ${box_bench} --ga
   STDERR "--gamma: sharper paths are for 2D maps")
 
 # ---- ghpf simulate ---------------------------------------------------------------------------------
+# ---- --objective risk: the screened field (potential/screened_potential.hpp) -----------------
+ghpf_cli_test(objective_risk EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objective risk --json
+  JSON_KEYS risk STDOUT "screened-lse")
+ghpf_cli_test(objective_risk_epsilon EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objective risk
+  --epsilon 2 STDOUT "risk")
+ghpf_cli_test(objective_risk_volume EXIT 0 ARGS plan --map ${box} ${box_ends} --objective risk
+  STDOUT "risk")
+ghpf_cli_test(objective_risk_compare EXIT 0 ARGS compare --map ${yaml} ${ok_ends} --objective risk
+  STDOUT "least_risk +[0-9.]+ ")
+ghpf_cli_test(objective_risk_simulate EXIT 0 ARGS simulate --map ${yaml} ${ok_ends} --trials 3
+  --kick-size 0.1 --kick-rate 1 --objective risk STDOUT "policy +[01]\\.[0-9]+")
+ghpf_cli_test(usage_objective_unknown EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --objective fast
+  STDERR "--objective")
+ghpf_cli_test(usage_objective_risk_gamma EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --objective risk
+  --gamma 2 STDERR "gamma must stay 1")
+ghpf_cli_test(usage_objective_risk_drift EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --objective risk
+  --drift uniform:0.1,0 STDERR "drift: the drift planner solves eq. 16")
+ghpf_cli_test(usage_objective_risk_setting EXIT 2 ARGS plan --map ${yaml} --goal 0.75,-0.35
+  --objective risk --setting biharmonic STDERR "risk objective")
+ghpf_cli_test(usage_epsilon_harmonic EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --epsilon 3
+  STDERR "--epsilon is the risk objective's")
+
 ghpf_cli_test(simulate_table EXIT 0 ARGS simulate --map ${yaml} ${ok_ends} --trials 5
   --kick-size 0.1 --kick-rate 1 STDOUT "policy +[01]\\.[0-9]+")
 ghpf_cli_test(simulate_json EXIT 0 ARGS simulate --map ${yaml} ${ok_ends} --trials 4

@@ -41,6 +41,9 @@ ghpf_cli_test(starts_json EXIT 0
   FILE_JSON paths.json schema paths.json header.frame_id paths.json paths.2.path.poses.0.pose.position.x
             paths.json paths.1.line paths.json paths.0.reached_goal
   FILE_REGEX paths.json "ghpf.paths/1")
+ghpf_cli_test(starts_risk EXIT 0
+  ARGS plan --map ${yaml} ${goal_only} --objective risk --starts ${gen}/starts.txt --json
+  JSON_KEYS starts.0.risk starts.1.reached_goal solver STDOUT "screened-lse")
 ghpf_cli_test(starts_csv EXIT 0
   ARGS plan --map ${yaml} ${goal_only} --setting neumann-inflow --starts ${gen}/starts.txt
        --path paths.csv

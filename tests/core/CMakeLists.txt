@@ -30,6 +30,10 @@ if(GHPF_HAVE_HYPRE)
   target_compile_definitions(hypre_solver_tests PRIVATE GHPF_TEST_HYPRE_SOLVERS=1)
 endif()
 
+# The risk objective (screened Poisson, potential/screened_potential.hpp): guarantees, accuracy
+# against the exact least-risk reference, 2D and 3D.
+ghpf_add_test(risk_tests test_screened_potential.cpp LIBS ghpf::core)
+
 # The path guarantees on the MovingAI maps in ../shared/data (needs the map reader).
 ghpf_add_test(path_movingai_tests test_path_movingai.cpp LIBS ghpf::core ghpf::io)
 

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: Apache-2.0
+// The risk objective: a screened Poisson (Varadhan) field whose log is the least risk to the
+// goal, so that its streamlines approach the least-risk path that Prop. 7 promises.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "ghpf/potential.hpp"
+#include "ghpf/solver.hpp"
+#include "ghpf/stencil.hpp"
+#include "ghpf/volume_potential.hpp"
+
+namespace ghpf {
+
+/// The default screening length eps, in cells. eps P below about one cell under-costs low-P
+/// cells (in 1D a cell costs eps arccosh(1 + h^2 / (2 eps^2 P^2)) instead of h / P); 3-4 cells
+/// keep the paths within about 1 % of the optimum on graded maps (docs/benchmarks.md).
+inline constexpr double kDefaultRiskEpsilonCells = 3.5;
+
+/// How the log-domain solve runs.
+struct ScreenedOptions {
+  double epsilon_cells = kDefaultRiskEpsilonCells;  ///< eps / h, > 0
+  /// The sweeps stop when no cell's v changed by more than this (cells of risk) in one sweep.
+  double tolerance_cells = 1e-3;
+  /// At most this many Gauss-Seidel sweeps after the first pass. The default stops well before
+  /// the fixed point: the sweeps smooth the first pass's local errors quickly, but a smooth
+  /// error moves out by about a cell per sweep (the soft-min policy's backward weight is about
+  /// 1/3 at eps = 3.5 h), so full convergence takes O(map width) sweeps, while the paths do not
+  /// change measurably after a few (docs/benchmarks.md). The discrete maximum principle is
+  /// checked on the field returned, whatever the count.
+  int max_sweeps = 16;
+};
+
+/// What the kernel returns: v = -eps ln u per cell in cells of risk (0 at the goals, infinity
+/// where no face of positive conductance connects the cell to a goal).
+struct ScreenedField {
+  std::vector<double> v;
+  int sweeps = 0;            ///< Gauss-Seidel sweeps after the ordered first pass
+  double last_change = 0.0;  ///< the largest change of v in the last sweep, cells
+  bool converged = false;    ///< last_change <= tolerance_cells
+  std::size_t reached = 0;   ///< cells with a finite v, goals included
+};
+
+/// Solves u - eps^2 div(sigma grad u) = 0, u = 1 at the goals, zero flux through faces of zero
+/// conductance, on any nx x ny x nz grid: `faces` gives the face conductances sigma in the
+/// StencilSystem layout (east / north / up; its diag_extra and unknown are not read), spacing 1.
+/// The unknown is v = -eps ln u, never u, which spans hundreds of orders of magnitude and
+/// underflows (u(start) = exp(-D / eps)). Per cell the discrete equation reads
+///   v_c = eps ln(S_c + 1 / eps^2) - eps ln sum_n sigma_cn exp(-v_n / eps),  S_c = sum_n sigma_cn,
+/// a soft-min Bellman equation (Todorov's linearly solvable MDP). First pass: Dijkstra order from
+/// the goals, each cell solving its equation with the accepted neighbours known and the others
+/// extrapolated linearly; then log-sum-exp Gauss-Seidel sweeps in memory order, forwards and
+/// backwards in turn. O(N log N) + O(N) per sweep.
+/// Every sweep is exactly a linear Gauss-Seidel sweep on u, written in logs. Error(kCancelled)
+/// if control.stop is requested; kUsage for eps <= 0.
+ScreenedField solve_screened(const StencilSystem& faces, std::span<const std::size_t> goals,
+                             const ScreenedOptions& options = {}, const SolveControl& control = {});
+
+/// Whether every non-goal cell with a finite v has a face neighbour (positive conductance) with
+/// a strictly lower v: the discrete maximum principle, i.e. no local minimum to get stuck in.
+/// Returns the number of cells that break it.
+std::size_t count_local_minima(const StencilSystem& faces, std::span<const double> v,
+                               std::span<const std::size_t> goals);
+
+/// The steering potential of objective kRisk (PotentialOptions::objective): v = -eps ln u with
+/// sigma = P^2 (cost density 1 / P, eq. 5), in metres of risk, 0 at the goal. The result fits
+/// the tracer and policy as any start-free setting does (start = (-1, -1)): goal kSink, cells
+/// connected to it kActive, other P > 0 cells kExcluded, P = 0 kForbidden; forbidden and excluded
+/// cells hold the largest finite v. options.epsilon_cells (0 = the default) sets eps; gamma,
+/// floor and setting must keep their defaults (Error kUsage), the solver name is not used.
+/// Validates P (kInvalidMap) and the goal (kInvalidProblem); kNotConverged if the sweeps end with
+/// a local minimum left.
+Potential solve_screened_potential(const FitnessMap& p, CellIndex goal,
+                                   const PotentialOptions& options = {},
+                                   const SolveControl& control = {});
+
+/// The same in a volume (7-point stencil, 6-neighbour faces).
+VolumePotential solve_screened_potential(const FitnessVolume& p, VoxelIndex goal,
+                                         const PotentialOptions& options = {},
+                                         const SolveControl& control = {});
+
+/// Error(kUsage) unless options fit objective kRisk (gamma 1, floor 0, setting kNeumann,
+/// epsilon_cells 0 or in (0, 1000]).
+void check_risk_options(const PotentialOptions& options);
+
+}  // namespace ghpf

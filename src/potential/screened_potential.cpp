@@ -1,0 +1,432 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "ghpf/potential/screened_potential.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "ghpf/error.hpp"
+#include "ghpf/validate.hpp"
+
+namespace ghpf {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The face layout of a StencilSystem read as up to three axes with strides 1, nx, nx ny. The
+// last column / row / layer carries conductance 0, so reading the face "below" cell c at
+// c - stride needs only c >= stride: across a row or layer boundary it reads a zero face.
+struct Axes {
+  int count = 0;
+  std::size_t stride[3]{};
+  const double* face[3]{};
+  std::size_t n = 0;
+};
+
+Axes axes_of(const StencilSystem& s) {
+  Axes a;
+  a.n = s.size();
+  a.stride[0] = 1;
+  a.face[0] = s.east.data();
+  a.stride[1] = static_cast<std::size_t>(s.nx);
+  a.face[1] = s.north.data();
+  a.count = s.ny > 1 ? 2 : 1;
+  if (s.has_up()) {
+    a.stride[2] = s.layer();
+    a.face[2] = s.up.data();
+    a.count = 3;
+  }
+  return a;
+}
+
+double face_below(const Axes& a, int axis, std::size_t c) {
+  return c >= a.stride[axis] ? a.face[axis][c - a.stride[axis]] : 0.0;
+}
+
+// The discrete equation of cell c with v known at the accepted neighbours, the others modelled:
+// along an axis with one accepted side at value a, the other side at 2 v - a (v linear); along
+// an axis with neither side accepted, both at v (their terms cancel against S_c). Solves
+//   sum_acc sigma e^{(v - a)/eps} + sum_opp sigma e^{-(v - a)/eps} = R
+// (R = the conductances of the axes with an accepted side + 1/eps^2) for the largest root by
+// Newton from the right: the left side is convex in v and, without the opposite terms, has the
+// closed-form root that bounds it from above.
+double local_solve(const Axes& ax, std::size_t c, const std::vector<double>& v,
+                   const std::vector<std::uint8_t>& accepted, double eps, double r) {
+  double sa[6], aa[6], so[6], ao[6];
+  int na = 0;
+  int no = 0;
+  double big_r = r;
+  double m = kInf;
+  for (int axis = 0; axis < ax.count; ++axis) {
+    const std::size_t st = ax.stride[axis];
+    const double sm = face_below(ax, axis, c);
+    const double sp = ax.face[axis][c];
+    const bool am = sm > 0.0 && accepted[c - st];
+    const bool ap = sp > 0.0 && accepted[c + st];
+    if (am) {
+      sa[na] = sm;
+      aa[na++] = v[c - st];
+      big_r += sm;
+      m = std::min(m, v[c - st]);
+    }
+    if (ap) {
+      sa[na] = sp;
+      aa[na++] = v[c + st];
+      big_r += sp;
+      m = std::min(m, v[c + st]);
+    }
+    if (am && !ap && sp > 0.0) {
+      so[no] = sp;
+      ao[no++] = v[c - st];
+      big_r += sp;
+    }
+    if (ap && !am && sm > 0.0) {
+      so[no] = sm;
+      ao[no++] = v[c + st];
+      big_r += sm;
+    }
+  }
+  if (na == 0) return kInf;
+  double sum = 0.0;
+  for (int k = 0; k < na; ++k) sum += sa[k] * std::exp(-(aa[k] - m) / eps);
+  double x = m + eps * std::log(big_r / sum);
+  for (int it = 0; it < 30 && no > 0; ++it) {
+    double g = -big_r;
+    double dg = 0.0;
+    for (int k = 0; k < na; ++k) {
+      const double e = sa[k] * std::exp((x - aa[k]) / eps);
+      g += e;
+      dg += e;
+    }
+    for (int k = 0; k < no; ++k) {
+      const double e = so[k] * std::exp(-(x - ao[k]) / eps);
+      g += e;
+      dg -= e;
+    }
+    if (!(dg > 0.0)) break;
+    const double step = eps * g / dg;
+    x -= step;
+    if (std::abs(step) <= 1e-12 * (1.0 + std::abs(x))) break;
+  }
+  return std::max(x, m);
+}
+
+// The Gauss-Seidel update of cell c in logs: v_c = eps ln(S_c + r) - eps LSE_n(ln sigma_n -
+// v_n / eps), shifted by the smallest neighbour so that no exponent overflows or underflows.
+double lse_update(const Axes& ax, std::size_t c, const std::vector<double>& v, double log_diag,
+                  double eps) {
+  double s[6], w[6];
+  int k = 0;
+  double m = kInf;
+  for (int axis = 0; axis < ax.count; ++axis) {
+    const std::size_t st = ax.stride[axis];
+    const double sm = face_below(ax, axis, c);
+    const double sp = ax.face[axis][c];
+    if (sm > 0.0) {
+      s[k] = sm;
+      w[k] = v[c - st];
+      m = std::min(m, w[k++]);
+    }
+    if (sp > 0.0) {
+      s[k] = sp;
+      w[k] = v[c + st];
+      m = std::min(m, w[k++]);
+    }
+  }
+  double sum = 0.0;
+  for (int q = 0; q < k; ++q) sum += s[q] * std::exp(-(w[q] - m) / eps);
+  return log_diag + m - eps * std::log(sum);
+}
+
+void check_stop(const SolveControl& control) {
+  if (control.stop.stop_requested()) {
+    throw Error(ErrorCode::kCancelled, "screened solve: cancelled");
+  }
+}
+
+}  // namespace
+
+ScreenedField solve_screened(const StencilSystem& faces, std::span<const std::size_t> goals,
+                             const ScreenedOptions& options, const SolveControl& control) {
+  const double eps = options.epsilon_cells;
+  if (!(eps > 0.0) || !std::isfinite(eps)) {
+    throw Error(ErrorCode::kUsage, "the screening length epsilon must be positive");
+  }
+  const Axes ax = axes_of(faces);
+  const std::size_t n = ax.n;
+  const double r = 1.0 / (eps * eps);  // h^2 / eps^2 with h = 1
+  ScreenedField out;
+  std::vector<double>& v = out.v;
+  v.assign(n, kInf);
+  std::vector<std::uint8_t> accepted(n, 0);
+  std::vector<std::uint8_t> is_goal(n, 0);
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  for (const std::size_t g : goals) {
+    v[g] = 0.0;
+    is_goal[g] = 1;
+    heap.push({0.0, g});
+  }
+  // First pass, in Dijkstra order: a near-converged v (the cells' equations solved with the
+  // lower side known), and the cells the goal reaches.
+  std::vector<std::size_t> order;
+  order.reserve(n);
+  while (!heap.empty()) {
+    const auto [value, c] = heap.top();
+    heap.pop();
+    if (accepted[c] || value > v[c]) continue;
+    accepted[c] = 1;
+    if (!is_goal[c]) order.push_back(c);
+    if ((order.size() & 0xffff) == 0) check_stop(control);
+    for (int axis = 0; axis < ax.count; ++axis) {
+      const std::size_t st = ax.stride[axis];
+      for (int side = 0; side < 2; ++side) {
+        const double sigma = side == 0 ? face_below(ax, axis, c) : ax.face[axis][c];
+        if (!(sigma > 0.0)) continue;
+        const std::size_t d = side == 0 ? c - st : c + st;
+        if (accepted[d]) continue;
+        const double t = local_solve(ax, d, v, accepted, eps, r);
+        if (t < v[d]) {
+          v[d] = t;
+          heap.push({t, d});
+        }
+      }
+    }
+  }
+  out.reached = order.size() + goals.size();
+  // The sweeps run in memory order, forwards and backwards in turn: as good for the paths as
+  // sweeping along the Dijkstra order and back (measured: the same risk and turning on graded
+  // 256^2 maps at 16 sweeps), and 4x faster, since the Dijkstra order jumps about in memory.
+  std::sort(order.begin(), order.end());
+  // eps ln(S_c + r) per cell, in the order of the sweeps (sequential reads).
+  std::vector<double> log_diag(order.size());
+  for (std::size_t q = 0; q < order.size(); ++q) {
+    const std::size_t c = order[q];
+    double s = r;
+    for (int axis = 0; axis < ax.count; ++axis) s += face_below(ax, axis, c) + ax.face[axis][c];
+    log_diag[q] = eps * std::log(s);
+  }
+  // Gauss-Seidel sweeps, alternately forwards and backwards. Each is a linear
+  // Gauss-Seidel sweep on u (u_c = sum sigma u_n / (S_c + r)), so they converge from any
+  // positive u; in logs no cell underflows, however far it lies from the goal.
+  out.last_change = kInf;
+  for (int sweep = 0; sweep < options.max_sweeps; ++sweep) {
+    check_stop(control);
+    double change = 0.0;
+    const std::size_t m = order.size();
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::size_t idx = (sweep % 2 == 0) ? q : m - 1 - q;
+      const std::size_t c = order[idx];
+      const double x = lse_update(ax, c, v, log_diag[idx], eps);
+      change = std::max(change, std::abs(x - v[c]));
+      v[c] = x;
+    }
+    out.sweeps = sweep + 1;
+    out.last_change = change;
+    if (control.progress) control.progress(out.sweeps, change);
+    if (change <= options.tolerance_cells) break;
+  }
+  out.converged = out.last_change <= options.tolerance_cells;
+  if (order.empty()) {
+    out.last_change = 0.0;
+    out.converged = true;
+  }
+  return out;
+}
+
+std::size_t count_local_minima(const StencilSystem& faces, std::span<const double> v,
+                               std::span<const std::size_t> goals) {
+  const Axes ax = axes_of(faces);
+  std::vector<std::uint8_t> is_goal(ax.n, 0);
+  for (const std::size_t g : goals) is_goal[g] = 1;
+  std::size_t bad = 0;
+  for (std::size_t c = 0; c < ax.n; ++c) {
+    if (is_goal[c] || !std::isfinite(v[c])) continue;
+    bool lower = false;
+    for (int axis = 0; axis < ax.count && !lower; ++axis) {
+      const std::size_t st = ax.stride[axis];
+      if (face_below(ax, axis, c) > 0.0 && v[c - st] < v[c]) lower = true;
+      if (ax.face[axis][c] > 0.0 && v[c + st] < v[c]) lower = true;
+    }
+    if (!lower) ++bad;
+  }
+  return bad;
+}
+
+void check_risk_options(const PotentialOptions& options) {
+  if (options.gamma != 1.0) {
+    throw Error(ErrorCode::kUsage,
+                "the risk objective fixes sigma = P^2 (cost density 1/P); gamma must stay 1");
+  }
+  if (options.floor != 0.0) {
+    throw Error(ErrorCode::kUsage,
+                "the risk objective keeps P = 0 cells forbidden; floor must stay 0");
+  }
+  if (options.setting != HpfSetting::kNeumann) {
+    std::string msg =
+        "the risk objective is its own boundary value problem (u = 1 at the goal, screened); it "
+        "cannot take the ";
+    msg.append(hpf_setting_name(options.setting)).append(" setting");
+    throw Error(ErrorCode::kUsage, msg);
+  }
+  if (!(options.epsilon_cells == 0.0 ||
+        (options.epsilon_cells > 0.0 && options.epsilon_cells <= 1000.0))) {
+    throw Error(ErrorCode::kUsage, "epsilon must lie in (0, 1000] cells (0: the default)");
+  }
+}
+
+namespace {
+
+ScreenedOptions screened_options(const PotentialOptions& options) {
+  ScreenedOptions s;
+  if (options.epsilon_cells > 0.0) s.epsilon_cells = options.epsilon_cells;
+  // The linear solvers' iteration limit is the sweeps' (0: the default); their relative
+  // tolerance does not translate (the sweeps stop on the change of v, in cells).
+  if (options.solver_params.max_iterations > 0) s.max_sweeps = options.solver_params.max_iterations;
+  return s;
+}
+
+// Runs the kernel and fills the parts of a result that 2D and 3D share: the report, the states
+// (goal kSink, reached kActive, P > 0 unreached kExcluded), v in metres with the largest finite
+// v in the cells that are not admissible.
+template <class States>
+void finish(const StencilSystem& sys, std::size_t goal, const std::vector<double>& p,
+            double resolution, const PotentialOptions& options, const SolveControl& control,
+            std::vector<double>& v_out, States& state, std::size_t& forbidden,
+            std::size_t& excluded, std::size_t& unknowns, SolveReport& report) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ScreenedOptions so = screened_options(options);
+  const std::size_t goals[1] = {goal};
+  ScreenedField f = solve_screened(sys, goals, so, control);
+  // The discrete maximum principle holds at the fixed point with a margin of eps ln(1 + r/S_c)
+  // per cell; should the tolerance leave a cell without a lower neighbour, sweep on.
+  std::size_t minima = count_local_minima(sys, f.v, goals);
+  for (int extra = 0; minima > 0 && extra < 4; ++extra) {
+    so.tolerance_cells *= 1e-3;
+    so.max_sweeps = 2000;
+    f = solve_screened(sys, goals, so, control);
+    minima = count_local_minima(sys, f.v, goals);
+  }
+  report.solver = "screened-lse";
+  report.iterations = f.sweeps;
+  report.final_residual = f.last_change;
+  report.relative_residual = f.last_change;
+  report.converged = f.converged && minima == 0;
+  report.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (minima > 0) {
+    std::ostringstream msg;
+    msg << "screened solve left " << minima << " cells without a lower neighbour after " << f.sweeps
+        << " sweeps (last change " << f.last_change << " cells)";
+    throw Error(ErrorCode::kNotConverged, msg.str());
+  }
+  double top = 0.0;
+  for (const double x : f.v) {
+    if (std::isfinite(x)) top = std::max(top, x);
+  }
+  const std::size_t n = f.v.size();
+  v_out.assign(n, top * resolution);
+  auto& s = state.storage();
+  for (std::size_t c = 0; c < n; ++c) {
+    if (std::isfinite(f.v[c])) {
+      v_out[c] = f.v[c] * resolution;
+      s[c] = c == goal ? CellState::kSink : CellState::kActive;
+      if (c != goal) ++unknowns;
+    } else if (p[c] > 0.0) {
+      s[c] = CellState::kExcluded;
+      ++excluded;
+    } else {
+      s[c] = CellState::kForbidden;
+      ++forbidden;
+    }
+  }
+}
+
+}  // namespace
+
+Potential solve_screened_potential(const FitnessMap& p, CellIndex goal,
+                                   const PotentialOptions& options, const SolveControl& control) {
+  validate_fitness(p);
+  check_risk_options(options);
+  const GridGeometry& g = p.geometry();
+  if (!g.contains(goal)) {
+    throw Error(ErrorCode::kInvalidProblem, "goal cell (" + std::to_string(goal.i) + ", " +
+                                                std::to_string(goal.j) + ") is outside the map");
+  }
+  if (!(p[goal] > 0.0)) {
+    throw Error(ErrorCode::kInvalidProblem, "goal cell (" + std::to_string(goal.i) + ", " +
+                                                std::to_string(goal.j) + ") is forbidden (P = 0)");
+  }
+  Potential out;
+  out.start = {-1, -1};
+  out.goal = goal;
+  out.setting = HpfSetting::kNeumann;
+  // sigma = P^2 (cost density 1/P: Varadhan's metric is sigma^{-1/2}), harmonic mean per face.
+  out.faces = face_conductances(conductivity(p, 2.0, 0.0));
+  StencilSystem sys;
+  sys.nx = g.nx;
+  sys.ny = g.ny;
+  sys.nz = 1;
+  sys.east = out.faces.east;
+  sys.north = out.faces.north;
+  out.state = Field<CellState>(g, CellState::kForbidden);
+  Field<double> v(g, 0.0);
+  finish(sys, g.index(goal), p.storage(), g.resolution, options, control, v.storage(), out.state,
+         out.forbidden_cells, out.excluded_cells, out.unknowns, out.report);
+  out.v = std::move(v);
+  return out;
+}
+
+VolumePotential solve_screened_potential(const FitnessVolume& p, VoxelIndex goal,
+                                         const PotentialOptions& options,
+                                         const SolveControl& control) {
+  validate_fitness(p);
+  check_risk_options(options);
+  const VolumeGeometry& g = p.geometry();
+  if (!g.contains(goal) || !(p[goal] > 0.0)) {
+    throw Error(ErrorCode::kInvalidProblem,
+                "goal voxel (" + std::to_string(goal.i) + ", " + std::to_string(goal.j) + ", " +
+                    std::to_string(goal.k) + ") is outside the volume or forbidden (P = 0)");
+  }
+  StencilSystem sys;
+  sys.nx = g.nx;
+  sys.ny = g.ny;
+  sys.nz = g.nz;
+  const std::size_t n = g.voxel_count();
+  sys.east.assign(n, 0.0);
+  sys.north.assign(n, 0.0);
+  sys.up.assign(n, 0.0);
+  const std::vector<double>& pv = p.storage();
+  const std::size_t sx = static_cast<std::size_t>(g.nx);
+  const std::size_t sxy = g.layer_size();
+  for (int k = 0; k < g.nz; ++k) {
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t c = g.index(i, j, k);
+        const double a = pv[c] * pv[c];
+        if (i + 1 < g.nx) sys.east[c] = volume_face_conductance(a, pv[c + 1] * pv[c + 1], 0.0);
+        if (j + 1 < g.ny) sys.north[c] = volume_face_conductance(a, pv[c + sx] * pv[c + sx], 0.0);
+        if (k + 1 < g.nz) sys.up[c] = volume_face_conductance(a, pv[c + sxy] * pv[c + sxy], 0.0);
+      }
+    }
+  }
+  VolumePotential out;
+  out.start = {-1, -1, -1};
+  out.goal = goal;
+  out.state = VolumeField<CellState>(g, CellState::kForbidden);
+  VolumeField<double> v(g, 0.0);
+  finish(sys, g.index(goal), pv, g.resolution, options, control, v.storage(), out.state,
+         out.forbidden_voxels, out.excluded_voxels, out.unknowns, out.report);
+  out.v = std::move(v);
+  return out;
+}
+
+}  // namespace ghpf

@@ -1,0 +1,340 @@
+// SPDX-License-Identifier: Apache-2.0
+// The risk objective (screened Poisson in the log domain): its guarantees (no local minimum,
+// every admissible cell reaches the goal, never into P = 0), its accuracy (Euclidean distance
+// on uniform P, Snell refraction, the exact least-risk reference) and the underflow trap, in
+// 2D and 3D.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "ghpf/baselines/grid_graph.hpp"
+#include "ghpf/baselines/least_risk.hpp"
+#include "ghpf/error.hpp"
+#include "ghpf/metrics.hpp"
+#include "ghpf/path.hpp"
+#include "ghpf/planner.hpp"
+#include "ghpf/policy.hpp"
+#include "ghpf/potential/screened_potential.hpp"
+#include "ghpf/volume_planner.hpp"
+#include "problems.hpp"
+#include "volumes.hpp"
+
+namespace ghpf {
+namespace {
+
+PotentialOptions risk_options(double eps_cells = 0.0) {
+  PotentialOptions o;
+  o.objective = Objective::kRisk;
+  o.epsilon_cells = eps_cells;
+  return o;
+}
+
+// Independent of the solver: every admissible non-goal cell has a 4-neighbour, admissible and
+// with both P > 0, whose v is strictly lower.
+std::size_t local_minima(const FitnessMap& p, const Potential& pot) {
+  const GridGeometry& g = p.geometry();
+  std::size_t bad = 0;
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const CellState s = pot.state(i, j);
+      if (!is_admissible(s) || s == CellState::kSink) continue;
+      bool lower = false;
+      const int d[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+      for (const auto& o : d) {
+        const CellIndex n{i + o[0], j + o[1]};
+        if (g.contains(n) && p[n] > 0.0 && is_admissible(pot.state[n]) && pot.v[n] < pot.v(i, j))
+          lower = true;
+      }
+      if (!lower) ++bad;
+    }
+  }
+  return bad;
+}
+
+// Smooth graded P in [0.05, 1] with forbidden discs: the prototype's maps (notes, section 0).
+FitnessMap graded_with_holes(int n, std::uint32_t seed) {
+  FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double fx = 1.0 + 3.0 * u(rng);
+  const double fy = 1.0 + 3.0 * u(rng);
+  const double ph = 6.28 * u(rng);
+  std::vector<std::array<double, 3>> discs;
+  for (int k = 0; k < 5; ++k)
+    discs.push_back({0.2 + 0.6 * u(rng), 0.2 + 0.6 * u(rng), 0.05 + 0.06 * u(rng)});
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double x = (i + 0.5) / n;
+      const double y = (j + 0.5) / n;
+      double v = 0.05 + 0.95 * 0.5 * (1.0 + std::sin(6.28 * fx * x + ph) * std::cos(6.28 * fy * y));
+      for (const auto& d : discs) {
+        if (std::hypot(x - d[0], y - d[1]) < d[2]) v = 0.0;
+      }
+      p(i, j) = v;
+    }
+  }
+  // Keep the corners' start and goal regions free.
+  for (int j = 0; j < n / 8; ++j) {
+    for (int i = 0; i < n / 8; ++i) {
+      p(i, j) = std::max(p(i, j), 0.5);
+      p(n - 1 - i, n - 1 - j) = std::max(p(n - 1 - i, n - 1 - j), 0.5);
+    }
+  }
+  return p;
+}
+
+// A comb: teeth from the south wall and from the north wall in turn, so the way winds.
+FitnessMap comb_map(int nx, int ny, double value) {
+  FitnessMap p = testing::uniform_map(nx, ny, value);
+  for (int i = 3; i < nx - 2; i += 4) {
+    const bool from_south = (i / 4) % 2 == 0;
+    for (int j = 0; j < ny - 2; ++j) p(i, from_south ? j : ny - 1 - j) = 0.0;
+  }
+  return p;
+}
+
+void expect_every_cell_reaches_goal(const FitnessMap& p, CellIndex goal, const char* what) {
+  const Potential pot = solve_screened_potential(p, goal, risk_options());
+  EXPECT_EQ(local_minima(p, pot), 0u) << what;
+  const PolicyField policy(pot);
+  PathTracer tracer(pot, policy);
+  const GridGeometry& g = p.geometry();
+  std::size_t traced = 0;
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      if (!is_admissible(pot.state(i, j))) continue;
+      const TracedPath path = tracer.trace(g.cell_center({i, j}), g.cell_center(goal));
+      ASSERT_TRUE(path.reached_goal) << what << " from (" << i << ", " << j << ")";
+      const PathMetrics m = evaluate_path(p, path.points);
+      ASSERT_GT(m.min_fitness, 0.0) << what << " from (" << i << ", " << j << ")";
+      ++traced;
+    }
+  }
+  EXPECT_GT(traced, g.cell_count() / 3) << what;
+}
+
+TEST(ScreenedPotential, NoLocalMinimumOnRandomMaps) {
+  for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+    FitnessMap p = testing::obstacle_map(48, 36, seed, 0.3);
+    p(2, 2) = 1.0;
+    const Potential pot = solve_screened_potential(p, {2, 2}, risk_options());
+    EXPECT_EQ(local_minima(p, pot), 0u) << "seed " << seed;
+    EXPECT_GT(pot.unknowns, 0u);
+    // Cells cut off from the goal are excluded, as in the harmonic solve, and the rest finite.
+    std::size_t excluded = 0;
+    for (std::size_t c = 0; c < p.size(); ++c) {
+      const CellState s = pot.state.storage()[c];
+      if (s == CellState::kExcluded) ++excluded;
+      EXPECT_TRUE(std::isfinite(pot.v.storage()[c]));
+      if (p.storage()[c] == 0.0) {
+        EXPECT_EQ(s, CellState::kForbidden);
+      }
+    }
+    EXPECT_EQ(excluded, pot.excluded_cells);
+  }
+}
+
+TEST(ScreenedPotential, EveryAdmissibleCellReachesTheGoalOnRandomCombAndNoiseMaps) {
+  FitnessMap random = testing::obstacle_map(30, 22, 7, 0.25);
+  random(27, 19) = 1.0;
+  expect_every_cell_reaches_goal(random, {27, 19}, "random");
+  expect_every_cell_reaches_goal(comb_map(31, 17, 0.6), {29, 8}, "comb");
+  expect_every_cell_reaches_goal(testing::white_noise_map(26, 20, 3), {13, 10}, "noise");
+}
+
+TEST(ScreenedPotential, UniformDistanceConvergesToEuclidean) {
+  // The unit square at n = 32, 64, 128 cells, eps = 3.5 h: v at a far cell over the straight
+  // distance. The error is (eps / 2) ln(r / eps) + O(eps) (a point source in 2D: v ~ -eps ln
+  // K0(r / eps)), which shrinks with h, plus the 5-point stencil's anisotropy, O(h^2 / eps^2)
+  // = 0.3 % here.
+  double previous = std::numeric_limits<double>::infinity();
+  for (const int n : {32, 64, 128}) {
+    const FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
+    const GridGeometry& g = p.geometry();
+    const CellIndex goal{n / 8, n / 8};
+    const Potential pot = solve_screened_potential(p, goal, risk_options());
+    double worst = 0.0;
+    for (const CellIndex c : {CellIndex{7 * n / 8, 7 * n / 8}, CellIndex{7 * n / 8, n / 8},
+                              CellIndex{n / 2, 7 * n / 8}}) {
+      const double d = norm(g.cell_center(c) - g.cell_center(goal));
+      worst = std::max(worst, std::abs(pot.v[c] / d - 1.0));
+    }
+    EXPECT_LT(worst, previous) << "n " << n;
+    previous = worst;
+  }
+  EXPECT_LT(previous, 0.03);
+}
+
+TEST(ScreenedPotential, TwoSpeedHalfPlaneRefractsAsSnell) {
+  // P = 1 below y = 0.5, P = 0.4 above; start (0.15, 0.1), goal (0.85, 0.9). The least-risk path
+  // is two segments meeting the interface at the x that minimises the risk (Snell's law
+  // sin a1 / P1 = sin a2 / P2). Tolerance: the path's risk within 1.5 % of that optimum and the
+  // crossing within 4 cells (eps = 3.5 cells smooths the field across the interface by about
+  // eps, and the cell-wise P moves the interface by up to half a cell).
+  const int n = 128;
+  FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
+  for (int j = n / 2; j < n; ++j) {
+    for (int i = 0; i < n; ++i) p(i, j) = 0.4;
+  }
+  const Vec2 start{0.15, 0.1};
+  const Vec2 goal{0.85, 0.9};
+  PlanOptions options;
+  options.potential = risk_options();
+  const PlanResult r = plan(p, start, goal, options);
+  ASSERT_TRUE(r.path.reached_goal);
+  const auto risk_via = [&](double x) {
+    return std::hypot(x - start.x, 0.5 - start.y) / 1.0 +
+           std::hypot(goal.x - x, goal.y - 0.5) / 0.4;
+  };
+  double best_x = start.x;
+  for (double x = start.x; x <= goal.x; x += 1e-5) {
+    if (risk_via(x) < risk_via(best_x)) best_x = x;
+  }
+  const double optimum = risk_via(best_x);
+  EXPECT_LT(r.metrics.risk, 1.015 * optimum);
+  EXPECT_GT(r.metrics.risk, 0.99 * optimum);
+  double crossing = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k + 1 < r.path.points.size(); ++k) {
+    const Vec2 a = r.path.points[k];
+    const Vec2 b = r.path.points[k + 1];
+    if (a.y < 0.5 && b.y >= 0.5) {
+      crossing = a.x + (b.x - a.x) * (0.5 - a.y) / (b.y - a.y);
+      break;
+    }
+  }
+  EXPECT_NEAR(crossing, best_x, 4.0 / n);
+}
+
+TEST(ScreenedPotential, RiskWithinTwoPercentOfTheExactReferenceOnGradedMaps) {
+  // The bound: 1.02 on these 96^2 graded maps with holes (measured 1.00-1.01; the issue's
+  // median target).
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const int n = 96;
+    const FitnessMap p = graded_with_holes(n, seed);
+    const GridGeometry& g = p.geometry();
+    const CellIndex s{n / 16, n / 16};
+    const CellIndex t{n - 1 - n / 16, n - 1 - n / 16};
+    PlanOptions options;
+    options.potential = risk_options();
+    const PlanResult r = plan(p, g.cell_center(s), g.cell_center(t), options);
+    ASSERT_TRUE(r.path.reached_goal);
+    const baselines::GridPath ref = baselines::least_risk(p, s, t);
+    EXPECT_LT(r.metrics.risk, 1.02 * ref.cost) << "seed " << seed;
+    EXPECT_GT(r.metrics.min_fitness, 0.0);
+  }
+}
+
+TEST(ScreenedPotential, UnderflowTrapStaysFiniteAndMonotone) {
+  // A winding comb of P = 0.02: the least risk to the far end is about 20000 cells' worth, so
+  // u = exp(-v / eps) there is about exp(-5700), far below the smallest double.
+  const FitnessMap p = comb_map(99, 40, 0.02);
+  const CellIndex goal{1, 1};
+  const CellIndex far{97, 38};
+  const Potential pot = solve_screened_potential(p, goal, risk_options());
+  ASSERT_TRUE(std::isfinite(pot.v[far]));
+  EXPECT_GT(pot.v[far] / p.geometry().resolution, 3.5 * 745.0);  // u(far) < 1e-323
+  EXPECT_EQ(local_minima(p, pot), 0u);
+  const PolicyField policy(pot);
+  const TracedPath path =
+      trace_path(pot, policy, p.geometry().cell_center(far), p.geometry().cell_center(goal));
+  ASSERT_TRUE(path.reached_goal);
+  const PathMetrics m = evaluate_path(p, path.points);
+  EXPECT_GT(m.min_fitness, 0.0);
+  const baselines::GridPath ref = baselines::least_risk(p, far, goal);
+  EXPECT_LT(m.risk, 1.05 * ref.cost);
+}
+
+TEST(ScreenedPotential, RefusesOptionsThatMakeNoSense) {
+  const FitnessMap p = testing::uniform_map(8, 8);
+  PotentialOptions o = risk_options();
+  o.gamma = 2.0;
+  EXPECT_THROW(
+      {
+        try {
+          solve_potential(p, {1, 1}, {6, 6}, o);
+        } catch (const Error& e) {
+          EXPECT_EQ(e.code(), ErrorCode::kUsage);
+          throw;
+        }
+      },
+      Error);
+  o = risk_options();
+  o.setting = HpfSetting::kBiharmonic;
+  EXPECT_THROW(solve_screened_potential(p, {6, 6}, o), Error);
+  o = risk_options(-1.0);
+  EXPECT_THROW(solve_screened_potential(p, {6, 6}, o), Error);
+}
+
+TEST(ScreenedPotential, HarmonicSolveDispatchesAndPlanStartsTakesManyStarts) {
+  FitnessMap p = testing::obstacle_map(32, 24, 5, 0.2);
+  p(1, 1) = p(30, 22) = p(16, 12) = 1.0;
+  const Potential a = solve_potential(p, {1, 1}, {30, 22}, risk_options());
+  EXPECT_EQ(a.report.solver, "screened-lse");
+  EXPECT_EQ((a.v[CellIndex{30, 22}]), 0.0);
+  PlanOptions options;
+  options.potential = risk_options();
+  const std::vector<Vec2> starts{p.geometry().cell_center({1, 1}),
+                                 p.geometry().cell_center({16, 12})};
+  const MultiPlanResult m = plan_starts(p, starts, p.geometry().cell_center({30, 22}), options);
+  ASSERT_EQ(m.paths.size(), 2u);
+  for (const TracedPath& path : m.paths) EXPECT_TRUE(path.reached_goal);
+}
+
+TEST(ScreenedPotential, VolumeHasNoLocalMinimumAndPlansThroughObstacles) {
+  FitnessVolume p = testing::obstacle_volume(14, 12, 10, 3, 0.25);
+  const VoxelIndex goal{12, 10, 8};
+  p[goal] = 1.0;
+  p[VoxelIndex{1, 1, 1}] = 1.0;
+  const VolumePotential pot = solve_screened_potential(p, goal, risk_options());
+  const VolumeGeometry& g = p.geometry();
+  std::size_t bad = 0;
+  for (int k = 0; k < g.nz; ++k) {
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const CellState s = pot.state(i, j, k);
+        if (!is_admissible(s) || s == CellState::kSink) continue;
+        bool lower = false;
+        const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        for (const auto& o : d) {
+          const VoxelIndex nb{i + o[0], j + o[1], k + o[2]};
+          if (g.contains(nb) && is_admissible(pot.state[nb]) && pot.v[nb] < pot.v(i, j, k))
+            lower = true;
+        }
+        if (!lower) ++bad;
+      }
+    }
+  }
+  EXPECT_EQ(bad, 0u);
+  // Every sampled admissible voxel reaches the goal on the one field, never through P = 0.
+  const VolumePolicy policy(pot);
+  std::size_t planned = 0;
+  for (int k = 0; k < g.nz; k += 2) {
+    for (int j = 0; j < g.ny; j += 2) {
+      for (int i = 0; i < g.nx; i += 2) {
+        if (!is_admissible(pot.state(i, j, k)) || VoxelIndex{i, j, k} == goal) continue;
+        const VolumePath path =
+            trace_path(pot, policy, g.voxel_center({i, j, k}), g.voxel_center(goal));
+        ASSERT_TRUE(path.reached_goal);
+        const PathMetrics m = evaluate_path(p, path.points);
+        EXPECT_TRUE(std::isfinite(m.risk));
+        EXPECT_GT(m.min_fitness, 0.0);
+        ++planned;
+      }
+    }
+  }
+  // And through the volume planner, the objective given as an option.
+  PlanOptions options;
+  options.potential = risk_options();
+  const VolumePlanResult r = plan(p, g.voxel_center({1, 1, 1}), g.voxel_center(goal), options);
+  EXPECT_TRUE(r.path.reached_goal);
+  EXPECT_EQ(r.potential.report.solver, "screened-lse");
+  EXPECT_GT(r.metrics.min_fitness, 0.0);
+  EXPECT_GT(planned, 10u);
+}
+
+}  // namespace
+}  // namespace ghpf

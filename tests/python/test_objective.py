@@ -1,0 +1,45 @@
+# SPDX-License-Identifier: Apache-2.0
+# objective= on solve/plan: the risk objective (screened field, V in metres of risk to the goal).
+import numpy as np
+import pytest
+
+import ghpf
+
+
+def graded(ny=24, nx=36, seed=5):
+    """P in [0.1, 1] with a wall and a gap."""
+    p = 0.1 + 0.9 * np.random.default_rng(seed).random((ny, nx))
+    p[3:, nx // 2] = 0.0
+    return p
+
+
+def test_risk_objective_plans_and_v_is_risk_to_the_goal():
+    p = graded()
+    s, g = (2.5, 3.5), (33.5, 20.5)
+    r = ghpf.plan(p, s, g, objective="risk")
+    assert r.report.solver == "screened-lse"
+    v = np.asarray(r.potential)
+    assert v[20, 33] == 0.0  # the goal cell
+    assert np.all(np.isfinite(v))
+    # V is metres of risk, not [0, 1]: at the start about the path's risk.
+    assert 0.8 * r.metrics.risk < v[3, 2] < 1.3 * r.metrics.risk
+    assert r.metrics.min_fitness > 0.0
+    harmonic = ghpf.plan(p, s, g)
+    assert r.metrics.risk < harmonic.metrics.risk  # the test could fail: the objectives differ
+
+
+def test_risk_solve_is_start_free():
+    p = graded()
+    v = ghpf.solve(p, None, (33.5, 20.5), objective="risk", epsilon=3.0)
+    t = ghpf.trace(v, (2.5, 20.5), (33.5, 20.5))
+    assert t.reached_goal
+
+
+def test_risk_objective_refuses_what_it_does_not_take():
+    p = graded()
+    with pytest.raises(ghpf.UsageError, match="gamma must stay 1"):
+        ghpf.plan(p, (2.5, 3.5), (33.5, 20.5), objective="risk", gamma=2.0)
+    with pytest.raises(ghpf.UsageError, match="objective: unknown"):
+        ghpf.plan(p, (2.5, 3.5), (33.5, 20.5), objective="fast")
+    with pytest.raises(ghpf.UsageError, match="epsilon"):
+        ghpf.plan(p, (2.5, 3.5), (33.5, 20.5), epsilon=3.0)

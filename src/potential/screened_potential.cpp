@@ -146,6 +146,65 @@ double lse_update(const Axes& ax, std::size_t c, const std::vector<double>& v, d
   return log_diag + m - eps * std::log(sum);
 }
 
+// Whether cell c has a face neighbour (positive conductance) with a strictly lower v.
+bool has_lower_neighbour(const Axes& ax, std::size_t c, const std::vector<double>& v) {
+  for (int axis = 0; axis < ax.count; ++axis) {
+    const std::size_t st = ax.stride[axis];
+    if (face_below(ax, axis, c) > 0.0 && v[c - st] < v[c]) return true;
+    if (ax.face[axis][c] > 0.0 && v[c + st] < v[c]) return true;
+  }
+  return false;
+}
+
+double log_diag_of(const Axes& ax, std::size_t c, double r, double eps) {
+  double s = r;
+  for (int axis = 0; axis < ax.count; ++axis) s += face_below(ax, axis, c) + ax.face[axis][c];
+  return eps * std::log(s);
+}
+
+// Gauss-Seidel updates of the cells left without a lower neighbour, and of the neighbours an
+// update leaves without one, until none is left: a partly converged iterate need not obey the
+// maximum principle (the sweeps are not monotone from the first pass), but every single update
+// does, with a margin of eps ln(1 + r / S_c) (at least 0.07 cells at eps = 3.5 h): v_c =
+// T(v)_c > min_n v_n. Returns the updates made; stops after `budget` of them.
+std::size_t repair_minima(const Axes& ax, std::vector<double>& v,
+                          const std::vector<std::uint8_t>& is_goal, double eps, double r,
+                          std::size_t budget) {
+  std::vector<std::size_t> queue;
+  std::vector<std::uint8_t> queued(ax.n, 0);
+  for (std::size_t c = 0; c < ax.n; ++c) {
+    if (!is_goal[c] && std::isfinite(v[c]) && !has_lower_neighbour(ax, c, v)) {
+      queue.push_back(c);
+      queued[c] = 1;
+    }
+  }
+  std::size_t updates = 0;
+  while (!queue.empty() && updates < budget) {
+    const std::size_t c = queue.back();
+    queue.pop_back();
+    queued[c] = 0;
+    if (has_lower_neighbour(ax, c, v)) continue;
+    v[c] = lse_update(ax, c, v, log_diag_of(ax, c, r, eps), eps);
+    ++updates;
+    for (int axis = 0; axis < ax.count; ++axis) {
+      const std::size_t st = ax.stride[axis];
+      for (int side = 0; side < 2; ++side) {
+        const double sigma = side == 0 ? face_below(ax, axis, c) : ax.face[axis][c];
+        if (!(sigma > 0.0)) continue;
+        const std::size_t d = side == 0 ? c - st : c + st;
+        if (is_goal[d] || queued[d] || has_lower_neighbour(ax, d, v)) continue;
+        queue.push_back(d);
+        queued[d] = 1;
+      }
+    }
+    if (!queued[c] && !has_lower_neighbour(ax, c, v)) {  // rounding: try it again later
+      queue.push_back(c);
+      queued[c] = 1;
+    }
+  }
+  return updates;
+}
+
 void check_stop(const SolveControl& control) {
   if (control.stop.stop_requested()) {
     throw Error(ErrorCode::kCancelled, "screened solve: cancelled");
@@ -235,6 +294,7 @@ ScreenedField solve_screened(const StencilSystem& faces, std::span<const std::si
     if (change <= options.tolerance_cells) break;
   }
   out.converged = out.last_change <= options.tolerance_cells;
+  out.repairs = repair_minima(ax, v, is_goal, eps, r, 64 * (order.size() + 1));
   if (order.empty()) {
     out.last_change = 0.0;
     out.converged = true;

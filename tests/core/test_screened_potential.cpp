@@ -19,6 +19,7 @@
 #include "ghpf/planner.hpp"
 #include "ghpf/policy.hpp"
 #include "ghpf/potential/screened_potential.hpp"
+#include "ghpf/stencil.hpp"
 #include "ghpf/volume_planner.hpp"
 #include "problems.hpp"
 #include "volumes.hpp"
@@ -136,6 +137,39 @@ TEST(ScreenedPotential, NoLocalMinimumOnRandomMaps) {
     }
     EXPECT_EQ(excluded, pot.excluded_cells);
   }
+}
+
+TEST(ScreenedPotential, KernelKeepsTheMaximumPrincipleAfterAnyNumberOfSweeps) {
+  // Sweeps from the first pass are not monotone: on these steep noise maps with walls they
+  // leave a few cells without a lower neighbour (measured: 2-24 per field), which the repair
+  // updates must give one back; without the repair this test fails.
+  std::size_t repairs = 0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const int n = 64;
+    FitnessMap p = testing::uniform_map(n, n);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (double& v : p.storage()) {
+      const double r = u(rng);
+      v = r < 0.2 ? 0.0 : 0.02 + 0.98 * u(rng) * u(rng);
+    }
+    p(1, 1) = 1.0;
+    const FaceConductances f = face_conductances(conductivity(p, 2.0, 0.0));
+    StencilSystem sys;
+    sys.nx = n;
+    sys.ny = n;
+    sys.east = f.east;
+    sys.north = f.north;
+    const std::size_t goals[1] = {p.geometry().index(1, 1)};
+    for (const int sweeps : {0, 1, 4, 16}) {
+      ScreenedOptions o;
+      o.max_sweeps = sweeps;
+      const ScreenedField field = solve_screened(sys, goals, o);
+      EXPECT_EQ(count_local_minima(sys, field.v, goals), 0u) << "seed " << seed;
+      repairs += field.repairs;
+    }
+  }
+  EXPECT_GT(repairs, 0u);
 }
 
 TEST(ScreenedPotential, EveryAdmissibleCellReachesTheGoalOnRandomCombAndNoiseMaps) {

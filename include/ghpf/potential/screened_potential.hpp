@@ -41,6 +41,9 @@ struct ScreenedField {
   double last_change = 0.0;  ///< the largest change of v in the last sweep, cells
   bool converged = false;    ///< last_change <= tolerance_cells
   std::size_t reached = 0;   ///< cells with a finite v, goals included
+  /// Single-cell updates after the sweeps that gave back a lower neighbour to cells a partly
+  /// converged iterate had left without one (the discrete maximum principle).
+  std::size_t repairs = 0;
 };
 
 /// Solves u - eps^2 div(sigma grad u) = 0, u = 1 at the goals, zero flux through faces of zero
@@ -52,7 +55,9 @@ struct ScreenedField {
 /// a soft-min Bellman equation (Todorov's linearly solvable MDP). First pass: Dijkstra order from
 /// the goals, each cell solving its equation with the accepted neighbours known and the others
 /// extrapolated linearly; then log-sum-exp Gauss-Seidel sweeps in memory order, forwards and
-/// backwards in turn. O(N log N) + O(N) per sweep.
+/// backwards in turn, and last single-cell updates wherever a cell has no lower neighbour
+/// (count_local_minima is 0 on return unless that ran out of its budget). O(N log N) + O(N) per
+/// sweep.
 /// Every sweep is exactly a linear Gauss-Seidel sweep on u, written in logs. Error(kCancelled)
 /// if control.stop is requested; kUsage for eps <= 0.
 ScreenedField solve_screened(const StencilSystem& faces, std::span<const std::size_t> goals,

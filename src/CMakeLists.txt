@@ -20,6 +20,7 @@ add_library(ghpf_core
   potential/potential.cpp
   potential/hpf_setting.cpp
   potential/setting_potential.cpp
+  potential/screened_potential.cpp
   potential/biharmonic.cpp
   potential/drift_field.cpp
   potential/drift_resample.cpp
@@ -41,6 +42,7 @@ add_library(ghpf_core
   baselines/dstar_lite.cpp
   baselines/fast_marching.cpp
   baselines/geodesic.cpp
+  baselines/least_risk.cpp
   baselines/comparison.cpp
 )
 add_library(ghpf::core ALIAS ghpf_core)

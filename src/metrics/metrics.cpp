@@ -27,11 +27,26 @@ double turning_angle(const Vec3& d0, const Vec3& d1) {
   return std::atan2(norm(cross(d0, d1)), dot(d0, d1));
 }
 
-// Adds one segment between grid points a and b to m: the exact integral of 1/P ds (P is
-// constant per cell, so the segment is cut where it crosses a cell boundary), its length and the
-// smallest P it crosses.
+// Adds one segment between grid points a and b to m: the exact integral of 1/P ds, its length
+// and the smallest P it crosses.
 template <int D>
 void add_segment(const Fitness<D>& p, const Vec<D>& a, const Vec<D>& b, PathMetrics& m) {
+  const double length = norm(b - a) * p.geometry().resolution;
+  for (const SegmentPiece<D>& piece : segment_pieces(a, b)) {
+    const double len = piece.fraction * length;
+    if (len <= 0.0) continue;
+    const double pv = fitness_at(p, piece.mid);
+    m.min_fitness = std::min(m.min_fitness, pv);
+    m.risk += pv > 0.0 ? len / pv : std::numeric_limits<double>::infinity();
+  }
+  m.length += length;
+}
+
+}  // namespace
+
+template <int D>
+std::vector<SegmentPiece<D>> segment_pieces(const Vec<D>& a, const Vec<D>& b) {
+  // P is constant per cell, so the segment is cut where it crosses a cell boundary.
   std::vector<double> cuts{0.0, 1.0};
   const Vec<D> d = b - a;
   for (int axis = 0; axis < D; ++axis) {
@@ -44,24 +59,14 @@ void add_segment(const Fitness<D>& p, const Vec<D>& a, const Vec<D>& b, PathMetr
     }
   }
   std::sort(cuts.begin(), cuts.end());
-  const double length = norm(d) * p.geometry().resolution;
+  std::vector<SegmentPiece<D>> pieces;
+  pieces.reserve(cuts.size() - 1);
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-    const double piece = (cuts[k + 1] - cuts[k]) * length;
-    if (piece <= 0.0) continue;
-    const double pv = fitness_at(p, a + (0.5 * (cuts[k] + cuts[k + 1])) * d);
-    m.min_fitness = std::min(m.min_fitness, pv);
-    m.risk += pv > 0.0 ? piece / pv : std::numeric_limits<double>::infinity();
+    const double fraction = cuts[k + 1] - cuts[k];
+    if (fraction <= 0.0) continue;
+    pieces.push_back({a + (0.5 * (cuts[k] + cuts[k + 1])) * d, fraction});
   }
-  m.length += length;
-}
-
-}  // namespace
-
-template <int D>
-SegmentRisk segment_risk(const Fitness<D>& p, const Vec<D>& a, const Vec<D>& b) {
-  PathMetrics m;
-  add_segment(p, a, b, m);
-  return {m.risk, m.length, m.min_fitness};
+  return pieces;
 }
 
 template <int D>
@@ -92,8 +97,8 @@ PathMetrics evaluate_path(const Fitness<D>& p,
   return m;
 }
 
-template SegmentRisk segment_risk<2>(const Fitness<2>&, const Vec<2>&, const Vec<2>&);
-template SegmentRisk segment_risk<3>(const Fitness<3>&, const Vec<3>&, const Vec<3>&);
+template std::vector<SegmentPiece<2>> segment_pieces<2>(const Vec<2>&, const Vec<2>&);
+template std::vector<SegmentPiece<3>> segment_pieces<3>(const Vec<3>&, const Vec<3>&);
 template PathMetrics evaluate_path<2>(const Fitness<2>&, std::span<const Vec<2>>);
 template PathMetrics evaluate_path<3>(const Fitness<3>&, std::span<const Vec<3>>);
 

@@ -97,7 +97,8 @@ BasicMultiPlanResult<D> plan_starts(const Fitness<D>& p,
                                     std::span<const std::type_identity_t<Vec<D>>> starts,
                                     const Vec<D>& goal, const PlanOptions& options,
                                     const SolveControl& control) {
-  if (options.potential.setting == HpfSetting::kNeumann) {
+  if (options.potential.setting == HpfSetting::kNeumann &&
+      options.potential.objective != Objective::kRisk) {
     throw Error(ErrorCode::kUsage,
                 "the neumann setting's source is the start, so many starts need one solve each; "
                 "choose a start-free setting (neumann-inflow, dirichlet, biharmonic)");
@@ -132,7 +133,10 @@ template <int D>
 BasicPlanResult<D> plan(const Fitness<D>& p, const Vec<D>& start, const Vec<D>& goal,
                         const PlanOptions& options, const SolveControl& control) {
   check_trace_options(options.trace);
-  if (options.potential.setting != HpfSetting::kNeumann) {
+  // The start-free fields (the settings other than neumann, and the risk objective) are solved
+  // towards the goal and traced from the start.
+  if (options.potential.setting != HpfSetting::kNeumann ||
+      options.potential.objective == Objective::kRisk) {
     BasicMultiPlanResult<D> m =
         plan_starts(p, std::span<const Vec<D>>(&start, 1), goal, options, control);
     BasicPlanResult<D> r;

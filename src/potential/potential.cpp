@@ -9,6 +9,7 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/grid/validate.hpp"
+#include "ghpf/potential/screened_potential.hpp"
 #include "potential/potential_detail.hpp"
 
 namespace ghpf {
@@ -112,6 +113,10 @@ void require_converged(const SolveReport& report, const PotentialOptions& option
 }
 
 }  // namespace detail
+
+std::string_view objective_name(Objective objective) {
+  return objective == Objective::kRisk ? "risk" : "harmonic";
+}
 
 template <int D>
 Fitness<D> conductivity(const Fitness<D>& p, double gamma, double floor) {
@@ -227,6 +232,14 @@ BasicPotential<D> solve_potential(const Fitness<D>& p_in, Index<D> start, Index<
                                   const PotentialOptions& options, const SolveControl& control,
                                   const std::type_identity_t<Field<double, D>>* warm_start) {
   validate_fitness(p_in);
+  if (options.objective == Objective::kRisk) {
+    // The screened field needs no start: it is solved towards the goal, and the start is
+    // checked as the harmonic solve checks it (outside, forbidden, equal, cut off).
+    check_risk_options(options);
+    BasicPotential<D> probe;
+    classify_cells(p_in, start, goal, probe);
+    return solve_screened_potential(p_in, goal, options, control);
+  }
   detail::check_conductivity_options(options.gamma, options.floor);
   if (options.setting != HpfSetting::kNeumann) {
     std::string msg = "solve_potential solves the neumann setting; ";

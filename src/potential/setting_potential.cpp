@@ -8,6 +8,7 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/grid/validate.hpp"
+#include "ghpf/potential/screened_potential.hpp"
 #include "potential/biharmonic.hpp"
 #include "potential/potential_detail.hpp"
 
@@ -93,6 +94,9 @@ BasicPotential<D> solve_goal_potential(const Fitness<D>& p_in, Index<D> goal,
                                        const PotentialOptions& options,
                                        const SolveControl& control) {
   validate_fitness(p_in);
+  if (options.objective == Objective::kRisk) {
+    return solve_screened_potential(p_in, goal, options, control);
+  }
   if (options.setting == HpfSetting::kNeumann) {
     throw Error(ErrorCode::kUsage,
                 "the neumann setting needs a start (its source): use solve_potential");

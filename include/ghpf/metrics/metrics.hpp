@@ -4,6 +4,7 @@
 
 #include <span>
 #include <type_traits>
+#include <vector>
 
 #include "ghpf/grid/grid.hpp"
 
@@ -25,15 +26,19 @@ struct PathMetrics {
 template <int D>
 PathMetrics evaluate_path(const Fitness<D>& p, std::span<const std::type_identity_t<Vec<D>>> path);
 
-/// The exact integral of 1/P ds along one straight segment between grid points a and b
-/// (continuous grid coordinates), in metres, with the smallest P it crosses: the evaluator's
-/// own rule, for planners that score candidate segments (inf through P = 0 or outside).
-struct SegmentRisk {
-  double risk = 0.0;
-  double length = 0.0;
-  double min_fitness = 1.0;
-};
+/// One piece of a straight segment inside one cell: `mid` is the piece's midpoint (grid
+/// coordinates, it names the cell) and `fraction` its share of the segment's length.
 template <int D>
-SegmentRisk segment_risk(const Fitness<D>& p, const Vec<D>& a, const Vec<D>& b);
+struct SegmentPiece {
+  Vec<D> mid;
+  double fraction = 0.0;
+};
+
+/// The segment a -> b (grid coordinates) cut where it crosses a cell boundary, in order; pieces
+/// of zero length (a crossing exactly through a corner) are dropped. With P constant per cell,
+/// the sum of fraction x length / P over the pieces is the exact risk integral of eq. (5):
+/// evaluate_path and the least-risk reference (baselines/least_risk.hpp) both score by it.
+template <int D>
+std::vector<SegmentPiece<D>> segment_pieces(const Vec<D>& a, const Vec<D>& b);
 
 }  // namespace ghpf

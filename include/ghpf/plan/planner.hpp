@@ -64,8 +64,8 @@ Index<D> locate(const Geometry<D>& geometry, const Vec<D>& point, const char* wh
 void check_trace_options(const TraceOptions& options);
 
 /// Plans from world points (metres): solve eq. (10), trace eq. (11), score (eq. 5). With a
-/// start-free options.potential.setting, solves that setting towards the goal instead
-/// (solve_goal_potential) and traces from the start the same way. Every option applies in 2D
+/// start-free options.potential.setting, or objective kRisk, solves that field towards the goal
+/// instead (solve_goal_potential) and traces from the start the same way. Every option applies in 2D
 /// and 3D alike, except the biharmonic setting, which a volume refuses (Error(kUsage)).
 template <int D>
 BasicPlanResult<D> plan(const Fitness<D>& p, const Vec<D>& start, const Vec<D>& goal,
@@ -89,11 +89,11 @@ struct BasicMultiPlanResult {
 using MultiPlanResult = BasicMultiPlanResult<2>;
 using VolumeMultiPlanResult = BasicMultiPlanResult<3>;
 
-/// Solves a start-free setting (options.potential.setting other than kNeumann) once and traces
-/// one path per start (world metres; none is fine: the field and policy only). Starts are
-/// checked with check_path_start, named "start K" (K from 1; "start" when there is one). kNeumann
-/// is Error(kUsage): its source is the start, so it needs one solve per start (call plan() for
-/// each).
+/// Solves a start-free field (options.potential.setting other than kNeumann, or objective kRisk)
+/// once and traces one path per start (world metres; none is fine: the field and policy only).
+/// Starts are checked with check_path_start, named "start K" (K from 1; "start" when there is
+/// one). kNeumann with objective kHarmonic is Error(kUsage): its source is the start, so it
+/// needs one solve per start (call plan() for each).
 template <int D>
 BasicMultiPlanResult<D> plan_starts(const Fitness<D>& p,
                                     std::span<const std::type_identity_t<Vec<D>>> starts,

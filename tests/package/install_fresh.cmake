@@ -8,7 +8,7 @@ execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install ${BUILD_DIR} --prefix ${PREFIX} failed (${rc})")
 endif()
-foreach(file include/ghpf/planner.hpp ${LIBDIR}/cmake/ghpf/ghpfConfig.cmake
+foreach(file include/ghpf/plan/planner.hpp ${LIBDIR}/cmake/ghpf/ghpfConfig.cmake
              ${LIBDIR}/cmake/ghpf/ghpfConfigVersion.cmake ${LIBDIR}/pkgconfig/ghpf.pc)
   if(NOT EXISTS "${PREFIX}/${file}")
     message(FATAL_ERROR "cmake --install did not write ${PREFIX}/${file}")

@@ -14,6 +14,7 @@ add_executable(ghpf
   compare_command.cpp
   compare_report.cpp
   drift_plan.cpp
+  file_guard.cpp
   interrupt.cpp
   map_blur.cpp
   map_combine.cpp

@@ -52,8 +52,10 @@ int BenchCommand::run(std::stop_token stop) const {
   for (const auto& suite : suites_) {
     if (!suite->selected()) continue;
     const BenchCommonArgs& common = suite->common();
-    if (!common.jsonl_file.empty())
+    if (!common.jsonl_file.empty()) {
       check_output_file(common.jsonl_file, "--jsonl", {".jsonl", ".ndjson"});
+      check_no_overwrite(suite->inputs(), {{"--jsonl", common.jsonl_file}});
+    }
     suite->check();
     std::vector<BenchRecord> records;
     suite->run(

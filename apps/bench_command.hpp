@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_records.hpp"
+#include "file_guard.hpp"
 
 namespace ghpf::cli {
 
@@ -39,6 +40,8 @@ class BenchSuite {
   virtual const BenchCommonArgs& common() const = 0;
   /// Usage errors, before any work.
   virtual void check() const = 0;
+  /// The files it reads (map, scenario), which --jsonl must not overwrite.
+  virtual std::vector<NamedFile> inputs() const = 0;
   /// What the ratios of its records are taken against, for the summary's footnote.
   virtual std::string reference() const = 0;
   /// Plans the problems, handing each one's records to `sink` as it finishes.

@@ -58,6 +58,9 @@ class MovingAiSuite final : public BenchSuite {
 
   bool selected() const override { return command_->parsed(); }
   const BenchCommonArgs& common() const override { return args_.common; }
+  std::vector<NamedFile> inputs() const override {
+    return {{"MAP", args_.map}, {"SCEN", args_.scen}};
+  }
   void check() const override {}
   std::string reference() const override { return "the least-risk path of A*, D* Lite and FMM"; }
 
@@ -67,10 +70,11 @@ class MovingAiSuite final : public BenchSuite {
     const GridGeometry& g = binary.geometry();
     for (const io::ScenarioEntry& e : problems) {
       if (e.width != g.nx || e.height != g.ny) {
-        throw Error(ErrorCode::kInvalidProblem,
-                    "'" + args_.scen + "' is for a " + std::to_string(e.width) + " x " +
-                        std::to_string(e.height) + " map, but '" + args_.map + "' is " +
-                        std::to_string(g.nx) + " x " + std::to_string(g.ny));
+        // The scenario file does not belong to this map: a file mismatch (exit 4), as in plan.
+        throw Error(ErrorCode::kFormat, "'" + args_.scen + "' is for a " + std::to_string(e.width) +
+                                            " x " + std::to_string(e.height) + " map, but '" +
+                                            args_.map + "' is " + std::to_string(g.nx) + " x " +
+                                            std::to_string(g.ny));
       }
     }
     const FitnessMap p = blur_binary_map(binary, args_.blur);

@@ -107,6 +107,9 @@ class MovingAi3dSuite final : public BenchSuite {
 
   bool selected() const override { return command_->parsed(); }
   const BenchCommonArgs& common() const override { return args_.common; }
+  std::vector<NamedFile> inputs() const override {
+    return {{"MAP", args_.map}, {"SCEN", args_.scen}};
+  }
   void check() const override {
     // Volumes solve with P as it is (volume_potential.hpp); refuse rather than ignore --gamma.
     if (args_.gamma != 1.0) {

@@ -5,15 +5,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "ghpf/printable.hpp"
+
 namespace ghpf::cli {
 namespace {
 
 // Scripts grep the error line, so a multi-line library message must not split it.
 std::string one_line(std::string_view message) {
-  std::string line(message);
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
+  // Escaped and capped too: a message may quote bytes of a hostile file or argument.
+  std::string line = printable(message, kMessageBytes);
   while (!line.empty() && line.back() == ' ') line.pop_back();
   return line;
 }

@@ -6,12 +6,45 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <string>
 #include <system_error>
 
 #include "ghpf/error.hpp"
+#include "ghpf/printable.hpp"
 
 namespace ghpf::cli {
+
+const CLI::Validator kCount(
+    [](const std::string& text) {
+      long long value = -1;
+      const std::string_view t = trim(text);
+      const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+      const bool ok = ec == std::errc() && end == t.data() + t.size() && value >= 0 &&
+                      value <= std::numeric_limits<int>::max();
+      return ok ? std::string()
+                : "must be a whole number from 0 to " +
+                      std::to_string(std::numeric_limits<int>::max()) + ", got '" +
+                      printable(text, kEchoBytes) + "'";
+    },
+    "COUNT");
+
+const CLI::Validator kNonNegative(
+    [](const std::string& text) {
+      double value = -1.0;
+      const bool ok =
+          CLI::detail::lexical_cast(text, value) && value >= 0.0 && std::isfinite(value);
+      return ok ? std::string()
+                : "must be a number >= 0, got '" + printable(text, kEchoBytes) + "'";
+    },
+    "NONNEGATIVE");
+
+const CLI::Validator kNotEmpty(
+    [](const std::string& text) {
+      return trim(text).empty() ? std::string("must not be empty") : std::string();
+    },
+    "NOT EMPTY");
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);

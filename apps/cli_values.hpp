@@ -7,10 +7,23 @@
 #include <string>
 #include <string_view>
 
+#include <CLI/CLI.hpp>
+
 #include "ghpf/grid.hpp"
 #include "ghpf/volume.hpp"
 
 namespace ghpf::cli {
+
+/// A whole number from 0 to 2147483647 (what an `int` option holds). CLI11's own checks print
+/// "not in range 0 to 1.79769e+308" and, past the int range, "Could not convert"; this says
+/// "must be a whole number from 0 to 2147483647, got '-3'".
+extern const CLI::Validator kCount;
+
+/// A finite number >= 0, said as plainly ("must be a number >= 0, got '-1'").
+extern const CLI::Validator kNonNegative;
+
+/// Refuses an empty value (`--drift ""` would otherwise read as the option not given).
+extern const CLI::Validator kNotEmpty;
 
 /// `s` without leading and trailing white space.
 std::string_view trim(std::string_view s);

@@ -8,6 +8,7 @@
 
 #include "cli_values.hpp"
 #include "compare_report.hpp"
+#include "file_guard.hpp"
 #include "ghpf/baselines/comparison.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/image.hpp"
@@ -22,10 +23,8 @@ using Json = nlohmann::ordered_json;
 void check_outputs(const CompareArgs& a) {
   if (a.png_file.empty()) return;
   check_output_file(a.png_file, "--png", {".png"});
-  std::error_code ec;
-  if (fs::exists(a.png_file, ec) && fs::equivalent(a.png_file, a.map, ec)) {
-    throw Error(ErrorCode::kUsage, "--png would overwrite the input map '" + a.map + "'");
-  }
+  std::vector<NamedFile> inputs = problem_input_files(a);
+  check_no_overwrite(inputs, {{"--png", a.png_file}});
 }
 
 int block_side(const CompareArgs& a, const GridGeometry& g) {

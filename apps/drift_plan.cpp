@@ -82,6 +82,7 @@ void add_drift_options(CLI::App& cmd, DriftArgs& a) {
   auto* drift = cmd.add_option("--drift", a.spec,
                                "Drift field: D.npy, U.npy,V.npy, D.csv, D.nc, uniform:U,V, "
                                "vortex:ccw|cw[:S], random:SEED[:L]")
+                    ->check(kNotEmpty)
                     ->type_name("SPEC");
   cmd.add_option("--drift-out", a.out_file, "Write the drift used, on the map grid (.npy)")
       ->type_name("D.npy")
@@ -94,7 +95,7 @@ void add_drift_options(CLI::App& cmd, DriftArgs& a) {
       ->type_name("U,V")
       ->needs(drift);
   cmd.add_option("--drift-time", a.time_index, "NetCDF index along the leading (time) dimension")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kCount)
       ->capture_default_str()
       ->type_name("K")
       ->needs(drift);
@@ -129,13 +130,38 @@ void add_drift_options(CLI::App& cmd, DriftArgs& a) {
       ->needs(drift);
 }
 
-std::vector<std::pair<std::string, fs::path>> drift_output_files(const DriftArgs& a) {
-  std::vector<std::pair<std::string, fs::path>> files;
+std::vector<NamedFile> drift_output_files(const DriftArgs& a) {
+  std::vector<NamedFile> files;
   if (!a.out_file.empty()) {
-    files.emplace_back("--drift-out", a.out_file);
-    files.emplace_back("--drift-out (sidecar)", io::sidecar_path(a.out_file));
+    files.push_back({"--drift-out", a.out_file});
+    files.push_back({"--drift-out (sidecar)", io::sidecar_path(a.out_file)});
   }
-  if (!a.profile_file.empty()) files.emplace_back("--drift-profile", a.profile_file);
+  if (!a.profile_file.empty()) files.push_back({"--drift-profile", a.profile_file});
+  return files;
+}
+
+std::vector<NamedFile> drift_input_files(const DriftArgs& a) {
+  std::vector<NamedFile> files;
+  if (!a.given()) return files;
+  const std::string& spec = a.spec;
+  const std::string head = spec.substr(0, spec.find(':'));
+  if (spec.find(':') != std::string::npos &&
+      (head == "uniform" || head == "vortex" || head == "random")) {
+    return files;  // a generator reads nothing
+  }
+  const auto comma = spec.find(',');
+  std::vector<fs::path> named;
+  if (comma == std::string::npos) {
+    named.emplace_back(spec);
+  } else {
+    named.emplace_back(spec.substr(0, comma));
+    named.emplace_back(spec.substr(comma + 1));
+  }
+  for (const fs::path& file : named) {
+    files.push_back({"--drift", file});
+    if (lower_extension(file) == ".npy")
+      files.push_back({"--drift (sidecar)", io::sidecar_path(file)});
+  }
   return files;
 }
 

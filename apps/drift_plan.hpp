@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "file_guard.hpp"
 #include "ghpf/drift_metrics.hpp"
 #include "ghpf/drift_planner.hpp"
 #include "ghpf/io/drift_io.hpp"
@@ -41,7 +42,10 @@ struct DriftArgs {
 void add_drift_options(CLI::App& command, DriftArgs& args);
 
 /// The files the drift options write (with the option naming each), for the collision check.
-std::vector<std::pair<std::string, std::filesystem::path>> drift_output_files(const DriftArgs& a);
+std::vector<NamedFile> drift_output_files(const DriftArgs& a);
+
+/// The files a `--drift` SPEC reads (none for a generator), for the same check.
+std::vector<NamedFile> drift_input_files(const DriftArgs& a);
 
 /// Usage checks before any work: output extensions and folders, --drift-vars, --drift-region,
 /// and a generator's syntax. Returns the load options.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli_values.hpp"
+#include "file_guard.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/image.hpp"
 #include "ghpf/io/map_loader.hpp"
@@ -146,18 +147,14 @@ void add_output_options(CLI::App* command, MapOutput& output) {
 void check_map_output(const std::string& out, const std::vector<std::string>& inputs,
                       const char* option) {
   check_output_file(out, option, {".npy", ".yaml", ".yml", ".pgm", ".png"});
-  std::error_code ec;
-  for (const fs::path& file : io::map_output_files(out)) {
-    for (const std::string& input : inputs) {
-      const bool same =
-          fs::absolute(file, ec).lexically_normal() == fs::absolute(input, ec).lexically_normal() ||
-          (fs::exists(file, ec) && fs::exists(input, ec) && fs::equivalent(file, input, ec));
-      if (same) {
-        throw Error(ErrorCode::kUsage, std::string(option) + " would overwrite the input '" +
-                                           input + "' (writing '" + file.string() + "')");
-      }
-    }
+  std::vector<NamedFile> read;
+  for (const std::string& input : inputs) {
+    // A path (map risk, map show) is read as it is; a map brings its image or sidecar.
+    for (NamedFile& file : map_input_files(input, "")) read.push_back(std::move(file));
   }
+  std::vector<NamedFile> written;
+  for (const fs::path& file : io::map_output_files(out)) written.push_back({option, file});
+  check_no_overwrite(read, written);
 }
 
 void write_map(const MapOutput& output, const maptools::Layer& layer, const std::string& tool,

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_values.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/dem.hpp"
 #include "ghpf/maptools/terrain.hpp"
@@ -40,7 +41,7 @@ class TerrainTool final : public MapTool {
         ->check(kPositiveNumber)
         ->capture_default_str();
     command_->add_option("--s-max", params_.s_max, "Steeper cells are forbidden (P = 0)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(kNonNegative)
         ->capture_default_str();
     command_->add_option("--levels", params_.levels, "Round P to 1/N (0 = exact)")
         ->check(CLI::Range(0, 65535))

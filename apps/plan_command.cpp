@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_values.hpp"
+#include "file_guard.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/image.hpp"
 #include "ghpf/io/npy.hpp"
@@ -38,37 +39,27 @@ double seconds_since(Clock::time_point t0) {
 
 /// Every output file with the option that names it, sidecars included, so that two outputs
 /// can never overwrite each other.
-std::vector<std::pair<std::string, fs::path>> planned_files(const PlanArgs& a) {
-  std::vector<std::pair<std::string, fs::path>> files;
-  if (!a.path_file.empty()) files.emplace_back("--path", a.path_file);
+std::vector<NamedFile> planned_files(const PlanArgs& a) {
+  std::vector<NamedFile> files;
+  if (!a.path_file.empty()) files.push_back({"--path", a.path_file});
   if (!a.potential_file.empty()) {
-    files.emplace_back("--potential", a.potential_file);
-    files.emplace_back("--potential (sidecar)", io::sidecar_path(a.potential_file));
+    files.push_back({"--potential", a.potential_file});
+    files.push_back({"--potential (sidecar)", io::sidecar_path(a.potential_file)});
   }
   if (!a.policy_file.empty()) {
-    files.emplace_back("--policy", a.policy_file);
-    files.emplace_back("--policy (sidecar)", io::sidecar_path(a.policy_file));
+    files.push_back({"--policy", a.policy_file});
+    files.push_back({"--policy (sidecar)", io::sidecar_path(a.policy_file)});
   }
-  if (!a.png_file.empty()) files.emplace_back("--png", a.png_file);
+  if (!a.png_file.empty()) files.push_back({"--png", a.png_file});
   for (auto& file : drift_output_files(a.drift)) files.push_back(std::move(file));
   return files;
 }
 
-void check_distinct(const PlanArgs& a) {
-  const auto files = planned_files(a);
-  std::map<fs::path, std::string> seen;
-  std::error_code ec;
-  for (const auto& [option, file] : files) {
-    const fs::path key = fs::absolute(file, ec).lexically_normal();
-    const auto [it, fresh] = seen.emplace(key, option);
-    if (!fresh) {
-      throw Error(ErrorCode::kUsage,
-                  option + " and " + it->second + " both write '" + file.string() + "'");
-    }
-    if (fs::exists(file, ec) && fs::equivalent(file, a.map, ec)) {
-      throw Error(ErrorCode::kUsage, option + " would overwrite the input map '" + a.map + "'");
-    }
-  }
+std::vector<NamedFile> planned_inputs(const PlanArgs& a) {
+  std::vector<NamedFile> files = problem_input_files(a);
+  if (!a.starts_file.empty()) files.push_back({"--starts", a.starts_file});
+  for (auto& file : drift_input_files(a.drift)) files.push_back(std::move(file));
+  return files;
 }
 
 }  // namespace
@@ -78,7 +69,7 @@ void check_plan_outputs(const PlanArgs& a) {
   if (!a.potential_file.empty()) check_output_file(a.potential_file, "--potential", {".npy"});
   if (!a.policy_file.empty()) check_output_file(a.policy_file, "--policy", {".npy"});
   if (!a.png_file.empty()) check_output_file(a.png_file, "--png", {".png"});
-  check_distinct(a);
+  check_no_overwrite(planned_inputs(a), planned_files(a));
 }
 
 namespace {

@@ -93,10 +93,10 @@ std::pair<Endpoint, Endpoint> from_scenario(const ProblemArgs& a, const GridGeom
   }
   const io::ScenarioEntry& e = entries[static_cast<std::size_t>(a.scen_index)];
   if (e.width != g.nx || e.height != g.ny) {
-    throw Error(ErrorCode::kInvalidProblem, "'" + a.scen + "' is for a " + std::to_string(e.width) +
-                                                " x " + std::to_string(e.height) + " map, but '" +
-                                                a.map + "' is " + std::to_string(g.nx) + " x " +
-                                                std::to_string(g.ny));
+    // A scenario written for another map is the file's mismatch (exit 4), not a bad start.
+    throw Error(ErrorCode::kFormat, "'" + a.scen + "' is for a " + std::to_string(e.width) + " x " +
+                                        std::to_string(e.height) + " map, but '" + a.map + "' is " +
+                                        std::to_string(g.nx) + " x " + std::to_string(g.ny));
   }
   return {at_cell(g, io::scenario_start_cell(e), "start"),
           at_cell(g, io::scenario_goal_cell(e), "goal")};
@@ -151,7 +151,7 @@ void add_problem_options(CLI::App& command, ProblemArgs& args) {
           ->excludes(goal)
           ->excludes(goal_cell);
   command.add_option("--scen-index", args.scen_index, "Problem of --scen, from 0")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kCount)
       ->capture_default_str()
       ->type_name("K")
       ->needs(scen);
@@ -173,7 +173,7 @@ void add_solver_options(CLI::App& command, SolverArgs& args) {
       ->check(kPositive)
       ->capture_default_str();
   command.add_option("--max-iter", args.max_iterations, "Iteration limit; 0 = solver default")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kCount)
       ->capture_default_str()
       ->type_name("N");
 }
@@ -195,6 +195,12 @@ void check_problem_args(const ProblemArgs& a, std::string_view command, bool sta
     require_one(goal, "goal", command);
   }
   map_load_options(a);
+}
+
+std::vector<NamedFile> problem_input_files(const ProblemArgs& a) {
+  std::vector<NamedFile> files = map_input_files(a.map);
+  if (!a.scen.empty()) files.push_back({"--scen", a.scen});
+  return files;
 }
 
 LoadedProblem load_problem(const ProblemArgs& a, bool start_optional) {

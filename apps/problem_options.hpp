@@ -6,9 +6,11 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "file_guard.hpp"
 #include "ghpf/io/map_loader.hpp"
 #include "ghpf/planner.hpp"
 #include "plan_report.hpp"
@@ -54,6 +56,10 @@ io::MapLoadOptions map_load_options(const ProblemArgs& args);
 /// only the goal is required. Error(kUsage).
 void check_problem_args(const ProblemArgs& args, std::string_view command,
                         bool start_optional = false);
+
+/// The files these options read (the map with its image or sidecar, the scenario), for
+/// check_no_overwrite.
+std::vector<NamedFile> problem_input_files(const ProblemArgs& args);
 
 /// The loaded map with the start and goal placed on it.
 struct LoadedProblem {

@@ -90,12 +90,19 @@ std::string shortest(double v) {
   return std::string(buffer, result.ptr);
 }
 
-Json path_entry(const Start& s, const Traced& t, std::size_t index, const std::string& frame) {
+// One entry of ghpf.paths/1 as text: its small keys, then the path's own JSON spliced in, so the
+// document of many paths is never held as one JSON tree (a pose's tree is ~1 KB).
+std::string path_entry(const Start& s, const Traced& t, std::size_t index,
+                       const std::string& frame) {
   Json entry = {{"index", index}, {"start", {{"x", s.point.x}, {"y", s.point.y}}}};
   if (s.line > 0) entry["line"] = s.line;
   entry["reached_goal"] = t.path.reached_goal;
-  entry["path"] = Json::parse(io::path_json(t.path.points, frame));
-  return entry;
+  std::string text = entry.dump();
+  text.pop_back();  // the closing brace
+  text += ",\"path\":";
+  text += io::path_json(t.path.points, frame, -1);
+  text += '}';
+  return text;
 }
 
 void write_paths(const PlanArgs& a, const std::vector<Start>& starts,
@@ -105,21 +112,26 @@ void write_paths(const PlanArgs& a, const std::vector<Start>& starts,
     io::write_path(a.path_file, traced.front().path.points, a.frame_id);
     return;
   }
-  std::ostringstream out;
-  if (lower_extension(a.path_file) == ".csv") {
-    out << "path,x,y\n";
-    for (std::size_t k = 0; k < traced.size(); ++k) {
-      for (const Vec2& q : traced[k].path.points)
-        out << k << ',' << shortest(q.x) << ',' << shortest(q.y) << '\n';
+  // Streamed into the file one path at a time: memory grows with the points, not the starts.
+  const bool csv = lower_extension(a.path_file) == ".csv";
+  io::write_file_atomically(a.path_file, [&](std::ostream& out) {
+    if (csv) {
+      out << "path,x,y\n";
+      for (std::size_t k = 0; k < traced.size(); ++k) {
+        for (const Vec2& q : traced[k].path.points)
+          out << k << ',' << shortest(q.x) << ',' << shortest(q.y) << '\n';
+      }
+      return;
     }
-  } else {
-    Json doc = {{"schema", "ghpf.paths/1"}, {"header", {{"frame_id", a.frame_id}}}};
-    doc["paths"] = Json::array();
-    for (std::size_t k = 0; k < traced.size(); ++k)
-      doc["paths"].push_back(path_entry(starts[k], traced[k], k, a.frame_id));
-    out << doc.dump(1) << '\n';
-  }
-  io::write_file_atomically(a.path_file, out.str());
+    const Json head = {{"schema", "ghpf.paths/1"}, {"header", {{"frame_id", a.frame_id}}}};
+    std::string text = head.dump();
+    text.pop_back();
+    out << text << ",\"paths\":[";
+    for (std::size_t k = 0; k < traced.size(); ++k) {
+      out << (k ? ",\n" : "\n") << path_entry(starts[k], traced[k], k, a.frame_id);
+    }
+    out << "\n]}\n";
+  });
 }
 
 using Written = std::vector<std::pair<std::string, std::string>>;

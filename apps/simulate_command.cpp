@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli_values.hpp"
+#include "file_guard.hpp"
 #include "ghpf/baselines/astar.hpp"
 #include "ghpf/baselines/grid_graph.hpp"
 #include "ghpf/error.hpp"
@@ -26,10 +27,9 @@ constexpr int kOutcomes = 5;
 void check_outputs(const SimulateArgs& a) {
   if (a.png_file.empty()) return;
   check_output_file(a.png_file, "--png", {".png"});
-  std::error_code ec;
-  if (fs::exists(a.png_file, ec) && fs::equivalent(a.png_file, a.map, ec)) {
-    throw Error(ErrorCode::kUsage, "--png would overwrite the input map '" + a.map + "'");
-  }
+  std::vector<NamedFile> inputs = problem_input_files(a);
+  for (auto& file : drift_input_files(a.drift)) inputs.push_back(std::move(file));
+  check_no_overwrite(inputs, {{"--png", a.png_file}});
 }
 
 SimulateOptions simulate_options(const SimulateArgs& a) {
@@ -123,15 +123,15 @@ SimulateCommand::SimulateCommand(CLI::App& app) {
       ->capture_default_str()
       ->type_name("V");
   command_->add_option("--dt", a.dt, "Control step, s; 0 = a quarter cell at --speed")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str()
       ->type_name("S");
   command_->add_option("--kick-size", a.kick_size, "Each kick moves the agent this far, m")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str()
       ->type_name("M");
   command_->add_option("--kick-rate", a.kick_rate, "Mean kicks per --kick-per unit (Poisson)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str()
       ->type_name("R");
   command_->add_option("--kick-per", a.kick_per, "Kick rate per metre travelled or per second")
@@ -146,17 +146,17 @@ SimulateCommand::SimulateCommand(CLI::App& app) {
       ->capture_default_str()
       ->type_name("solid|soft");
   command_->add_option("--time-limit", a.time_limit, "s; 0 = 4 x GHPF path length / speed + 10 s")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str()
       ->type_name("S");
   command_
       ->add_option("--goal-radius", a.goal_radius, "Reached within this distance, m; 0 = a cell")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str()
       ->type_name("M");
   command_
       ->add_option("--lookahead", a.lookahead, "Path trackers aim this far ahead, m; 0 = 2 cells")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str()
       ->type_name("M");
   command_
@@ -170,12 +170,13 @@ SimulateCommand::SimulateCommand(CLI::App& app) {
   auto* drift = command_
                     ->add_option("--drift", a.drift.spec,
                                  "Drift, m/s, as in ghpf plan --drift (a disturbance here)")
+                    ->check(kNotEmpty)
                     ->type_name("SPEC");
   command_->add_option("--drift-vars", a.drift.variables, "NetCDF variables of the drift")
       ->type_name("U,V")
       ->needs(drift);
   command_->add_option("--drift-time", a.drift.time_index, "NetCDF time index")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kCount)
       ->type_name("K")
       ->needs(drift);
   command_->add_option("--drift-region", a.drift.region, "Lon/lat box the map spans, degrees")

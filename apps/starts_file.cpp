@@ -9,6 +9,7 @@
 #include "cli_values.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/atomic_file.hpp"
+#include "ghpf/printable.hpp"
 
 namespace ghpf::cli {
 namespace {
@@ -43,7 +44,7 @@ std::vector<StartLine> read_starts(const std::string& file) {
     try {
       starts.push_back({parse_point(text, "start"), line});
     } catch (const Error&) {
-      const std::string shown(text.substr(0, 60));
+      const std::string shown = printable(text, kEchoBytes);
       throw Error(ErrorCode::kFormat, "--starts " + file + " line " + std::to_string(line) +
                                           ": expected 'x,y' in metres, got '" + shown + "'");
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_values.hpp"
+#include "file_guard.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/image.hpp"
 #include "ghpf/io/movingai3d.hpp"
@@ -67,30 +68,19 @@ void check_outputs(const PlanArgs& a) {
   }
   if (!a.policy_file.empty()) check_output_file(a.policy_file, "--policy", {".vtk", ".npy"});
   if (!a.png_file.empty()) check_output_file(a.png_file, "--png", {".png"});
-  std::vector<std::pair<std::string, fs::path>> files;
-  if (!a.path_file.empty()) files.emplace_back("--path", a.path_file);
+  std::vector<NamedFile> files;
+  if (!a.path_file.empty()) files.push_back({"--path", a.path_file});
   for (const auto& [option, file] :
        {std::pair<std::string, std::string>{"--potential", a.potential_file},
         std::pair<std::string, std::string>{"--policy", a.policy_file}}) {
     if (file.empty()) continue;
-    files.emplace_back(option, file);
+    files.push_back({option, file});
     if (lower_extension(file) == ".npy") {
-      files.emplace_back(option + " (sidecar)", io::sidecar_path(file));
+      files.push_back({option + " (sidecar)", io::sidecar_path(file)});
     }
   }
-  if (!a.png_file.empty()) files.emplace_back("--png", a.png_file);
-  std::map<fs::path, std::string> seen;
-  std::error_code ec;
-  for (const auto& [option, file] : files) {
-    const auto [it, fresh] = seen.emplace(fs::absolute(file, ec).lexically_normal(), option);
-    if (!fresh) {
-      throw Error(ErrorCode::kUsage,
-                  option + " and " + it->second + " both write '" + file.string() + "'");
-    }
-    if (fs::exists(file, ec) && fs::equivalent(file, a.map, ec)) {
-      throw Error(ErrorCode::kUsage, option + " would overwrite the input map '" + a.map + "'");
-    }
-  }
+  if (!a.png_file.empty()) files.push_back({"--png", a.png_file});
+  check_no_overwrite(problem_input_files(a), files);
 }
 
 io::VolumeLoadOptions load_options(const PlanArgs& a) {

@@ -2,10 +2,12 @@
 #include "ghpf/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -95,21 +97,40 @@ void write_file_atomically(const fs::path& path, std::string_view bytes) {
 }
 
 std::string read_file(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    detail::fail(ErrorCode::kIo, path, "cannot read: is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below anyway.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
     const int err = errno;
     detail::fail(ErrorCode::kIo, path, std::string("cannot open: ") + std::strerror(err));
   }
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  // An empty file makes operator<< set failbit on the output without reading anything; only a
-  // failure of the input stream itself is an I/O error.
-  if (in.bad()) detail::fail(ErrorCode::kIo, path, "read failed (I/O error)");
-  return std::move(bytes).str();
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    detail::fail(ErrorCode::kIo, path, std::string("cannot stat: ") + std::strerror(err));
+  }
+  // A device (/dev/zero), pipe or socket has no size to bound the read by: it could go on for
+  // ever. Every reader here needs the whole file, so only regular files are taken.
+  detail::require_regular(path, st.st_mode);
+  const auto size = static_cast<std::uint64_t>(st.st_size);
+  detail::check_file_fits(path, size);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  std::size_t have = 0;
+  while (have < bytes.size()) {
+    const ssize_t n = ::read(fd, bytes.data() + have, bytes.size() - have);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      detail::fail(ErrorCode::kIo, path, std::string("read failed: ") + std::strerror(err));
+    }
+    if (n == 0) break;  // the file shrank while we read it: take what is there
+    have += static_cast<std::size_t>(n);
+  }
+  bytes.resize(have);
+  return bytes;
 }
 
 }  // namespace ghpf::io

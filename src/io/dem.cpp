@@ -62,7 +62,8 @@ Dem read_dem(const fs::path& npy, const std::optional<fs::path>& georef,
     try {
       doc = json::parse(read_file(*georef));
     } catch (const json::parse_error& e) {
-      detail::fail(ErrorCode::kFormat, *georef, std::string("invalid JSON: ") + e.what());
+      detail::fail(ErrorCode::kFormat, *georef,
+                   "invalid JSON: " + detail::json_error_text(e.what()));
     }
     if (!doc.is_object()) detail::fail(ErrorCode::kFormat, *georef, "expected a JSON object");
     const auto shape = doc.find("shape_rows_cols");

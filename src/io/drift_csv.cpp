@@ -63,7 +63,7 @@ DriftSource read_drift_csv(const fs::path& path) {
   if (world == geographic || !col[kU] || !col[kV]) {
     fail_at(ErrorCode::kFormat, path, 1,
             "the header must name x,y (metres) or lon,lat (degrees), and u,v (m/s) columns, got '" +
-                std::string(lines[0]) + "'");
+                printable(lines[0], kEchoBytes) + "'");
   }
   const std::size_t cx = world ? *col[kX] : *col[kLon];
   const std::size_t cy = world ? *col[kY] : *col[kLat];

@@ -24,8 +24,7 @@ const std::vector<std::pair<std::string, std::string>> kComponentNames = {
 class NcFile {
  public:
   explicit NcFile(const fs::path& path) : path_(path) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) fail(ErrorCode::kIo, path, "cannot open: No such file or directory");
+    detail::require_regular_file(path);
     check(nc_open(path.c_str(), NC_NOWRITE, &id_), "cannot open as NetCDF", ErrorCode::kFormat);
   }
   ~NcFile() { nc_close(id_); }

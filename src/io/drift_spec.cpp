@@ -9,6 +9,7 @@
 #include "ghpf/error.hpp"
 #include "ghpf/io/drift_io.hpp"
 #include "ghpf/io/npy.hpp"
+#include "ghpf/printable.hpp"
 #include "text_parse.hpp"
 
 namespace ghpf::io {
@@ -17,12 +18,14 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void bad_spec(std::string_view spec, const std::string& why) {
-  throw Error(ErrorCode::kUsage, "--drift '" + std::string(spec) + "': " + why);
+  throw Error(ErrorCode::kUsage, "--drift '" + printable(spec, kEchoBytes) + "': " + why);
 }
 
 double number(std::string_view spec, std::string_view text, const char* what) {
   const auto v = detail::parse_double(detail::trim(text));
-  if (!v) bad_spec(spec, std::string(what) + " must be a number, got '" + std::string(text) + "'");
+  if (!v)
+    bad_spec(spec,
+             std::string(what) + " must be a number, got '" + printable(text, kEchoBytes) + "'");
   return *v;
 }
 

@@ -93,7 +93,7 @@ std::optional<Placement> read_placement(const fs::path& npy, const std::vector<s
   try {
     doc = json::parse(read_file(file));
   } catch (const json::parse_error& e) {
-    fail(ErrorCode::kFormat, file, std::string("invalid JSON: ") + e.what());
+    fail(ErrorCode::kFormat, file, "invalid JSON: " + detail::json_error_text(e.what()));
   }
   if (!doc.is_object()) fail(ErrorCode::kFormat, file, "expected a JSON object");
   const auto schema = doc.find("schema");

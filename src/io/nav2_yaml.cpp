@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,7 @@ class YamlKeys {
   }
 
   [[noreturn]] void bad_value(const char* key, const YAML::Node& node, const char* expected) const {
-    const std::string shown = node.IsScalar()     ? "'" + node.Scalar() + "'"
+    const std::string shown = node.IsScalar()     ? "'" + printable(node.Scalar(), kEchoBytes) + "'"
                               : node.IsNull()     ? std::string("nothing")
                               : node.IsSequence() ? std::string("a list")
                                                   : std::string("a mapping");
@@ -67,6 +68,12 @@ class YamlKeys {
   const YAML::Node& doc_;
   const fs::path& file_;
 };
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 std::string lowercase(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
@@ -121,6 +128,11 @@ Nav2MapInfo read_nav2_yaml(const fs::path& yaml) {
   if (image.empty()) {
     detail::fail_at(ErrorCode::kFormat, yaml, keys.line_of("image"), "key 'image' is empty");
   }
+  // A NUL ("a\0b.pgm" in double quotes) would cut the name when the file is opened: another file.
+  if (image.find('\0') != std::string::npos) {
+    detail::fail_at(ErrorCode::kFormat, yaml, keys.line_of("image"),
+                    "key 'image' holds a NUL byte; a file name cannot");
+  }
   // As nav2: a relative image name is relative to the YAML file's folder.
   const fs::path image_path(image);
   info.image = image_path.is_absolute() ? image_path : yaml.parent_path() / image_path;
@@ -147,6 +159,24 @@ Nav2MapInfo read_nav2_yaml(const fs::path& yaml) {
   // nav2 requires both thresholds and negate; it has no defaults for them when loading.
   info.free_thresh = keys.get_finite("free_thresh");
   info.occupied_thresh = keys.get_finite("occupied_thresh");
+  // nav2's loader takes any thresholds; its saver (checkSaveParameters) refuses what makes the
+  // trinary/scale rules meaningless: free below 0, occupied above 1, free not below occupied.
+  // A map with such thresholds would be read as all free, all unknown or all occupied.
+  if (info.free_thresh < 0.0 || info.free_thresh > 1.0) {
+    detail::fail_at(ErrorCode::kFormat, yaml, keys.line_of("free_thresh"),
+                    "key 'free_thresh' must lie in [0, 1], got " + number_text(info.free_thresh));
+  }
+  if (info.occupied_thresh < 0.0 || info.occupied_thresh > 1.0) {
+    detail::fail_at(
+        ErrorCode::kFormat, yaml, keys.line_of("occupied_thresh"),
+        "key 'occupied_thresh' must lie in [0, 1], got " + number_text(info.occupied_thresh));
+  }
+  if (!(info.free_thresh < info.occupied_thresh)) {
+    detail::fail_at(ErrorCode::kFormat, yaml, keys.line_of("free_thresh"),
+                    "key 'free_thresh' (" + number_text(info.free_thresh) +
+                        ") must be below 'occupied_thresh' (" + number_text(info.occupied_thresh) +
+                        ")");
+  }
   info.mode = parse_mode(keys, yaml);
   info.negate = parse_negate(keys, doc, yaml);
   return info;

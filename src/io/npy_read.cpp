@@ -23,17 +23,18 @@ constexpr std::uint32_t kMaxHeaderBytes = 1u << 20;
 
 class NpyFile {
  public:
-  explicit NpyFile(const fs::path& path) : path_(path) {
-    // Linux opens a folder for reading without complaint; only the reads would fail.
-    std::error_code ec;
-    if (fs::is_directory(path, ec))
-      detail::fail(ErrorCode::kIo, path, "cannot read: is a directory");
+  /// `check_size`: also check the data against the shape (false: only the header is wanted).
+  explicit NpyFile(const fs::path& path, bool check_size = true) : path_(path) {
+    // Linux opens a folder or /dev/zero for reading without complaint; only the reads would
+    // fail, or never end.
+    detail::require_regular_file(path);
     in_.open(path, std::ios::binary);
     if (!in_) {
       const int err = errno;
       detail::fail(ErrorCode::kIo, path, std::string("cannot open: ") + std::strerror(err));
     }
     read_header();
+    if (check_size) check_data_size();
   }
 
   const detail::NpyHeader& header() const { return header_; }
@@ -86,7 +87,6 @@ class NpyFile {
     read_exactly(dict.data(), header_len, "the header is cut short");
     header_ = detail::parse_npy_dict(dict, path_);
     data_offset_ = 8 + len_bytes + header_len;
-    check_data_size();
   }
 
   // The data must be exactly what the shape says: shorter is truncated, longer is a wrong shape.
@@ -195,7 +195,7 @@ FitnessVolume read_npy_fitness_volume(const fs::path& path) {
 }
 
 std::size_t npy_dimensions(const fs::path& path) {
-  return NpyFile(path).header().shape.size();
+  return NpyFile(path, false).header().shape.size();
 }
 
 }  // namespace ghpf::io

@@ -31,7 +31,7 @@ std::vector<Vec2> read_json_path(const fs::path& file) {
   try {
     doc = json::parse(read_file(file));
   } catch (const json::parse_error& e) {
-    detail::fail(ErrorCode::kFormat, file, std::string("invalid JSON: ") + e.what());
+    detail::fail(ErrorCode::kFormat, file, "invalid JSON: " + detail::json_error_text(e.what()));
   }
   if (!doc.is_object()) detail::fail(ErrorCode::kFormat, file, "expected a JSON object");
   if (const auto schema = doc.find("schema"); schema != doc.end() && *schema != "ghpf.path/1") {
@@ -73,7 +73,7 @@ std::vector<Vec2> read_csv_path(const fs::path& file) {
         fields.size() == 2 ? detail::parse_double(detail::trim(fields[1])) : std::nullopt;
     if (!x || !y) {
       detail::fail_at(ErrorCode::kFormat, file, line_number,
-                      "expected 'x,y' in metres, got '" + std::string(line) + "'");
+                      "expected 'x,y' in metres, got '" + printable(line, kEchoBytes) + "'");
     }
     points.push_back({*x, *y});
   }

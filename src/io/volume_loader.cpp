@@ -50,11 +50,10 @@ bool is_volume_map(const fs::path& path, const std::string& format_name) {
   if (format_name == "npy" || ext == ".npy") {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) return false;  // the 2D reader says what is wrong
-    try {
-      return npy_dimensions(path) == 3;
-    } catch (const Error&) {
-      return false;  // a malformed header: the 2D reader reports it as it always has
-    }
+    // A malformed header is the file's error (exit 4), said now: falling back to the 2D reader
+    // would blame a 3-D --start-cell on the command line instead. Only the header is read, so a
+    // truncated volume is still a volume, and its reader says it is truncated.
+    return npy_dimensions(path) == 3;
   }
   return false;
 }

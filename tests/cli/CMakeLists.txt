@@ -200,7 +200,7 @@ ghpf_cli_test(problem_goal_forbidden EXIT 6 ARGS plan --map ${yaml} --start-cell
   --goal-cell 10,5 STDERR "goal")
 ghpf_cli_test(problem_same_cell EXIT 6 ARGS plan --map ${yaml} --start -0.78,-0.38
   --goal -0.72,-0.32)
-ghpf_cli_test(problem_scen_other_map EXIT 6 ARGS plan --map ${data}/open_4x6.npy
+ghpf_cli_test(problem_scen_other_map EXIT 4 ARGS plan --map ${data}/open_4x6.npy
   --scen ${data}/wall_gap.scen STDERR "20 x 12 map")
 # A failing run writes nothing, even the outputs it could have written.
 ghpf_cli_test(problem_no_partial_outputs EXIT 6 ARGS plan --map ${yaml} --start-cell 2,2
@@ -382,7 +382,7 @@ ghpf_cli_test(bench_missing_scen EXIT 3 ARGS bench movingai ${data}/wall_gap.map
   STDERR "no_such.scen")
 ghpf_cli_test(bench_garbage_scen EXIT 4 ARGS bench movingai ${data}/wall_gap.map ${gen}/garbage.scen
   --jsonl runs.jsonl ABSENT runs.jsonl STDERR "garbage.scen")
-ghpf_cli_test(bench_scen_other_map EXIT 6 ARGS bench movingai ${data}/wall_gap.map ${gen}/small.scen
+ghpf_cli_test(bench_scen_other_map EXIT 4 ARGS bench movingai ${data}/wall_gap.map ${gen}/small.scen
   STDERR "4 x 4 map")
 
 # ---- ghpf bench movingai3d: the volume suite on the 12 x 10 x 8 box ---------------------------
@@ -521,3 +521,4 @@ ghpf_cli_test(simulate_no_path EXIT 7 ARGS simulate --map ${data}/two_rooms.map
   --start-cell 2,2 --goal-cell 17,2 --json ALLOW_STDOUT STDERR "no path")
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/settings.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/reliability.cmake)

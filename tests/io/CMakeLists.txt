@@ -13,6 +13,7 @@ ghpf_add_test(io_tests
   test_path_read.cpp
   test_map_writer.cpp
   test_dem.cpp
+  test_reliability.cpp
   LIBS ghpf::io nlohmann_json::nlohmann_json)
 
 # Drift readers; the tests write tiny NetCDF files with the netCDF C API themselves.

@@ -9,6 +9,9 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "ghpf/io/image.hpp"
 #include "ghpf/io/map_loader.hpp"
@@ -255,6 +258,33 @@ TEST(Nav2Yaml, MalformedFilesNameTheFileAndKey) {
   check("- image\n- resolution\n", ErrorCode::kFormat, {"mapping"});
   check("", ErrorCode::kFormat, {"mapping"});
   expect_error([&] { read_nav2_yaml(dir / "absent.yaml"); }, ErrorCode::kIo, {"absent.yaml"});
+}
+
+// Issue 14: thresholds nav2's own map saver refuses (free < 0, occupied > 1, free >= occupied) and
+// an image name with a NUL byte; negate follows nav2's loader (an int, non-zero = true, or a bool).
+TEST(Nav2Yaml, RefusesNonsenseThresholdsAndNulNames) {
+  TempDir dir;
+  const std::string head = "image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 0\n";
+  const auto check = [&](const std::string& text, std::vector<std::string> parts) {
+    test::write_bytes(dir / "bad.yaml", text);
+    parts.push_back("bad.yaml");
+    expect_error([&] { read_nav2_yaml(dir / "bad.yaml"); }, ErrorCode::kFormat, parts);
+  };
+  check(head + "occupied_thresh: 2\nfree_thresh: 0.2\n", {"'occupied_thresh'", "[0, 1]", "got 2"});
+  check(head + "occupied_thresh: 0.6\nfree_thresh: -0.1\n", {"'free_thresh'", "[0, 1]"});
+  check(head + "occupied_thresh: -0.5\nfree_thresh: -0.6\n", {"thresh'", "[0, 1]"});
+  check(head + "occupied_thresh: 0.3\nfree_thresh: 0.6\n",
+        {"'free_thresh' (0.6) must be below 'occupied_thresh' (0.3)"});
+  check(head + "occupied_thresh: 0.5\nfree_thresh: 0.5\n", {"must be below"});
+  check("image: \"m\\0x.pgm\"\nresolution: 1\norigin: [0, 0, 0]\n" + kTrinary,
+        {"'image'", "NUL", ":1:"});
+  // As nav2's loadMapYaml: negate is read as an int (non-zero = true), else as a bool.
+  for (const auto& [text, negate] : std::vector<std::pair<std::string, bool>>{
+           {"7", true}, {"-1", true}, {"yes", true}, {"0", false}, {"false", false}}) {
+    test::write_bytes(dir / "ok.yaml", "image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: " +
+                                           text + "\noccupied_thresh: 0.65\nfree_thresh: 0.25\n");
+    EXPECT_EQ(read_nav2_yaml(dir / "ok.yaml").negate, negate) << text;
+  }
 }
 
 TEST(Nav2Yaml, MissingOrBrokenImageFailsWhenLoading) {

@@ -21,6 +21,7 @@
 
 #include "cg_solver.hpp"
 #include "ghpf/error.hpp"
+#include "ordered_sum.hpp"
 #include "pcg.hpp"
 
 namespace ghpf::detail {
@@ -373,14 +374,12 @@ class AggregationMultigrid final : public Preconditioner {
       return;
     }
     const double a1 = alpha1 / rho1;
-    double rt2 = 0.0;
-    double rhs2 = 0.0;
-#pragma omp parallel for reduction(+ : rt2, rhs2) schedule(static) if (n > kParallelMin)
-    for (std::size_t k = 0; k < n; ++k) {
-      l.rt[k] = l.rhs[k] - a1 * l.v1[k];
-      rt2 += l.rt[k] * l.rt[k];
-      rhs2 += l.rhs[k] * l.rhs[k];
-    }
+    const auto [rt2, rhs2] =
+        ordered_sums<2>(n, n > kParallelMin, [&](std::size_t k, std::array<double, 2>& acc) {
+          l.rt[k] = l.rhs[k] - a1 * l.v1[k];
+          acc[0] += l.rt[k] * l.rt[k];
+          acc[1] += l.rhs[k] * l.rhs[k];
+        });
     if (rt2 <= kKcycleTolerance * kKcycleTolerance * rhs2) {
       for (std::size_t k = 0; k < n; ++k) l.sol[k] = a1 * l.c1[k];
       return;

@@ -63,6 +63,30 @@ FineLevel::FineLevel(const StencilSystem& s) : nx_(s.nx), ny_(s.ny), nz_(s.nz), 
   const GridGraph g(s);
   aggregates_ = aggregate_nodes(g, false, aggregate_);
   const std::size_t n = s.size();
+  {
+    // The row of 2 x 2 blocks of each aggregate's first cell; restrict_residual's threads own
+    // whole rows of blocks.
+    const std::size_t sx = static_cast<std::size_t>(nx_);
+    const std::size_t by = static_cast<std::size_t>((ny_ + 1) / 2);
+    auto block_row = [&](std::size_t c) {
+      return (c / layer_ / 2) * by + (c / sx % static_cast<std::size_t>(ny_)) / 2;
+    };
+    std::vector<std::size_t> home(aggregates_, SIZE_MAX);
+    crosses_.assign(aggregates_, 0);
+    for (std::size_t c = 0; c < n; ++c) {
+      const Index a = aggregate_[c];
+      if (a == kNoAggregate) continue;
+      if (home[a] == SIZE_MAX) {
+        home[a] = block_row(c);
+      } else if (home[a] != block_row(c)) {
+        crosses_[a] = 1;
+      }
+    }
+    for (std::size_t c = 0; c < n; ++c) {
+      const Index a = aggregate_[c];
+      if (a != kNoAggregate && crosses_[a]) crossing_.push_back(static_cast<Index>(c));
+    }
+  }
   const bool up = s.has_up();
   east_.resize(n);
   north_.resize(n);
@@ -142,8 +166,8 @@ void FineLevel::postsmooth(std::span<const double> b, std::span<double> x) const
 void FineLevel::restrict_residual(std::span<const double> b, std::span<const double> x,
                                   std::span<float> rc) {
   std::fill(rc.begin(), rc.end(), 0.0f);
-  // Aggregates lie inside 2 x 2 (x 2) blocks, so a thread that owns whole rows of blocks owns
-  // their aggregates: no two threads add into the same coarse entry.
+  // Most aggregates lie inside 2 x 2 (x 2) blocks, so a thread that owns whole rows of blocks
+  // owns them; those that span two rows (crosses_) are added after the rows, one cell at a time.
   const int block_rows = (ny_ + 1) / 2 * ((nz_ + 1) / 2);
   const int by = (ny_ + 1) / 2;
   const bool keep = !r_.empty();
@@ -165,13 +189,22 @@ void FineLevel::restrict_residual(std::span<const double> b, std::span<const dou
           const double r = b[c] + neighbour_sum(c, i, j, k, difference);
           const Index a = aggregate_[c];
           if (a != kNoAggregate) {
-            rc[a] += static_cast<float>(r);
+            if (!crosses_[a]) rc[a] += static_cast<float>(r);
           } else if (keep) {
             r_[c] = static_cast<float>(r);
           }
         }
       }
     }
+  }
+  const std::size_t sx = static_cast<std::size_t>(nx_);
+  for (const Index cell : crossing_) {
+    const std::size_t c = cell;
+    const int i = static_cast<int>(c % sx), j = static_cast<int>(c / sx % ny_),
+              k = static_cast<int>(c / layer_);
+    const double xc = x[c];
+    auto difference = [&](std::size_t d) { return x[d] - xc; };
+    rc[aggregate_[c]] += static_cast<float>(b[c] + neighbour_sum(c, i, j, k, difference));
   }
   for (const auto& [c, e] : extra_) {
     const Index a = aggregate_[c];
@@ -183,7 +216,6 @@ void FineLevel::restrict_residual(std::span<const double> b, std::span<const dou
     }
   }
   // An eliminated cell passes r g_cn / d_c to each neighbour's aggregate (P^T); few cells.
-  const std::size_t sx = static_cast<std::size_t>(nx_);
   for (const Index e : eliminated_) {
     const std::size_t c = e;
     const int i = static_cast<int>(c % sx), j = static_cast<int>(c / sx % ny_),

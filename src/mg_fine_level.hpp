@@ -4,6 +4,7 @@
 // and no copy of the matrix; red-black Gauss-Seidel on both cores.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
@@ -47,6 +48,11 @@ class FineLevel {
   std::vector<Index> eliminated_;                    // cells without an aggregate, unknowns
   std::vector<float> r_;                             // residual at the eliminated cells
   std::vector<std::pair<Index, float>> extra_;       // the nonzero diag_extra (Dirichlet)
+  // Aggregates that span two rows of 2 x 2 blocks (a lone cell joined across the block border):
+  // their cells are added to rc serially, in cell order, after the parallel rows, so no two
+  // threads add into one coarse entry and the sum's order never depends on the threads.
+  std::vector<std::uint8_t> crosses_;  // per aggregate
+  std::vector<Index> crossing_;        // the cells of those aggregates, in cell order
   std::size_t aggregates_ = 0;
 };
 

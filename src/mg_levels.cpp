@@ -7,6 +7,7 @@
 
 #include "ghpf/error.hpp"
 #include "mg_galerkin.hpp"
+#include "ordered_sum.hpp"
 #include "parallel_threshold.hpp"
 
 #if defined(_OPENMP)
@@ -138,18 +139,15 @@ std::array<double, 3> multiply_dot(const Level& l, std::span<const float> x, std
                                    std::span<const float> u, std::span<const float> w) {
   const std::size_t n = l.n;
   const bool with_w = !w.empty();
-  double xy = 0.0, xu = 0.0, xw = 0.0;
-#pragma omp parallel for reduction(+ : xy, xu, xw) schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  return ordered_sums<3>(n, n > kParallelMin, [&](std::size_t i, std::array<double, 3>& acc) {
     const float xi = x[i];
     float s = l.extra[i] * xi;
     for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) s -= l.val[k] * (xi - x[l.col[k]]);
     y[i] = s;
-    xy += static_cast<double>(xi) * s;
-    xu += static_cast<double>(xi) * u[i];
-    if (with_w) xw += static_cast<double>(xi) * w[i];
-  }
-  return {xy, xu, xw};
+    acc[0] += static_cast<double>(xi) * s;
+    acc[1] += static_cast<double>(xi) * u[i];
+    if (with_w) acc[2] += static_cast<double>(xi) * w[i];
+  });
 }
 
 namespace {
@@ -221,6 +219,16 @@ void forward_from_zero_rows(const Level& l, std::span<const float> b, std::span<
   }
 }
 
+// omp_get_thread_num(), 0 without OpenMP (GHPF_OPENMP=OFF: the parallel branches never run but
+// must compile).
+int thread_index() {
+#if defined(_OPENMP)
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
 int threads_for(const Level& l) {
 #if defined(_OPENMP)
   if (l.n > kParallelMin) return omp_get_max_threads();
@@ -246,7 +254,7 @@ void gauss_seidel(Level& l, std::span<const float> b, std::span<float> x, bool f
   std::copy(x.begin(), x.end(), l.frozen.begin());
 #pragma omp parallel num_threads(threads)
   {
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t t = static_cast<std::size_t>(thread_index());
     const std::size_t count = static_cast<std::size_t>(threads);
     gauss_seidel_rows<true>(l, b, x, l.frozen, n * t / count, n * (t + 1) / count, forward);
   }
@@ -262,7 +270,7 @@ void smooth_from_zero(Level& l, std::span<const float> b, std::span<float> x, st
   }
 #pragma omp parallel num_threads(threads)
   {
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t t = static_cast<std::size_t>(thread_index());
     const std::size_t count = static_cast<std::size_t>(threads);
     const std::size_t begin = n * t / count, end = n * (t + 1) / count;
     std::vector<Index>& border = l.border[t];

@@ -18,6 +18,7 @@
 #include "ghpf/error.hpp"
 #include "mg_fine_level.hpp"
 #include "mg_levels.hpp"
+#include "ordered_sum.hpp"
 #include "parallel_threshold.hpp"
 #include "pcg.hpp"
 
@@ -34,11 +35,10 @@ constexpr double kSlow = 0.5;
 constexpr int kMaxLevels = 40;
 
 double dot(std::span<const float> a, std::span<const float> b) {
-  double s = 0.0;
   const std::size_t n = a.size();
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kParallelMin)
-  for (std::size_t k = 0; k < n; ++k) s += static_cast<double>(a[k]) * b[k];
-  return s;
+  return ordered_sums<1>(n, n > kParallelMin, [&](std::size_t k, std::array<double, 1>& acc) {
+    acc[0] += static_cast<double>(a[k]) * b[k];
+  })[0];
 }
 
 class AggregationMultigrid final : public Preconditioner {
@@ -137,14 +137,12 @@ class AggregationMultigrid final : public Preconditioner {
       return;
     }
     const double a1 = alpha1 / rho1;
-    double rt2 = 0.0;
-    double rhs2 = 0.0;
-#pragma omp parallel for reduction(+ : rt2, rhs2) schedule(static) if (n > kParallelMin)
-    for (std::size_t k = 0; k < n; ++k) {
-      l.rt[k] = static_cast<float>(l.rhs[k] - a1 * l.v1[k]);
-      rt2 += static_cast<double>(l.rt[k]) * l.rt[k];
-      rhs2 += static_cast<double>(l.rhs[k]) * l.rhs[k];
-    }
+    const auto [rt2, rhs2] =
+        ordered_sums<2>(n, n > kParallelMin, [&](std::size_t k, std::array<double, 2>& acc) {
+          l.rt[k] = static_cast<float>(l.rhs[k] - a1 * l.v1[k]);
+          acc[0] += static_cast<double>(l.rt[k]) * l.rt[k];
+          acc[1] += static_cast<double>(l.rhs[k]) * l.rhs[k];
+        });
     if (rt2 <= kKcycleTolerance * kKcycleTolerance * rhs2) {
 #pragma omp parallel for schedule(static) if (n > kParallelMin)
       for (std::size_t k = 0; k < n; ++k) l.sol[k] = static_cast<float>(a1 * l.c1[k]);

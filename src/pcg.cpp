@@ -9,16 +9,16 @@
 
 #include "ghpf/error.hpp"
 #include "large_page_allocator.hpp"
+#include "ordered_sum.hpp"
 #include "parallel_threshold.hpp"
 
 namespace ghpf::detail {
 
 double dot(std::span<const double> a, std::span<const double> b) {
-  double s = 0.0;
   const std::size_t n = a.size();
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kParallelMin)
-  for (std::size_t k = 0; k < n; ++k) s += a[k] * b[k];
-  return s;
+  return ordered_sums<1>(n, n > kParallelMin, [&](std::size_t k, std::array<double, 1>& acc) {
+    acc[0] += a[k] * b[k];
+  })[0];
 }
 
 namespace {
@@ -89,13 +89,11 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
     m.apply(r, z);
     // Flexible CG (Polak-Ribiere beta) stays correct when the preconditioner varies:
     // beta = z.(r - r_old) / rz, and r - r_old = -alpha q, so no copy of the old r is kept.
-    double rz_new = 0.0;
-    double zq = 0.0;
-#pragma omp parallel for reduction(+ : rz_new, zq) schedule(static) if (n > kParallelMin)
-    for (std::size_t k = 0; k < n; ++k) {
-      rz_new += z[k] * r[k];
-      zq += z[k] * q[k];
-    }
+    const auto [rz_new, zq] =
+        ordered_sums<2>(n, n > kParallelMin, [&](std::size_t k, std::array<double, 2>& acc) {
+          acc[0] += z[k] * r[k];
+          acc[1] += z[k] * q[k];
+        });
     const double beta = -alpha * zq / rz;
     rz = rz_new;
 #pragma omp parallel for schedule(static) if (n > kParallelMin)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "ordered_sum.hpp"
 #include "parallel_threshold.hpp"
 
 namespace ghpf {
@@ -74,12 +75,11 @@ void residual(const StencilSystem& a, std::span<const double> b, std::span<const
 }
 
 double norm_unknowns(const StencilSystem& a, std::span<const double> v) {
-  double s = 0.0;
   const std::size_t n = a.size();
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > detail::kParallelMin)
-  for (std::size_t c = 0; c < n; ++c) {
-    if (a.unknown[c]) s += v[c] * v[c];
-  }
+  const double s = detail::ordered_sums<1>(n, n > detail::kParallelMin,
+                                           [&](std::size_t c, std::array<double, 1>& acc) {
+                                             if (a.unknown[c]) acc[0] += v[c] * v[c];
+                                           })[0];
   return std::sqrt(s);
 }
 

@@ -30,6 +30,15 @@ if(GHPF_HAVE_HYPRE)
   target_compile_definitions(hypre_solver_tests PRIVATE GHPF_TEST_HYPRE_SOLVERS=1)
 endif()
 
+# Issue 14: bit-identical V and path run to run for a thread count (sets the OpenMP threads).
+ghpf_add_test(determinism_tests test_determinism.cpp LIBS ghpf::core)
+if(GHPF_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(determinism_tests PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+endif()
+
 # The path guarantees on the MovingAI maps in ../shared/data (needs the map reader).
 ghpf_add_test(path_movingai_tests test_path_movingai.cpp LIBS ghpf::core ghpf::io)
 

@@ -3,7 +3,8 @@
 # From a fresh Debian 12 machine to a built ghpf in one command (README.md):
 #   bash scripts/bootstrap.sh demo   install missing packages, build Release, plan on the demo map
 #   bash scripts/bootstrap.sh test   install missing packages, build and ctest a Release tree, then
-#                                    an ASan+UBSan tree (GHPF_SANITIZE=ON, RelWithDebInfo)
+#                                    an ASan+UBSan tree (GHPF_SANITIZE=ON, RelWithDebInfo), then
+#                                    run each libFuzzer harness 20 s (clang tree build/fuzz)
 #   bash scripts/bootstrap.sh deps   only install the missing packages
 # Exits non-zero if any step fails. GHPF_JOBS (default 2) sets build and ctest parallelism.
 set -euo pipefail
@@ -17,10 +18,14 @@ readonly PACKAGES=(
   libhypre-dev
   libnetcdf-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  clang libclang-rt-14-dev
 )
 readonly JOBS=${GHPF_JOBS:-2}
 readonly RELEASE_DIR=build/release
 readonly SANITIZE_DIR=build/sanitize
+readonly FUZZ_DIR=build/fuzz
+# Seconds each libFuzzer harness runs in `test` (13 harnesses: about 5 minutes in all).
+readonly FUZZ_SECONDS=${GHPF_FUZZ_SECONDS:-20}
 
 # The default demo (maps/README.md): across the Jacksboro fault DEM, slope-graded P, 90 m cells.
 readonly DEMO_MAP=maps/jacksboro/jacksboro.yaml
@@ -117,9 +122,24 @@ cmd_test() {
     sanitize_note="build failed"
   fi
 
+  # The fuzzers last, after every other test: only the library and the harnesses, built by clang
+  # with libFuzzer, ASan and UBSan; any finding fails the run (docs/reliability.md).
+  local fuzz_rc=0 fuzz_note=
+  configure "$FUZZ_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+    -DCMAKE_CXX_COMPILER=clang++ -DGHPF_FUZZ=ON -DGHPF_BUILD_TESTS=OFF -DGHPF_BUILD_APPS=OFF \
+    -DGHPF_BUILD_BENCH=OFF -DGHPF_BUILD_EXAMPLES=OFF -DGHPF_PYTHON=OFF -DGHPF_INSTALL=OFF \
+    -DGHPF_OPENMP=OFF
+  if cmake --build "$FUZZ_DIR" -j "$JOBS" --target fuzz_all; then
+    bash scripts/fuzz.sh "$FUZZ_DIR" "$FUZZ_SECONDS" || fuzz_rc=$?
+  else
+    fuzz_rc=$?
+    fuzz_note="build failed"
+  fi
+
   say "release  (ctest rc $release_rc): $(summary_of "$RELEASE_DIR")"
   say "sanitize (rc $sanitize_rc): ${sanitize_note:-$(summary_of "$SANITIZE_DIR")}"
-  if [[ $release_rc -ne 0 || $sanitize_rc -ne 0 ]]; then
+  say "fuzz     (rc $fuzz_rc): ${fuzz_note:-$(tail -n 1 "$FUZZ_DIR/fuzz_runs.log" 2>/dev/null || true)}"
+  if [[ $release_rc -ne 0 || $sanitize_rc -ne 0 || $fuzz_rc -ne 0 ]]; then
     die "a build or a test failed"
   fi
 }

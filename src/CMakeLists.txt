@@ -1,6 +1,25 @@
 # SPDX-License-Identifier: Apache-2.0
 # ghpf::core: grid, operator, solvers, policy, tracing, metrics, baselines (A*, D* Lite, fast
 # marching). No third-party dependency but the optional hypre backend (cmake/GhpfHypre.cmake).
+# The fuzz tree (GHPF_FUZZ, tests/fuzz) builds the parsers and only the core they call: a
+# clang + sanitizer build of every solver would add an hour to CI on two cores for code no
+# harness reaches.
+if(GHPF_FUZZ)
+  add_library(ghpf_core STATIC
+    error.cpp
+    limits.cpp
+    validate.cpp
+    volume.cpp
+    drift_field.cpp
+    drift_resample.cpp
+  )
+  target_include_directories(ghpf_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_compile_features(ghpf_core PUBLIC cxx_std_20)
+  target_link_libraries(ghpf_core PRIVATE ghpf_build_flags)
+  add_subdirectory(io)
+  return()
+endif()
+
 add_library(ghpf_core
   error.cpp
   grid.cpp

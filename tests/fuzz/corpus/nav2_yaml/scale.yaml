@@ -1,0 +1,7 @@
+image: m.png
+mode: scale
+resolution: 0.05
+origin: [-1, 2.5, 0.3]
+negate: 1
+occupied_thresh: 0.65
+free_thresh: 0.196

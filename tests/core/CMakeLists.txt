@@ -39,6 +39,9 @@ if(GHPF_OPENMP)
   endif()
 endif()
 
+# Issue 14: 1,000 plans in one process, bad inputs mixed in, resident memory flat.
+ghpf_add_test(soak_tests test_soak.cpp LIBS ghpf::core)
+
 # The path guarantees on the MovingAI maps in ../shared/data (needs the map reader).
 ghpf_add_test(path_movingai_tests test_path_movingai.cpp LIBS ghpf::core ghpf::io)
 

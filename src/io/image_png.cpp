@@ -125,6 +125,28 @@ void check_declared_size(std::string_view bytes, const std::filesystem::path& fi
   }
 }
 
+// Every chunk up to IEND must fit in the file. libpng 1.6.39 allocates a tEXt chunk by its
+// declared length before reading it: a 210-byte file declaring a 2 GB tEXt made it take 2 GB
+// (found by the png fuzzer; tests/fuzz/regressions/png), its default chunk limit
+// notwithstanding. Walking the chunk lengths first bounds every such allocation by the file.
+void check_chunk_lengths(std::string_view bytes, const std::filesystem::path& file) {
+  const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
+  std::size_t pos = sizeof kPngSignature;
+  while (bytes.size() - pos >= 12) {
+    const std::uint64_t length = big_endian_u32(p + pos);
+    const std::string type(reinterpret_cast<const char*>(p + pos + 4), 4);
+    const std::size_t left = bytes.size() - pos - 12;
+    if (length > left) {
+      fail(ErrorCode::kFormat, file,
+           "corrupt PNG: chunk '" + printable(type, 16) + "' at byte " + std::to_string(pos) +
+               " declares " + std::to_string(length) + " bytes, the file has " +
+               std::to_string(left) + " left");
+    }
+    if (type == "IEND") return;
+    pos += 12 + static_cast<std::size_t>(length);
+  }
+}
+
 [[noreturn]] void fail_png(const std::filesystem::path& file, const PngIo& io) {
   fail(ErrorCode::kFormat, file, std::string("corrupt PNG: ") + io.message);
 }
@@ -139,6 +161,7 @@ bool looks_like_png(std::string_view bytes) {
 Image decode_png(std::string_view bytes, const std::filesystem::path& file) {
   if (!looks_like_png(bytes)) fail(ErrorCode::kFormat, file, "not a PNG file (bad signature)");
   check_declared_size(bytes, file);
+  check_chunk_lengths(bytes, file);
 
   PngIo io;
   io.data = reinterpret_cast<const unsigned char*>(bytes.data());
@@ -151,6 +174,8 @@ Image decode_png(std::string_view bytes, const std::filesystem::path& file) {
   png_set_read_fn(guard.png, &io, read_from_memory);
   // check_grid_size decides what is too large, not libpng's default of 1,000,000 pixels a side.
   png_set_user_limits(guard.png, 0x7fffffffU, 0x7fffffffU);
+  // No more than 1000 ancillary chunks (libpng's own default is larger).
+  png_set_chunk_cache_max(guard.png, 1000);
 
   PngLayout layout;
   if (!read_header(guard.png, guard.info, &layout)) fail_png(file, io);

@@ -5,7 +5,7 @@
 # Each starts from its seeds (tests/fuzz/corpus/<harness>) plus what earlier runs in this tree
 # found (BUILD_DIR/corpus/<harness>); a crash, leak, sanitizer report, uncaught exception, > 10 s
 # on one input or > 2 GB of memory leaves an artifact in BUILD_DIR/artifacts/ and fails the run.
-# The CPU seconds of each run are appended to BUILD_DIR/fuzz_runs.log.
+# The wall and CPU seconds and executions of each run are appended to BUILD_DIR/fuzz_runs.log.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 readonly DIR=${1:-build/fuzz}
@@ -22,14 +22,19 @@ for h in "${harnesses[@]}"; do
   [[ -x $exe ]] || { echo "fuzz: $exe not built" >&2; failed+=("$h"); continue; }
   mkdir -p "$DIR/corpus/$h"
   start=$(date +%s)
-  ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1} \
-    "$exe" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-    -print_final_stats=1 -artifact_prefix="$DIR/artifacts/$h-" \
-    "$DIR/corpus/$h" "tests/fuzz/corpus/$h" >"$DIR/fuzz_$h.log" 2>&1
+  # bash's `time` keyword: the CPU seconds (user + sys) of the fuzzer, into $DIR/fuzz_$h.cpu.
+  TIMEFORMAT='%U %S'
+  { time ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} \
+      UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1} \
+      "$exe" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      -print_final_stats=1 -artifact_prefix="$DIR/artifacts/$h-" \
+      "$DIR/corpus/$h" "tests/fuzz/corpus/$h" >"$DIR/fuzz_$h.log" 2>&1; } 2>"$DIR/fuzz_$h.cpu"
   rc=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$DIR/fuzz_$h.log" | grep -o '[0-9]*$' || echo 0)
   secs=$(( $(date +%s) - start ))
-  printf '%s %s %ss %s runs rc=%s\n' "$(date -u +%FT%TZ)" "$h" "$secs" "${runs:-0}" "$rc" | tee -a "$DIR/fuzz_runs.log"
+  cpu=$(awk '{printf "%.0f", $1 + $2}' "$DIR/fuzz_$h.cpu" 2>/dev/null || echo "?")
+  printf '%s %s %ss wall %ss cpu %s runs rc=%s\n' "$(date -u +%FT%TZ)" "$h" "$secs" "$cpu" \
+    "${runs:-0}" "$rc" | tee -a "$DIR/fuzz_runs.log"
   if [[ $rc -ne 0 ]]; then
     failed+=("$h")
     grep -m 3 -E 'ERROR|SUMMARY|uncaught|deadly' "$DIR/fuzz_$h.log" >&2 || true

@@ -28,8 +28,12 @@ inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
 inline std::filesystem::path as_file(std::string_view bytes, const std::string& extension) {
   // One folder per process, removed at exit (libFuzzer exits normally after -max_total_time).
   struct Folder {
+    // /dev/shm when there is one: on a disk-backed /tmp the write and read of each input left
+    // the file harnesses idle most of the time (1 s of CPU in 6 s, 250 inputs a second).
     std::filesystem::path path =
-        std::filesystem::temp_directory_path() / ("ghpf-fuzz-" + std::to_string(::getpid()));
+        (std::filesystem::is_directory("/dev/shm") ? std::filesystem::path("/dev/shm")
+                                                   : std::filesystem::temp_directory_path()) /
+        ("ghpf-fuzz-" + std::to_string(::getpid()));
     Folder() { std::filesystem::create_directories(path); }
     ~Folder() {
       std::error_code ignored;

@@ -35,6 +35,18 @@ endif()
 # against the exact least-risk reference, 2D and 3D.
 ghpf_add_test(risk_tests test_screened_potential.cpp LIBS ghpf::core)
 
+# Issue 14: bit-identical V and path run to run for a thread count (sets the OpenMP threads).
+ghpf_add_test(determinism_tests test_determinism.cpp LIBS ghpf::core)
+if(GHPF_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+  if(OpenMP_CXX_FOUND)
+    target_link_libraries(determinism_tests PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+endif()
+
+# Issue 14: 1,000 plans in one process, bad inputs mixed in, resident memory flat.
+ghpf_add_test(soak_tests test_soak.cpp LIBS ghpf::core)
+
 # The path guarantees on the MovingAI maps in ../shared/data (needs the map reader).
 ghpf_add_test(path_movingai_tests test_path_movingai.cpp LIBS ghpf::core ghpf::io)
 

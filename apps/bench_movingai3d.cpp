@@ -10,8 +10,8 @@
 
 #include "bench_suites.hpp"
 #include "ghpf/error.hpp"
-#include "ghpf/io/movingai3d.hpp"
 #include "ghpf/grid/window.hpp"
+#include "ghpf/io/movingai3d.hpp"
 #include "problem_options.hpp"
 
 namespace ghpf::cli {

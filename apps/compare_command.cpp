@@ -35,7 +35,7 @@ int block_side(const CompareArgs& a, const GridGeometry& g) {
 // The paths of a table over the map, in table order: ghpf red, then orange, cyan, white, violet
 // (the render palette; docs/cli.md).
 render::RgbImage picture(const CompareArgs& a, const FitnessMap& p, const ComparisonTable& t,
-                     const Endpoint& start, const Endpoint& goal) {
+                         const Endpoint& start, const Endpoint& goal) {
   render::PlanScene scene;
   scene.fitness = &p;
   for (const baselines::PlannerRun& r : t.runs) {

@@ -13,9 +13,9 @@
 #include <nlohmann/json.hpp>
 
 #include "file_guard.hpp"
+#include "ghpf/io/drift_io.hpp"
 #include "ghpf/metrics/drift_metrics.hpp"
 #include "ghpf/plan/drift_planner.hpp"
-#include "ghpf/io/drift_io.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "progress.hpp"
 

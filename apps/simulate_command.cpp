@@ -13,8 +13,8 @@
 #include "ghpf/error.hpp"
 #include "ghpf/io/drift_io.hpp"
 #include "ghpf/io/image.hpp"
-#include "ghpf/render/plan_picture.hpp"
 #include "ghpf/plan/simulate.hpp"
+#include "ghpf/render/plan_picture.hpp"
 #include "report_format.hpp"
 
 namespace ghpf::cli {
@@ -54,7 +54,7 @@ SimulateOptions simulate_options(const SimulateArgs& a) {
 // four colours after the red first path). The slots of missing agents hold the goal point alone,
 // a dot the goal marker covers.
 render::RgbImage picture(const SimulateArgs& a, const FitnessMap& p, const Potential& potential,
-                     const SimulationResult& r, Vec2 start, Vec2 goal) {
+                         const SimulationResult& r, Vec2 start, Vec2 goal) {
   render::PlanScene scene;
   scene.fitness = &p;
   scene.potential = &potential;

@@ -18,8 +18,8 @@
 #include "ghpf/io/path_io.hpp"
 #include "ghpf/io/volume_loader.hpp"
 #include "ghpf/io/vtk.hpp"
-#include "ghpf/render/volume_picture.hpp"
 #include "ghpf/plan/planner.hpp"
+#include "ghpf/render/volume_picture.hpp"
 #include "progress.hpp"
 #include "volume_plan_report.hpp"
 

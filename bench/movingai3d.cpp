@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "ghpf/error.hpp"
-#include "ghpf/io/movingai3d.hpp"
 #include "ghpf/grid/window.hpp"
+#include "ghpf/io/movingai3d.hpp"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <type_traits>
 
 #include "ghpf/error.hpp"
+#include "ghpf/grid/validate.hpp"
 #include "ghpf/limits.hpp"
 #include "ghpf/potential/potential.hpp"
-#include "ghpf/grid/validate.hpp"
 
 namespace ghpf::python {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/grid/grid.hpp"
+#include "ghpf/potential/drift_field.hpp"
 
 namespace ghpf::python {
 

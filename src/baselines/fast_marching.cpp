@@ -15,9 +15,9 @@
 #include "ghpf/baselines/fast_marching.hpp"
 #include "ghpf/baselines/grid_graph.hpp"
 #include "ghpf/error.hpp"
+#include "ghpf/grid/validate.hpp"
 #include "ghpf/metrics/metrics.hpp"
 #include "ghpf/plan/planner.hpp"
-#include "ghpf/grid/validate.hpp"
 
 namespace ghpf::baselines {
 

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/io/drift_io.hpp"
+#include "ghpf/potential/drift_field.hpp"
 
 namespace ghpf::io::detail {
 

@@ -6,11 +6,11 @@
 #include <cctype>
 #include <cmath>
 
+#include "ghpf/grid/validate.hpp"
 #include "ghpf/io/image.hpp"
 #include "ghpf/io/movingai.hpp"
 #include "ghpf/io/nav2_map.hpp"
 #include "ghpf/io/npy.hpp"
-#include "ghpf/grid/validate.hpp"
 #include "io_error.hpp"
 
 namespace ghpf::io {

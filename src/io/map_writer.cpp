@@ -8,10 +8,10 @@
 #include <cmath>
 #include <cstdint>
 
+#include "ghpf/grid/validate.hpp"
 #include "ghpf/io/atomic_file.hpp"
 #include "ghpf/io/image.hpp"
 #include "ghpf/io/npy.hpp"
-#include "ghpf/grid/validate.hpp"
 #include "io_error.hpp"
 
 namespace ghpf::io {

@@ -70,8 +70,7 @@ std::vector<SegmentPiece<D>> segment_pieces(const Vec<D>& a, const Vec<D>& b) {
 }
 
 template <int D>
-PathMetrics evaluate_path(const Fitness<D>& p,
-                          std::span<const std::type_identity_t<Vec<D>>> path) {
+PathMetrics evaluate_path(const Fitness<D>& p, std::span<const std::type_identity_t<Vec<D>>> path) {
   PathMetrics m;
   m.points = path.size();
   const Geometry<D>& g = p.geometry();

@@ -78,8 +78,8 @@ Vec<D> Policy<D>::at_grid(const Vec<D>& g) const {
   Vec<D> u{};
   for (int axis = 0; axis < D; ++axis) {
     const int f = (*cell)[axis];
-    u[axis] = (1.0 - t[axis]) * normal_at(axis, *cell, f, t) +
-              t[axis] * normal_at(axis, *cell, f + 1, t);
+    u[axis] =
+        (1.0 - t[axis]) * normal_at(axis, *cell, f, t) + t[axis] * normal_at(axis, *cell, f + 1, t);
   }
   return u;
 }

@@ -294,9 +294,9 @@ BasicTracedPath<D> trace_path(const BasicPotential<D>& potential, const Policy<D
 
 template class BasicPathTracer<2>;
 template class BasicPathTracer<3>;
-template BasicTracedPath<2> trace_path<2>(const BasicPotential<2>&, const Policy<2>&,
-                                          const Vec<2>&, const Vec<2>&, const TraceOptions&);
-template BasicTracedPath<3> trace_path<3>(const BasicPotential<3>&, const Policy<3>&,
-                                          const Vec<3>&, const Vec<3>&, const TraceOptions&);
+template BasicTracedPath<2> trace_path<2>(const BasicPotential<2>&, const Policy<2>&, const Vec<2>&,
+                                          const Vec<2>&, const TraceOptions&);
+template BasicTracedPath<3> trace_path<3>(const BasicPotential<3>&, const Policy<3>&, const Vec<3>&,
+                                          const Vec<3>&, const TraceOptions&);
 
 }  // namespace ghpf

@@ -7,13 +7,13 @@
 #include <limits>
 #include <sstream>
 
-#include "plan/anderson_mixing.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/metrics.hpp"
-#include "ghpf/path/tracer.hpp"
 #include "ghpf/path/policy.hpp"
+#include "ghpf/path/tracer.hpp"
 #include "ghpf/solver/solver.hpp"
 #include "ghpf/solver/stencil.hpp"
+#include "plan/anderson_mixing.hpp"
 
 namespace ghpf {
 

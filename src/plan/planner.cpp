@@ -85,8 +85,8 @@ Index<D> check_path_start(const BasicPotential<D>& potential, const Vec<D>& poin
       throw Error(ErrorCode::kInvalidProblem, where.str() + " is forbidden (P = 0)");
     case CellState::kExcluded:
       throw Error(ErrorCode::kNoPath, "no path: " + where.str() +
-                                          " is not connected to the goal through " +
-                                          kCellWord<D> + "s with P > 0");
+                                          " is not connected to the goal through " + kCellWord<D> +
+                                          "s with P > 0");
     default:
       return c;
   }

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "solver/solvers.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/potential/setting_potential.hpp"
 #include "solver/pcg.hpp"
+#include "solver/solvers.hpp"
 
 namespace ghpf::detail {
 

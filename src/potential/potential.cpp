@@ -308,23 +308,22 @@ double dirichlet_energy(const Fitness<D>& p, const BasicPotential<D>& potential,
 }
 
 // The two dimensions ghpf plans in; one list, so that 2D and 3D cannot drift apart.
-#define GHPF_INSTANTIATE_POTENTIAL(D)                                                           \
-  template Fitness<D> conductivity<D>(const Fitness<D>&, double, double);                       \
-  template FaceConductances face_conductances<D>(const Fitness<D>&);                            \
-  template void classify_cells<D>(const Fitness<D>&, Index<D>, Index<D>, BasicPotential<D>&);   \
-  template AssembledSystem assemble_system<D>(const FaceConductances&,                          \
-                                              const Field<CellState, D>&);                      \
-  template BasicPotential<D> solve_potential<D>(const Fitness<D>&, Index<D>, Index<D>,          \
-                                                const PotentialOptions&, const SolveControl&,   \
-                                                const Field<double, D>*);                       \
-  template double dirichlet_energy<D>(const FaceConductances&, const Field<CellState, D>&,      \
-                                      const Field<double, D>&);                                 \
-  template double dirichlet_energy<D>(const Fitness<D>&, const BasicPotential<D>&, double);     \
-  template void detail::check_endpoint<D>(const Fitness<D>&, Index<D>, const char*);           \
-  template std::vector<std::uint8_t> detail::reachable<D>(const Geometry<D>&,                   \
-                                                          const FaceConductances&, Index<D>);   \
-  template void detail::assign_cell_states<D>(const Fitness<D>&,                                \
-                                              const std::vector<std::uint8_t>&,                 \
+#define GHPF_INSTANTIATE_POTENTIAL(D)                                                              \
+  template Fitness<D> conductivity<D>(const Fitness<D>&, double, double);                          \
+  template FaceConductances face_conductances<D>(const Fitness<D>&);                               \
+  template void classify_cells<D>(const Fitness<D>&, Index<D>, Index<D>, BasicPotential<D>&);      \
+  template AssembledSystem assemble_system<D>(const FaceConductances&,                             \
+                                              const Field<CellState, D>&);                         \
+  template BasicPotential<D> solve_potential<D>(const Fitness<D>&, Index<D>, Index<D>,             \
+                                                const PotentialOptions&, const SolveControl&,      \
+                                                const Field<double, D>*);                          \
+  template double dirichlet_energy<D>(const FaceConductances&, const Field<CellState, D>&,         \
+                                      const Field<double, D>&);                                    \
+  template double dirichlet_energy<D>(const Fitness<D>&, const BasicPotential<D>&, double);        \
+  template void detail::check_endpoint<D>(const Fitness<D>&, Index<D>, const char*);               \
+  template std::vector<std::uint8_t> detail::reachable<D>(const Geometry<D>&,                      \
+                                                          const FaceConductances&, Index<D>);      \
+  template void detail::assign_cell_states<D>(const Fitness<D>&, const std::vector<std::uint8_t>&, \
                                               BasicPotential<D>&);
 GHPF_INSTANTIATE_POTENTIAL(2)
 GHPF_INSTANTIATE_POTENTIAL(3)

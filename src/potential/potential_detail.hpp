@@ -20,8 +20,7 @@ void check_endpoint(const Fitness<D>& sigma, Index<D> c, const char* what);
 /// Cells reachable from `from` through faces of positive conductance (4- / 6-connected): 1,
 /// else 0.
 template <int D>
-std::vector<std::uint8_t> reachable(const Geometry<D>& g, const FaceConductances& f,
-                                    Index<D> from);
+std::vector<std::uint8_t> reachable(const Geometry<D>& g, const FaceConductances& f, Index<D> from);
 
 /// Sets out.state from `connected` (reachable's mark): connected cells active, other cells with
 /// sigma > 0 excluded, the rest forbidden; counts each role into out.

@@ -13,8 +13,8 @@
 #include <utility>
 
 #include "ghpf/error.hpp"
-#include "potential/potential_detail.hpp"
 #include "ghpf/grid/validate.hpp"
+#include "potential/potential_detail.hpp"
 
 namespace ghpf {
 

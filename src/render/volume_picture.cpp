@@ -80,8 +80,7 @@ Panel make_panel(const VolumeScene& scene, const Plane& plane) {
   return out;
 }
 
-RgbImage draw_panel(const VolumeScene& scene, const Plane& plane,
-                        const PictureOptions& options) {
+RgbImage draw_panel(const VolumeScene& scene, const Plane& plane, const PictureOptions& options) {
   const Panel panel = make_panel(scene, plane);
   PlanScene s;
   s.fitness = &panel.fitness;

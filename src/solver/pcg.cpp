@@ -9,8 +9,8 @@
 
 #include "ghpf/error.hpp"
 #include "solver/large_page_allocator.hpp"
-#include "solver/parallel_threshold.hpp"
 #include "solver/ordered_sum.hpp"
+#include "solver/parallel_threshold.hpp"
 
 namespace ghpf::detail {
 

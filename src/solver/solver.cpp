@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <string>
 
-#include "solver/solvers.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/solver/solver.hpp"
+#include "solver/solvers.hpp"
 
 #ifdef GHPF_HAVE_HYPRE
 #include "solver/hypre/hypre_solvers.hpp"

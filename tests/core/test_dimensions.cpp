@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -93,7 +93,8 @@ int expect_reaches_goal_from_everywhere(const BasicPotential<D>& pot, const Vec<
 
 template <class T>
 class Dimensions : public ::testing::Test {};
-using BothDimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+using BothDimensions =
+    ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(Dimensions, BothDimensions);
 
 TYPED_TEST(Dimensions, ReachesGoalFromEveryAdmissibleCellOfRandomGrids) {
@@ -136,8 +137,8 @@ TYPED_TEST(Dimensions, StartFreeSettingsLeadToTheGoalFromEverywhere) {
         for (const int step : {1, -1}) {
           Index<D> m = cell;
           m[axis] += step;
-          lower = lower || (g.contains(m) && is_admissible(pot.state[m]) &&
-                            pot.v[m] < pot.v.storage()[c]);
+          lower = lower ||
+                  (g.contains(m) && is_admissible(pot.state[m]) && pot.v[m] < pot.v.storage()[c]);
         }
       }
       EXPECT_TRUE(lower) << hpf_setting_name(setting) << " " << index_text(cell);

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/error.hpp"
+#include "ghpf/potential/drift_field.hpp"
 
 namespace ghpf {
 namespace {

@@ -8,10 +8,10 @@
 #include <string>
 
 #include "core/field_checks.hpp"
-#include "ghpf/metrics/drift_metrics.hpp"
-#include "ghpf/plan/drift_planner.hpp"
 #include "ghpf/error.hpp"
+#include "ghpf/metrics/drift_metrics.hpp"
 #include "ghpf/metrics/metrics.hpp"
+#include "ghpf/plan/drift_planner.hpp"
 
 namespace ghpf {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "ghpf/plan/drift_planner.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/metrics.hpp"
+#include "ghpf/plan/drift_planner.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "ghpf/potential/potential.hpp"
 #include "problems.hpp"

@@ -8,8 +8,8 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/metrics.hpp"
-#include "ghpf/path/tracer.hpp"
 #include "ghpf/path/policy.hpp"
+#include "ghpf/path/tracer.hpp"
 #include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
 

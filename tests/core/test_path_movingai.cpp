@@ -10,8 +10,8 @@
 
 #include "ghpf/io/movingai.hpp"
 #include "ghpf/metrics/metrics.hpp"
-#include "ghpf/path/tracer.hpp"
 #include "ghpf/path/policy.hpp"
+#include "ghpf/path/tracer.hpp"
 #include "ghpf/potential/potential.hpp"
 
 namespace ghpf {

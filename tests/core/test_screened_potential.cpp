@@ -15,12 +15,11 @@
 #include "ghpf/baselines/least_risk.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/metrics.hpp"
+#include "ghpf/path/policy.hpp"
 #include "ghpf/path/tracer.hpp"
 #include "ghpf/plan/planner.hpp"
-#include "ghpf/path/policy.hpp"
 #include "ghpf/potential/screened_potential.hpp"
 #include "ghpf/solver/stencil.hpp"
-#include "ghpf/plan/planner.hpp"
 #include "problems.hpp"
 #include "volumes.hpp"
 

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "ghpf/error.hpp"
-#include "ghpf/limits.hpp"
 #include "ghpf/grid/validate.hpp"
+#include "ghpf/limits.hpp"
 
 namespace ghpf {
 namespace {

@@ -8,9 +8,9 @@
 
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/metrics.hpp"
+#include "ghpf/path/policy.hpp"
 #include "ghpf/path/tracer.hpp"
 #include "ghpf/plan/planner.hpp"
-#include "ghpf/path/policy.hpp"
 #include "volumes.hpp"
 
 namespace ghpf {

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "ghpf/error.hpp"
-#include "ghpf/solver/solver.hpp"
 #include "ghpf/potential/potential.hpp"
+#include "ghpf/solver/solver.hpp"
 #include "solvers_under_test.hpp"
 #include "volumes.hpp"
 

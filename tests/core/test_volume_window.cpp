@@ -6,8 +6,8 @@
 #include <string>
 
 #include "ghpf/error.hpp"
-#include "ghpf/metrics/metrics.hpp"
 #include "ghpf/grid/window.hpp"
+#include "ghpf/metrics/metrics.hpp"
 #include "volumes.hpp"
 
 namespace ghpf {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/io/drift_io.hpp"
 #include "ghpf/io/npy.hpp"
+#include "ghpf/potential/drift_field.hpp"
 #include "io/io_test_util.hpp"
 
 namespace ghpf::io {

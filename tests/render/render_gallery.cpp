@@ -7,8 +7,8 @@
 #include <random>
 #include <string>
 
-#include "ghpf/path/tracer.hpp"
 #include "ghpf/path/policy.hpp"
+#include "ghpf/path/tracer.hpp"
 #include "ghpf/potential/potential.hpp"
 #include "ghpf/render/plan_picture.hpp"
 #include "render/scenes.hpp"

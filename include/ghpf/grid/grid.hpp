@@ -208,8 +208,8 @@ struct Geometry : GeometryComponents<D> {
     return n;
   }
   template <class... I>
-    requires(sizeof...(I) == D)
   std::size_t index(I... c) const {
+    static_assert(sizeof...(I) == D, "one coordinate per dimension");
     return index(Index<D>{{static_cast<int>(c)...}});
   }
   Index<D> cell_of_index(std::size_t n) const {
@@ -292,20 +292,17 @@ class Field {
   Geometry<D>& geometry() { return geometry_; }
   int nx() const { return geometry_.nx; }
   int ny() const { return geometry_.ny; }
-  int nz() const
-    requires(D == 3)
-  {
+  int nz() const {
+    static_assert(D == 3, "a map has no layers");
     return geometry_.nz;
   }
   std::size_t size() const { return data_.size(); }
 
   template <class... I>
-    requires(sizeof...(I) == D)
   T& operator()(I... c) {
     return data_[geometry_.index(c...)];
   }
   template <class... I>
-    requires(sizeof...(I) == D)
   const T& operator()(I... c) const {
     return data_[geometry_.index(c...)];
   }

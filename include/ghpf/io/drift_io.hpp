@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/grid/grid.hpp"
+#include "ghpf/potential/drift_field.hpp"
 
 namespace ghpf::io {
 

@@ -6,8 +6,8 @@
 #include <span>
 #include <vector>
 
-#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/grid/grid.hpp"
+#include "ghpf/potential/drift_field.hpp"
 
 namespace ghpf {
 

@@ -5,9 +5,9 @@
 #include <functional>
 #include <vector>
 
-#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/grid/grid.hpp"
 #include "ghpf/plan/planner.hpp"
+#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/potential/potential.hpp"
 
 namespace ghpf {

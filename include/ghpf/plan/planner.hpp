@@ -65,8 +65,8 @@ void check_trace_options(const TraceOptions& options);
 
 /// Plans from world points (metres): solve eq. (10), trace eq. (11), score (eq. 5). With a
 /// start-free options.potential.setting, or objective kRisk, solves that field towards the goal
-/// instead (solve_goal_potential) and traces from the start the same way. Every option applies in 2D
-/// and 3D alike, except the biharmonic setting, which a volume refuses (Error(kUsage)).
+/// instead (solve_goal_potential) and traces from the start the same way. Every option applies in
+/// 2D and 3D alike, except the biharmonic setting, which a volume refuses (Error(kUsage)).
 template <int D>
 BasicPlanResult<D> plan(const Fitness<D>& p, const Vec<D>& start, const Vec<D>& goal,
                         const PlanOptions& options = {}, const SolveControl& control = {});

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/grid/grid.hpp"
 #include "ghpf/path/policy.hpp"
+#include "ghpf/potential/drift_field.hpp"
 #include "ghpf/potential/potential.hpp"
 #include "ghpf/solver/solver.hpp"
 

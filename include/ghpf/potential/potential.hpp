@@ -122,8 +122,7 @@ using VolumePotential = BasicPotential<3>;
 /// the source and the sink. Error(kInvalidProblem) for a start or goal outside, forbidden or
 /// equal, kNoPath when the goal is not connected. Sets out.state, start, goal and the counts.
 template <int D>
-void classify_cells(const Fitness<D>& sigma, Index<D> start, Index<D> goal,
-                    BasicPotential<D>& out);
+void classify_cells(const Fitness<D>& sigma, Index<D> start, Index<D> goal, BasicPotential<D>& out);
 
 /// Assembles and solves eq. (10), with sigma = conductivity(P, gamma, floor) in place of P, with
 /// zero flux through the map edge. Validates P (Error kInvalidMap), the options (kUsage: also a
@@ -131,10 +130,10 @@ void classify_cells(const Fitness<D>& sigma, Index<D> start, Index<D> goal,
 /// connectivity (kNoPath); a solve that does not converge is kNotConverged. `warm_start`, if it
 /// matches the grid, is the initial guess (clamped to [0, 1]).
 template <int D>
-BasicPotential<D> solve_potential(const Fitness<D>& p, Index<D> start, Index<D> goal,
-                                  const PotentialOptions& options = {},
-                                  const SolveControl& control = {},
-                                  const std::type_identity_t<Field<double, D>>* warm_start = nullptr);
+BasicPotential<D> solve_potential(
+    const Fitness<D>& p, Index<D> start, Index<D> goal, const PotentialOptions& options = {},
+    const SolveControl& control = {},
+    const std::type_identity_t<Field<double, D>>* warm_start = nullptr);
 
 /// The linear system solve_potential assembles, with its right-hand side (for tests and tools).
 struct AssembledSystem {

@@ -10,7 +10,6 @@
 #include "ghpf/potential/potential.hpp"
 #include "ghpf/solver/solver.hpp"
 #include "ghpf/solver/stencil.hpp"
-#include "ghpf/potential/potential.hpp"
 
 namespace ghpf {
 

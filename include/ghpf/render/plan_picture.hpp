@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "ghpf/grid/grid.hpp"
-#include "ghpf/render/rgb_image.hpp"
 #include "ghpf/potential/potential.hpp"
+#include "ghpf/render/rgb_image.hpp"
 
 namespace ghpf::render {
 

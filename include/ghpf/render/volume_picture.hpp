@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "ghpf/render/rgb_image.hpp"
-#include "ghpf/render/plan_picture.hpp"
 #include "ghpf/grid/grid.hpp"
 #include "ghpf/potential/potential.hpp"
+#include "ghpf/render/plan_picture.hpp"
+#include "ghpf/render/rgb_image.hpp"
 
 namespace ghpf::render {
 

@@ -7,8 +7,8 @@
 
 #include "ghpf/error.hpp"
 #include "solver/mg/galerkin.hpp"
-#include "solver/parallel_threshold.hpp"
 #include "solver/ordered_sum.hpp"
+#include "solver/parallel_threshold.hpp"
 
 namespace ghpf::detail::mg {
 

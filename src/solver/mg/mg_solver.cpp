@@ -14,13 +14,13 @@
 #include <optional>
 #include <vector>
 
-#include "solver/solvers.hpp"
 #include "ghpf/error.hpp"
 #include "solver/mg/fine_level.hpp"
 #include "solver/mg/levels.hpp"
 #include "solver/ordered_sum.hpp"
 #include "solver/parallel_threshold.hpp"
 #include "solver/pcg.hpp"
+#include "solver/solvers.hpp"
 
 namespace ghpf::detail {
 

@@ -19,8 +19,12 @@
 #include "ghpf/potential/potential.hpp"
 #include "ghpf/potential/setting_potential.hpp"
 
+#include "guarantees.hpp"
+
 namespace ghpf {
 namespace {
+
+using testing::expect_reaches_goal_from_everywhere;
 
 template <int D>
 Geometry<D> cube(int n, double resolution = 1.0) {
@@ -54,41 +58,6 @@ Vec<D> point(double value) {
   Vec<D> p{};
   for (int axis = 0; axis < D; ++axis) p[axis] = value;
   return p;
-}
-
-// P = 1 where admissible, 0 elsewhere: evaluate_path's exact cell crossing then reports any
-// visit to a non-admissible cell as min_fitness == 0.
-template <int D>
-Fitness<D> admissible_mask(const BasicPotential<D>& pot) {
-  Fitness<D> m(pot.v.geometry(), 0.0);
-  for (std::size_t c = 0; c < m.size(); ++c) {
-    m.storage()[c] = is_admissible(pot.state.storage()[c]) ? 1.0 : 0.0;
-  }
-  return m;
-}
-
-// Traces from an off-centre point of every admissible cell and checks both guarantees.
-template <int D>
-int expect_reaches_goal_from_everywhere(const BasicPotential<D>& pot, const Vec<D>& goal) {
-  const Policy<D> policy(pot);
-  BasicPathTracer<D> tracer(pot, policy);
-  const Fitness<D> mask = admissible_mask(pot);
-  const Geometry<D>& g = pot.v.geometry();
-  Vec<D> offset{};
-  for (int axis = 0; axis < D; ++axis) offset[axis] = (axis % 2 == 0 ? 0.2 : -0.15) * g.resolution;
-  int checked = 0;
-  for (std::size_t n = 0; n < mask.size(); ++n) {
-    if (mask.storage()[n] == 0.0) continue;
-    const Index<D> c = g.cell_of_index(n);
-    const BasicTracedPath<D> path = tracer.trace(g.cell_center(c) + offset, goal);
-    EXPECT_TRUE(path.reached_goal()) << index_text(c);
-    EXPECT_EQ(path.points.back(), goal) << index_text(c);
-    const PathMetrics m = evaluate_path(mask, path.points);
-    EXPECT_GT(m.min_fitness, 0.0) << "entered a non-admissible cell from " << index_text(c);
-    if (m.min_fitness == 0.0 || !path.reached_goal()) return checked;
-    ++checked;
-  }
-  return checked;
 }
 
 template <class T>

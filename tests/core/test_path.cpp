@@ -13,44 +13,12 @@
 #include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
 
+#include "guarantees.hpp"
+
 namespace ghpf {
 namespace {
 
-// A copy of P with every non-admissible cell (forbidden or excluded) set to 0, so that
-// evaluate_path's exact cell crossing finds any visit to one as min_fitness == 0.
-FitnessMap admissible_mask(const Potential& pot) {
-  FitnessMap m(pot.v.geometry(), 0.0);
-  for (std::size_t k = 0; k < m.size(); ++k) {
-    m.storage()[k] = is_admissible(pot.state.storage()[k]) ? 1.0 : 0.0;
-  }
-  return m;
-}
-
-void expect_reaches_goal_from_everywhere(const FitnessMap& p, CellIndex s, CellIndex t,
-                                         const std::string& what) {
-  const Potential pot = solve_potential(p, s, t);
-  const PolicyField policy(pot);
-  const FitnessMap mask = admissible_mask(pot);
-  const GridGeometry& g = p.geometry();
-  const Vec2 goal = g.cell_center(t);
-  PathTracer tracer(pot, policy);
-  int checked = 0;
-  for (int j = 0; j < g.ny; ++j) {
-    for (int i = 0; i < g.nx; ++i) {
-      if (!is_admissible(pot.state(i, j))) continue;
-      // Start off-centre too, where the interpolated policy is least symmetric.
-      const Vec2 from = g.cell_center({i, j}) + Vec2{0.2 * g.resolution, -0.15 * g.resolution};
-      const TracedPath path = tracer.trace(from, goal);
-      ASSERT_TRUE(path.reached_goal()) << what << " from " << i << "," << j;
-      ASSERT_EQ(path.points.back(), goal);
-      const PathMetrics m = evaluate_path(mask, path.points);
-      ASSERT_GT(m.min_fitness, 0.0)
-          << what << ": entered a non-admissible cell from " << i << "," << j;
-      ++checked;
-    }
-  }
-  EXPECT_GT(checked, 0);
-}
+using testing::expect_reaches_goal_from_everywhere;
 
 TEST(Path, ReachesGoalFromEveryAdmissibleCellOnRandomMaps) {
   for (std::uint32_t seed = 1; seed <= 6; ++seed) {

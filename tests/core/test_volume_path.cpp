@@ -13,44 +13,12 @@
 #include "ghpf/plan/planner.hpp"
 #include "volumes.hpp"
 
+#include "guarantees.hpp"
+
 namespace ghpf {
 namespace {
 
-// P = 1 where admissible, 0 elsewhere: evaluate_path's exact voxel crossing then finds any visit
-// to a non-admissible voxel as min_fitness == 0.
-FitnessVolume admissible_mask(const VolumePotential& pot) {
-  FitnessVolume m(pot.v.geometry(), 0.0);
-  for (std::size_t c = 0; c < m.size(); ++c) {
-    m.storage()[c] = is_admissible(pot.state.storage()[c]) ? 1.0 : 0.0;
-  }
-  return m;
-}
-
-int expect_reaches_goal_from_everywhere(const FitnessVolume& p, VoxelIndex s, VoxelIndex t,
-                                        const std::string& what) {
-  const VolumePotential pot = solve_potential(p, s, t);
-  const VolumePolicy policy(pot);
-  const FitnessVolume mask = admissible_mask(pot);
-  const VolumeGeometry& g = p.geometry();
-  const Vec3 goal = g.cell_center(t);
-  int checked = 0;
-  for (std::size_t n = 0; n < p.size(); ++n) {
-    if (!is_admissible(pot.state.storage()[n])) continue;
-    const VoxelIndex c = g.cell_of_index(n);
-    // Off-centre, where the interpolated policy is least symmetric.
-    const Vec3 from = g.cell_center(c) + g.resolution * Vec3{0.2, -0.15, 0.1};
-    const VolumePath path = trace_path(pot, policy, from, goal);
-    EXPECT_TRUE(path.reached_goal()) << what << " from " << c.i << "," << c.j << "," << c.k;
-    EXPECT_EQ(path.points.back(), goal);
-    const PathMetrics m = evaluate_path(mask, path.points);
-    EXPECT_GT(m.min_fitness, 0.0) << what << ": entered a non-admissible voxel from " << c.i << ","
-                                  << c.j << "," << c.k;
-    if (m.min_fitness == 0.0) return checked;
-    ++checked;
-  }
-  EXPECT_GT(checked, 0);
-  return checked;
-}
+using testing::expect_reaches_goal_from_everywhere;
 
 TEST(VolumePath, ReachesGoalFromEveryAdmissibleVoxelOfRandomVolumes) {
   int solved = 0;

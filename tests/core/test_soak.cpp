@@ -19,6 +19,18 @@
 namespace ghpf {
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 // Resident set size in KiB from /proc/self/statm (0 where there is none).
 long resident_kib() {
   std::ifstream statm("/proc/self/statm");
@@ -88,7 +100,9 @@ TEST(Soak, ThousandPlansWithBadInputsMixedInStayFlat) {
               planned, refused, after_warmup, end);
   EXPECT_GT(refused, 200);
   // Flat: the last 900 plans may not grow the process by more than 8 MiB (allocator slack).
-  if (after_warmup > 0) {
+  // Under AddressSanitizer resident memory says nothing (its quarantine keeps up to 256 MB of
+  // freed blocks resident: +234 MB over these 900 plans); LeakSanitizer checks leaks at exit.
+  if (after_warmup > 0 && !kAddressSanitizer) {
     EXPECT_LT(end - after_warmup, 8 * 1024);
   }
 }

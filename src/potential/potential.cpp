@@ -152,28 +152,38 @@ FaceConductances face_conductances(const Fitness<D>& p) {
   return f;
 }
 
+// The checks every start-goal problem takes before any work: not the same cell, both inside the
+// grid and admissible (sigma > 0).
 template <int D>
-void classify_cells(const Fitness<D>& sigma, Index<D> start, Index<D> goal,
-                    BasicPotential<D>& out) {
-  const Geometry<D>& g = sigma.geometry();
-  if (start == goal && g.contains(start)) {
+void check_endpoints(const Fitness<D>& sigma, Index<D> start, Index<D> goal) {
+  if (start == goal && sigma.geometry().contains(start)) {
     throw Error(ErrorCode::kInvalidProblem, std::string("start and goal lie in the same ") +
                                                 kCellWord<D> + " " + index_text(start) +
                                                 "; nothing to plan");
   }
   detail::check_endpoint(sigma, start, "start");
   detail::check_endpoint(sigma, goal, "goal");
+}
+
+template <int D>
+Error not_connected(Index<D> start, Index<D> goal) {
+  return Error(ErrorCode::kNoPath, std::string("no path: goal ") + kCellWord<D> + " " +
+                                       index_text(goal) + " is not connected to start " +
+                                       kCellWord<D> + " " + index_text(start) + " through " +
+                                       kCellWord<D> + "s with P > 0");
+}
+
+template <int D>
+void classify_cells(const Fitness<D>& sigma, Index<D> start, Index<D> goal,
+                    BasicPotential<D>& out) {
+  const Geometry<D>& g = sigma.geometry();
+  check_endpoints(sigma, start, goal);
   std::vector<std::uint8_t> connected;
   {
     const FaceConductances faces = face_conductances(sigma);
     connected = detail::reachable(g, faces, start);
   }
-  if (!connected[g.index(goal)]) {
-    throw Error(ErrorCode::kNoPath, std::string("no path: goal ") + kCellWord<D> + " " +
-                                        index_text(goal) + " is not connected to start " +
-                                        kCellWord<D> + " " + index_text(start) + " through " +
-                                        kCellWord<D> + "s with P > 0");
-  }
+  if (!connected[g.index(goal)]) throw not_connected(start, goal);
   out.start = start;
   out.goal = goal;
   detail::assign_cell_states(sigma, connected, out);
@@ -235,10 +245,13 @@ BasicPotential<D> solve_potential(const Fitness<D>& p_in, Index<D> start, Index<
   if (options.objective == Objective::kRisk) {
     // The screened field needs no start: it is solved towards the goal, and the start is
     // checked as the harmonic solve checks it (outside, forbidden, equal, cut off).
+    // The screened solve marks the cells cut off from the goal itself, so the start needs no
+    // connectivity pass of its own: it is cut off exactly when the solve excludes it.
     check_risk_options(options);
-    BasicPotential<D> probe;
-    classify_cells(p_in, start, goal, probe);
-    return solve_screened_potential(p_in, goal, options, control);
+    check_endpoints(p_in, start, goal);
+    BasicPotential<D> out = solve_screened_potential(p_in, goal, options, control);
+    if (out.state[start] == CellState::kExcluded) throw not_connected(start, goal);
+    return out;
   }
   detail::check_conductivity_options(options.gamma, options.floor);
   if (options.setting != HpfSetting::kNeumann) {

@@ -19,6 +19,16 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A graph planner's cell path as a row: its own cost, the cells it expanded, and the world
+// polyline scored by the one evaluator.
+void record_grid_path(const FitnessMap& p, const GridPath& path, Vec2 start, Vec2 goal,
+                      PlannerRun& r) {
+  r.own_cost = path.cost;
+  r.expanded = path.expanded;
+  r.path = world_path(p.geometry(), path.cells, start, goal);
+  r.metrics = evaluate_path(p, r.path);
+}
+
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -117,10 +127,7 @@ PlannerRun Comparison::run_dstar(const char* mode) {
     if (!dstar_) dstar_ = std::make_unique<DStarLite>(p_, start_cell_, goal_cell_);
     const GridPath path = dstar_->plan();
     r.seconds = seconds_since(t0);
-    r.own_cost = path.cost;
-    r.expanded = path.expanded;
-    r.path = world_path(p_.geometry(), path.cells, start_, goal_);
-    r.metrics = evaluate_path(p_, r.path);
+    record_grid_path(p_, path, start_, goal_, r);
     last_grid_path_ = path.cells;
   });
 }
@@ -130,10 +137,7 @@ PlannerRun Comparison::run_astar() {
     const auto t0 = Clock::now();
     const GridPath path = astar(p_, start_cell_, goal_cell_);
     r.seconds = seconds_since(t0);
-    r.own_cost = path.cost;
-    r.expanded = path.expanded;
-    r.path = world_path(p_.geometry(), path.cells, start_, goal_);
-    r.metrics = evaluate_path(p_, r.path);
+    record_grid_path(p_, path, start_, goal_, r);
     last_grid_path_ = path.cells;
   });
 }
@@ -143,10 +147,7 @@ PlannerRun Comparison::run_least_risk() {
     const auto t0 = Clock::now();
     const GridPath path = least_risk(p_, start_cell_, goal_cell_);
     r.seconds = seconds_since(t0);
-    r.own_cost = path.cost;
-    r.expanded = path.expanded;
-    r.path = world_path(p_.geometry(), path.cells, start_, goal_);
-    r.metrics = evaluate_path(p_, r.path);
+    record_grid_path(p_, path, start_, goal_, r);
   });
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ghpf/baselines/least_risk.hpp"
 
+#include "baselines/best_first.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -65,47 +67,13 @@ GridPath least_risk(const FitnessMap& p, CellIndex start, CellIndex goal) {
     return g.resolution *
            std::hypot(static_cast<double>(c.i - goal.i), static_cast<double>(c.j - goal.j));
   };
-  std::vector<double> cost(g.cell_count(), kInf);
-  std::vector<std::int64_t> parent(g.cell_count(), -1);
-  std::vector<std::uint8_t> closed(g.cell_count(), 0);
-  using Entry = std::pair<std::pair<double, double>, std::size_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  const std::size_t s = g.index(start);
-  const std::size_t t = g.index(goal);
-  cost[s] = 0.0;
-  open.push({{heuristic(start), -0.0}, s});
-  GridPath out;
-  while (!open.empty()) {
-    const std::size_t k = open.top().second;
-    open.pop();
-    if (closed[k]) continue;  // stale: k was reached more cheaply since
-    closed[k] = 1;
-    ++out.expanded;
-    if (k == t) break;
-    const CellIndex c = g.cell_of_index(k);
-    for (const LongMove& m : long_moves()) {
-      const CellIndex n{c.i + m.di, c.j + m.dj};
-      if (!g.contains(n)) continue;
-      const std::size_t kn = g.index(n);
-      if (closed[kn]) continue;
-      const double e = long_move_cost(p, c, m);
-      if (!(e < kInf)) continue;
-      const double candidate = cost[k] + e;
-      if (candidate < cost[kn]) {
-        cost[kn] = candidate;
-        parent[kn] = static_cast<std::int64_t>(k);
-        open.push({{candidate + heuristic(n), -candidate}, kn});
-      }
-    }
-  }
-  if (!closed[t]) throw_no_path("least-risk", start, goal);
-  for (std::int64_t k = static_cast<std::int64_t>(t); k >= 0; k = parent[k]) {
-    out.cells.push_back(g.cell_of_index(static_cast<std::size_t>(k)));
-    if (k == static_cast<std::int64_t>(s)) break;
-  }
-  std::reverse(out.cells.begin(), out.cells.end());
-  out.cost = cost[t];
-  return out;
+  return detail::best_first(g, start, goal, "least-risk", heuristic,
+                            [&](CellIndex c, auto&& visit) {
+                              for (const LongMove& m : long_moves()) {
+                                const CellIndex n{c.i + m.di, c.j + m.dj};
+                                if (g.contains(n)) visit(n, long_move_cost(p, c, m));
+                              }
+                            });
 }
 
 }  // namespace ghpf::baselines

@@ -50,8 +50,10 @@ add_library(ghpf_core
   # metrics: scores of a path (eq. 5) and of a drift plan (eq. 13)
   metrics/metrics.cpp
   metrics/drift_metrics.cpp
+  metrics/path_distance.cpp
   # plan: the front doors
   plan/planner.cpp
+  plan/planner_session.cpp
   plan/anderson_mixing.cpp
   plan/drift_planner.cpp
   plan/simulate.cpp

@@ -92,7 +92,8 @@ void add_edge_inflow(const Field<CellState, D>& state, AssembledSystem& s) {
 template <int D>
 BasicPotential<D> solve_goal_potential(const Fitness<D>& p_in, Index<D> goal,
                                        const PotentialOptions& options,
-                                       const SolveControl& control) {
+                                       const SolveControl& control,
+                                       const std::type_identity_t<Field<double, D>>* warm_start) {
   validate_fitness(p_in);
   if (options.objective == Objective::kRisk) {
     return solve_screened_potential(p_in, goal, options, control);
@@ -128,6 +129,11 @@ BasicPotential<D> solve_goal_potential(const Fitness<D>& p_in, Index<D> goal,
     if constexpr (D == 3) out.faces = FaceConductances{};  // as in solve_potential: V and roles
     if (options.setting == HpfSetting::kDirichlet) {
       add_dirichlet_walls(p, out.state, sys);
+      if (warm_start != nullptr && warm_start->size() == x.size()) {
+        for (std::size_t c = 0; c < x.size(); ++c) {
+          if (sys.system.unknown[c]) x[c] = std::clamp(warm_start->storage()[c], 0.0, 1.0);
+        }
+      }
     } else {
       add_edge_inflow(out.state, sys);
     }
@@ -155,8 +161,10 @@ BasicPotential<D> solve_goal_potential(const Fitness<D>& p_in, Index<D> goal,
 }
 
 template BasicPotential<2> solve_goal_potential<2>(const Fitness<2>&, Index<2>,
-                                                   const PotentialOptions&, const SolveControl&);
+                                                   const PotentialOptions&, const SolveControl&,
+                                                   const Field<double, 2>*);
 template BasicPotential<3> solve_goal_potential<3>(const Fitness<3>&, Index<3>,
-                                                   const PotentialOptions&, const SolveControl&);
+                                                   const PotentialOptions&, const SolveControl&,
+                                                   const Field<double, 3>*);
 
 }  // namespace ghpf

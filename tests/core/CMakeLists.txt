@@ -15,6 +15,7 @@ ghpf_add_test(core_tests
   test_setting_potential.cpp
   test_biharmonic.cpp
   test_plan_starts.cpp
+  test_planner_session.cpp
   test_dimensions.cpp
   LIBS ghpf::core)
 

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 #include "ghpf/metrics/metrics.hpp"
+#include "ghpf/metrics/path_distance.hpp"
 #include "problems.hpp"
 
 namespace ghpf {
@@ -66,6 +68,31 @@ TEST(Metrics, DegenerateSegmentsAreIgnored) {
   EXPECT_DOUBLE_EQ(m.length, 2.0);
   EXPECT_DOUBLE_EQ(m.total_turning, 0.0);
   EXPECT_EQ(m.points, 5u);
+}
+
+// Hausdorff distance between polylines, against distances worked by hand.
+TEST(PathDistance, HausdorffOfPolylines) {
+  const std::vector<Vec2> line{{0.0, 0.0}, {10.0, 0.0}};
+  // The same segment sampled differently: 0, whatever the vertices.
+  const std::vector<Vec2> resampled{{0.0, 0.0}, {3.3, 0.0}, {7.1, 0.0}, {10.0, 0.0}};
+  EXPECT_NEAR(hausdorff_distance<2>(line, resampled), 0.0, 1e-12);
+  // A detour 2 up at x = 5: 2 from the line's side; the line's vertices are on the detour.
+  const std::vector<Vec2> detour{{0.0, 0.0}, {5.0, 2.0}, {10.0, 0.0}};
+  EXPECT_DOUBLE_EQ(hausdorff_distance<2>(line, detour), 2.0);
+  EXPECT_DOUBLE_EQ(hausdorff_distance<2>(detour, line), 2.0);
+  // A path that stops 3 short: the far end is 3 from the shorter path.
+  const std::vector<Vec2> short_line{{0.0, 0.0}, {7.0, 0.0}};
+  EXPECT_DOUBLE_EQ(hausdorff_distance<2>(line, short_line), 3.0);
+  // One point; empty paths.
+  const std::vector<Vec2> point{{0.0, 4.0}};
+  EXPECT_DOUBLE_EQ(hausdorff_distance<2>(point, line), std::hypot(10.0, 4.0));
+  const std::vector<Vec2> none;
+  EXPECT_EQ(hausdorff_distance<2>(none, none), 0.0);
+  EXPECT_TRUE(std::isinf(hausdorff_distance<2>(none, line)));
+  // In 3D: a parallel segment 1 above, shifted.
+  const std::vector<Vec3> a{{0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}};
+  const std::vector<Vec3> b{{0.0, 0.0, 1.0}, {4.0, 0.0, 1.0}};
+  EXPECT_DOUBLE_EQ(hausdorff_distance<3>(a, b), 1.0);
 }
 
 }  // namespace

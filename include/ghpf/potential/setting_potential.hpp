@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <type_traits>
 
 #include "ghpf/grid/grid.hpp"
 #include "ghpf/potential/potential.hpp"
@@ -35,9 +36,14 @@ inline constexpr std::size_t kBiharmonicMaxUnknowns = std::size_t{1} << 18;
 /// kInvalidProblem (goal outside or forbidden;
 /// neumann-inflow on a map with no admissible cell on its edge), kNoPath (a goal sealed in one
 /// cell), kTooLarge (biharmonic above kBiharmonicMaxUnknowns), kNotConverged, kCancelled.
+///
+/// `warm_start`, if it matches the grid, is the dirichlet setting's initial guess (clamped to
+/// [0, 1]), as in solve_potential; the other settings start from 0 (neumann-inflow's V is
+/// rescaled after its solve, the biharmonic and risk fields have solvers of their own).
 template <int D>
-BasicPotential<D> solve_goal_potential(const Fitness<D>& p, Index<D> goal,
-                                       const PotentialOptions& options,
-                                       const SolveControl& control = {});
+BasicPotential<D> solve_goal_potential(
+    const Fitness<D>& p, Index<D> goal, const PotentialOptions& options,
+    const SolveControl& control = {},
+    const std::type_identity_t<Field<double, D>>* warm_start = nullptr);
 
 }  // namespace ghpf

@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "ghpf/plan/planner_session.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "ghpf/error.hpp"
+#include "ghpf/grid/validate.hpp"
+#include "ghpf/potential/screened_potential.hpp"
+#include "ghpf/potential/setting_potential.hpp"
+
+namespace ghpf {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Error(kInvalidProblem) for a cell outside the grid, naming it.
+template <int D>
+void check_inside(const Geometry<D>& g, const Index<D>& c, const char* what) {
+  if (g.contains(c)) return;
+  std::ostringstream msg;
+  msg << what << " " << kCellWord<D> << " " << index_text(c) << " is outside the " << kGridWord<D>
+      << " (" << g.nx << " x " << g.ny;
+  if constexpr (D == 3) msg << " x " << g.nz;
+  msg << " " << kCellWord<D> << "s)";
+  throw Error(ErrorCode::kInvalidProblem, msg.str());
+}
+
+// Error(kInvalidMap) unless v is a fitness (finite, in [0, 1]), naming the cell.
+template <int D>
+void check_value(double v, const Index<D>& c) {
+  if (std::isfinite(v) && v >= 0.0 && v <= 1.0) return;
+  std::ostringstream msg;
+  msg << "update: P = " << v << " at " << kCellWord<D> << " " << index_text(c)
+      << " is not a fitness (finite, in [0, 1])";
+  throw Error(ErrorCode::kInvalidMap, msg.str());
+}
+
+}  // namespace
+
+std::string_view session_reuse_name(SessionReuse reuse) {
+  switch (reuse) {
+    case SessionReuse::kNothing:
+      return "nothing";
+    case SessionReuse::kWarmStart:
+      return "warm_start";
+    case SessionReuse::kField:
+      return "field";
+    case SessionReuse::kResult:
+      return "result";
+  }
+  return "unknown";
+}
+
+template <int D>
+BasicPlanner<D>::BasicPlanner(Fitness<D> p, PlanOptions options)
+    : p_(std::move(p)), options_(std::move(options)) {
+  validate_fitness(p_);
+  check_trace_options(options_.trace);
+  // The options a plan would refuse are refused here, before the first plan: conductivity
+  // checks gamma and floor on a one-cell map, make_solver the solver's name.
+  Geometry<D> g = p_.geometry();
+  g.nx = g.ny = 1;
+  if constexpr (D == 3) g.nz = 1;
+  (void)conductivity(Fitness<D>(g, 1.0), options_.potential.gamma, options_.potential.floor);
+  if (options_.potential.objective == Objective::kRisk) check_risk_options(options_.potential);
+  if (D == 3 && options_.potential.setting == HpfSetting::kBiharmonic) {
+    throw Error(ErrorCode::kUsage,
+                "the biharmonic setting plans on 2D maps only; in a volume choose neumann, "
+                "neumann-inflow or dirichlet");
+  }
+  (void)make_solver(options_.potential.solver);
+}
+
+template <int D>
+bool BasicPlanner<D>::field_needs_start() const {
+  return options_.potential.setting == HpfSetting::kNeumann &&
+         options_.potential.objective == Objective::kHarmonic;
+}
+
+template <int D>
+Index<D> BasicPlanner<D>::checked_endpoint(const Vec<D>& point, const char* what) const {
+  const Index<D> c = locate(p_.geometry(), point, what);
+  // The conductivity is 0 exactly where P = 0 and there is no floor (gamma keeps P > 0 > 0).
+  if (p_[c] == 0.0 && options_.potential.floor == 0.0) {
+    std::ostringstream msg;
+    msg << what << " " << kCellWord<D> << " " << index_text(c) << " is forbidden (P = 0)";
+    throw Error(ErrorCode::kInvalidProblem, msg.str());
+  }
+  return c;
+}
+
+template <int D>
+void BasicPlanner<D>::set_start(const Vec<D>& start) {
+  (void)checked_endpoint(start, "start");
+  // In a goal-rooted field that is still current, a start cut off from the goal is known now.
+  if (result_ && !field_needs_start() && changed_cells_ == 0 && !goal_moved_) {
+    (void)check_path_start(result_->potential, start, "start");
+  }
+  if (start_ && *start_ == start) return;
+  start_ = start;
+  start_moved_ = true;
+}
+
+template <int D>
+void BasicPlanner<D>::set_goal(const Vec<D>& goal) {
+  (void)checked_endpoint(goal, "goal");
+  if (goal_ && *goal_ == goal) return;
+  goal_ = goal;
+  goal_moved_ = true;
+}
+
+template <int D>
+void BasicPlanner<D>::update_cells(std::span<const std::type_identity_t<Index<D>>> cells,
+                                   std::span<const double> values) {
+  if (cells.size() != values.size()) {
+    throw Error(ErrorCode::kUsage, "update: " + std::to_string(cells.size()) + " " +
+                                       kCellWord<D> + "s but " + std::to_string(values.size()) +
+                                       " values");
+  }
+  // Everything is checked before anything changes: a bad entry leaves the map as it was.
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    check_inside(p_.geometry(), cells[k], "update:");
+    check_value(values[k], cells[k]);
+  }
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    double& v = p_[cells[k]];
+    if (v == values[k]) continue;
+    v = values[k];
+    ++changed_cells_;
+  }
+}
+
+template <int D>
+void BasicPlanner<D>::update_box(const Index<D>& lo, const Index<D>& hi, double value) {
+  check_inside(p_.geometry(), lo, "update: box corner");
+  check_inside(p_.geometry(), hi, "update: box corner");
+  check_value(value, lo);
+  for (int axis = 0; axis < D; ++axis) {
+    if (lo[axis] > hi[axis]) {
+      throw Error(ErrorCode::kUsage, "update: empty box " + index_text(lo) + " .. " +
+                                         index_text(hi) + " (each lower index <= its upper)");
+    }
+  }
+  Index<D> c = lo;
+  // Odometer over the box, x fastest (the memory order).
+  while (true) {
+    double& v = p_[c];
+    if (v != value) {
+      v = value;
+      ++changed_cells_;
+    }
+    int axis = 0;
+    while (axis < D && c[axis] == hi[axis]) {
+      c[axis] = lo[axis];
+      ++axis;
+    }
+    if (axis == D) break;
+    ++c[axis];
+  }
+}
+
+template <int D>
+BasicPotential<D> BasicPlanner<D>::solve(const Vec<D>& start, const Vec<D>& goal,
+                                         const SolveControl& control, SessionReuse& reuse) const {
+  const PotentialOptions& o = options_.potential;
+  const Index<D> goal_cell = locate(p_.geometry(), goal, "goal");
+  // The harmonic second-order problems whose V lies in [0, 1] start from the last V: neumann
+  // (eq. 10) and dirichlet. neumann-inflow's V is rescaled after its solve, the biharmonic and
+  // risk fields have solvers of their own, so those start cold.
+  const bool warmable = result_ && o.objective == Objective::kHarmonic &&
+                        (o.setting == HpfSetting::kNeumann || o.setting == HpfSetting::kDirichlet);
+  const Field<double, D>* warm = warmable ? &result_->potential.v : nullptr;
+  reuse = warm != nullptr ? SessionReuse::kWarmStart : SessionReuse::kNothing;
+  if (field_needs_start()) {
+    return solve_potential(p_, locate(p_.geometry(), start, "start"), goal_cell, o, control, warm);
+  }
+  return solve_goal_potential(p_, goal_cell, o, control, warm);
+}
+
+template <int D>
+const BasicPlanResult<D>& BasicPlanner<D>::plan(const SolveControl& control) {
+  if (!start_ || !goal_) {
+    throw Error(ErrorCode::kUsage, "plan: set the start and the goal first");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  SessionReport rep;
+  rep.changed_cells = changed_cells_;
+  const bool field_current =
+      result_ && changed_cells_ == 0 && !goal_moved_ && !(start_moved_ && field_needs_start());
+  if (field_current && !start_moved_) {
+    rep.reuse = SessionReuse::kResult;
+    report_ = rep;
+    return *result_;
+  }
+  const Vec<D> start = *start_;
+  const Vec<D> goal = *goal_;
+  auto trace = [&](const BasicPotential<D>& potential, BasicPlanResult<D>& r) {
+    const auto t1 = std::chrono::steady_clock::now();
+    // As ghpf::plan traces: from the source with trace_path, or checked and traced as one of
+    // plan_starts' starts in a goal-rooted field.
+    const Policy<D> policy(potential);
+    if (field_needs_start()) {
+      r.path = trace_path(potential, policy, start, goal, options_.trace);
+    } else {
+      check_path_start(potential, start, "start");
+      BasicPathTracer<D> tracer(potential, policy, options_.trace);
+      r.path = tracer.trace(start, goal);
+    }
+    r.metrics = evaluate_path(p_, r.path.points);
+    r.status = plan_status(r.path);
+    r.times.trace = seconds_since(t1);
+  };
+  if (field_current) {
+    // A new start in a goal-rooted field: the field stands, only the path is new. The trace
+    // runs before anything is replaced, so a start it refuses leaves the last result whole.
+    BasicPlanResult<D> r;
+    trace(result_->potential, r);
+    result_->path = std::move(r.path);
+    result_->metrics = r.metrics;
+    result_->status = r.status;
+    result_->times = PlanTimes{0.0, r.times.trace, seconds_since(t0)};
+    rep.reuse = SessionReuse::kField;
+    rep.trace_seconds = r.times.trace;
+  } else {
+    BasicPlanResult<D> r;
+    r.potential = solve(start, goal, control, rep.reuse);
+    r.times.solve = seconds_since(t0);
+    trace(r.potential, r);
+    r.times.total = seconds_since(t0);
+    rep.iterations = r.potential.report.iterations;
+    rep.setup_seconds = r.potential.report.setup_seconds;
+    rep.solve_seconds = r.times.solve;
+    rep.trace_seconds = r.times.trace;
+    result_ = std::move(r);
+  }
+  changed_cells_ = 0;
+  start_moved_ = false;
+  goal_moved_ = false;
+  report_ = rep;
+  return *result_;
+}
+
+template class BasicPlanner<2>;
+template class BasicPlanner<3>;
+
+}  // namespace ghpf

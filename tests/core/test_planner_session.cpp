@@ -1,0 +1,339 @@
+// SPDX-License-Identifier: Apache-2.0
+// The planner session (issue 20): after any sequence of changes its field and path are a fresh
+// plan's (the field to the solver's tolerance, the path within 0.1 cell), it reuses what the
+// changes left valid, and a bad call changes nothing. One test body runs on maps and volumes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ghpf/error.hpp"
+#include "ghpf/metrics/path_distance.hpp"
+#include "ghpf/plan/planner.hpp"
+#include "ghpf/plan/planner_session.hpp"
+
+namespace ghpf {
+namespace {
+
+template <class T>
+class Session : public ::testing::Test {};
+using BothDimensions =
+    ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+TYPED_TEST_SUITE(Session, BothDimensions);
+
+template <int D>
+Geometry<D> cube(int n) {
+  Geometry<D> g{};
+  g.nx = g.ny = n;
+  if constexpr (D == 3) g.nz = n;
+  g.resolution = 0.5;  // metres: the path tolerances below are in cells
+  return g;
+}
+
+// Graded P in [0.1, 1] with a few walls: a map where the field has structure everywhere.
+template <int D>
+Fitness<D> graded_map(int n, std::uint32_t seed) {
+  Fitness<D> p(cube<D>(n), 1.0);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double& v : p.storage()) v = u(rng) < 0.05 ? 0.0 : 0.1 + 0.9 * u(rng);
+  return p;
+}
+
+template <int D>
+Vec<D> centre(const Geometry<D>& g, const Index<D>& c) {
+  return g.cell_center(c);
+}
+
+// The Hausdorff distance of two paths, in cells.
+template <int D>
+double hausdorff_cells(const std::vector<Vec<D>>& a, const std::vector<Vec<D>>& b, double h) {
+  return hausdorff_distance<D>(a, b) / h;
+}
+
+template <int D>
+Index<D> random_cell(std::mt19937& rng, int n) {
+  std::uniform_int_distribution<int> u(0, n - 1);
+  Index<D> c{};
+  for (int axis = 0; axis < D; ++axis) c[axis] = u(rng);
+  return c;
+}
+
+// Compares a session's plan with a fresh ghpf::plan of the same map, start, goal and options:
+// the same outcome (or the same error), V to `v_tol`, the same cell roles, the path within 0.1
+// cell.
+template <int D>
+void expect_matches_fresh(BasicPlanner<D>& session, double v_tol, const std::string& where) {
+  const Geometry<D>& g = session.map().geometry();
+  std::optional<BasicPlanResult<D>> fresh;
+  std::optional<ErrorCode> fresh_error;
+  try {
+    fresh = plan(session.map(), *session.start(), *session.goal(), session.options());
+  } catch (const Error& e) {
+    fresh_error = e.code();
+  }
+  std::optional<ErrorCode> session_error;
+  const BasicPlanResult<D>* r = nullptr;
+  try {
+    r = &session.plan();
+  } catch (const Error& e) {
+    session_error = e.code();
+  }
+  ASSERT_EQ(fresh_error.has_value(), session_error.has_value()) << where;
+  if (fresh_error) {
+    EXPECT_EQ(*fresh_error, *session_error) << where;
+    return;
+  }
+  ASSERT_EQ(r->potential.state.storage(), fresh->potential.state.storage()) << where;
+  double dv = 0.0;
+  for (std::size_t c = 0; c < g.cell_count(); ++c) {
+    dv = std::max(dv, std::abs(r->potential.v.storage()[c] - fresh->potential.v.storage()[c]));
+  }
+  EXPECT_LE(dv, v_tol) << where;
+  EXPECT_EQ(r->status, fresh->status) << where;
+  EXPECT_LE(hausdorff_cells<D>(r->path.points, fresh->path.points, g.resolution), 0.1) << where;
+}
+
+struct SessionCase {
+  const char* name;
+  HpfSetting setting;
+  Objective objective;
+};
+
+constexpr SessionCase kCases[] = {
+    {"neumann", HpfSetting::kNeumann, Objective::kHarmonic},
+    {"dirichlet", HpfSetting::kDirichlet, Objective::kHarmonic},
+    {"neumann-inflow", HpfSetting::kNeumannInflow, Objective::kHarmonic},
+    {"risk", HpfSetting::kNeumann, Objective::kRisk},
+};
+
+TYPED_TEST(Session, RandomChangeSequencesMatchFreshPlans) {
+  constexpr int D = TypeParam::value;
+  const int n = D == 2 ? 40 : 12;
+  const int block = D == 2 ? 5 : 3;
+  for (const SessionCase& sc : kCases) {
+    PlanOptions options;
+    options.potential.setting = sc.setting;
+    options.potential.objective = sc.objective;
+    std::mt19937 rng(20 + static_cast<unsigned>(sc.setting) * 7 +
+                     static_cast<unsigned>(sc.objective));
+    const Fitness<D> original = graded_map<D>(n, 3);
+    BasicPlanner<D> session(original, options);
+    const Geometry<D>& g = session.map().geometry();
+    auto admissible_point = [&]() {
+      while (true) {
+        const Index<D> c = random_cell<D>(rng, n);
+        if (session.map()[c] > 0.0) return centre(g, c);
+      }
+    };
+    session.set_start(admissible_point());
+    session.set_goal(admissible_point());
+    std::uniform_int_distribution<int> op(0, 5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int warm = 0;
+    int traced_only = 0;
+    for (int step = 0; step < 14; ++step) {
+      const int kind = step == 0 ? 5 : op(rng);
+      std::string what = std::string(sc.name) + " step " + std::to_string(step) + " op " +
+                         std::to_string(kind);
+      if (kind <= 2) {
+        // A wall appears (0), a block is restored to the original map (1), P moves (2).
+        Index<D> lo = random_cell<D>(rng, n - block);
+        Index<D> hi = lo;
+        for (int axis = 0; axis < D; ++axis) hi[axis] += block - 1;
+        if (kind == 0) session.update_box(lo, hi, 0.0);
+        if (kind == 2) session.update_box(lo, hi, 0.1 + 0.9 * u(rng));
+        if (kind == 1) {
+          std::vector<Index<D>> cells;
+          std::vector<double> values;
+          Index<D> c = lo;
+          for (int k = 0; k < (D == 2 ? block * block : block * block * block); ++k) {
+            int rest = k;
+            for (int axis = 0; axis < D; ++axis) {
+              c[axis] = lo[axis] + rest % block;
+              rest /= block;
+            }
+            cells.push_back(c);
+            values.push_back(original[c]);
+          }
+          session.update_cells(cells, values);
+        }
+      } else if (kind == 3 || kind == 5) {
+        try {
+          session.set_start(admissible_point());
+        } catch (const Error& e) {
+          // Only a start cut off from a still-current goal-rooted field is refused here.
+          EXPECT_EQ(e.code(), ErrorCode::kNoPath) << what;
+          continue;
+        }
+      } else {
+        try {
+          session.set_goal(admissible_point());
+        } catch (const Error&) {
+          ADD_FAILURE() << what << ": an admissible goal was refused";
+        }
+      }
+      // A wall may have covered the start or the goal, or cut them apart: the session must
+      // fail as the fresh plan fails, then plan again once the start has moved.
+      expect_matches_fresh(session, 1e-7, what);
+      if (session.last_result() && session.report().reuse == SessionReuse::kWarmStart) ++warm;
+      if (session.last_result() && session.report().reuse == SessionReuse::kField) ++traced_only;
+    }
+    const bool warmable = sc.objective == Objective::kHarmonic &&
+                          (sc.setting == HpfSetting::kNeumann || sc.setting == HpfSetting::kDirichlet);
+    if (warmable) {
+      EXPECT_GT(warm, 0) << sc.name;
+    }
+    if (sc.setting != HpfSetting::kNeumann || sc.objective == Objective::kRisk) {
+      EXPECT_GT(traced_only, 0) << sc.name;
+    }
+  }
+}
+
+TYPED_TEST(Session, ReusesWhatTheChangesLeftValid) {
+  constexpr int D = TypeParam::value;
+  const int n = D == 2 ? 32 : 10;
+  const Fitness<D> p = graded_map<D>(n, 5);
+  auto free_cell = [&](int value) {
+    Index<D> c{};
+    for (int axis = 0; axis < D; ++axis) c[axis] = value;
+    return c;
+  };
+  Fitness<D> map = p;
+  map[free_cell(1)] = map[free_cell(n - 2)] = map[free_cell(2)] = 1.0;
+  const Geometry<D>& g = map.geometry();
+  PlanOptions dirichlet;
+  dirichlet.potential.setting = HpfSetting::kDirichlet;
+  BasicPlanner<D> session(map, dirichlet);
+  session.set_start(centre(g, free_cell(1)));
+  session.set_goal(centre(g, free_cell(n - 2)));
+  const BasicPlanResult<D> first = session.plan();
+  EXPECT_EQ(session.report().reuse, SessionReuse::kNothing);
+  EXPECT_GT(session.report().iterations, 0);
+  session.plan();
+  EXPECT_EQ(session.report().reuse, SessionReuse::kResult);
+  // A new start in a goal-rooted field: the same field, a new trace, bit for bit a fresh plan.
+  session.set_start(centre(g, free_cell(2)));
+  const BasicPlanResult<D>& moved = session.plan();
+  EXPECT_EQ(session.report().reuse, SessionReuse::kField);
+  EXPECT_EQ(session.report().iterations, 0);
+  EXPECT_EQ(moved.potential.v.storage(), first.potential.v.storage());
+  const BasicPlanResult<D> fresh = plan(map, centre(g, free_cell(2)),
+                                        centre(g, free_cell(n - 2)), dirichlet);
+  ASSERT_EQ(moved.path.points.size(), fresh.path.points.size());
+  for (std::size_t k = 0; k < fresh.path.points.size(); ++k) {
+    EXPECT_EQ(moved.path.points[k], fresh.path.points[k]) << k;
+  }
+  // A map change: a warm-started solve, which needs fewer iterations than the cold one.
+  Index<D> c = free_cell(n / 2);
+  const double old = session.map()[c];
+  session.update_cells(std::vector<Index<D>>{c}, std::vector<double>{old * 0.5});
+  session.plan();
+  EXPECT_EQ(session.report().reuse, SessionReuse::kWarmStart);
+  EXPECT_EQ(session.report().changed_cells, 1u);
+  EXPECT_LT(session.report().iterations, first.potential.report.iterations);
+  // In the neumann setting the start is the source: moving it is a warm-started solve.
+  BasicPlanner<D> neumann(map);
+  neumann.set_start(centre(g, free_cell(1)));
+  neumann.set_goal(centre(g, free_cell(n - 2)));
+  neumann.plan();
+  neumann.set_start(centre(g, free_cell(2)));
+  neumann.plan();
+  EXPECT_EQ(neumann.report().reuse, SessionReuse::kWarmStart);
+}
+
+TYPED_TEST(Session, BadCallsChangeNothing) {
+  constexpr int D = TypeParam::value;
+  const int n = D == 2 ? 24 : 8;
+  Fitness<D> map(cube<D>(n), 1.0);
+  Index<D> wall_lo{}, wall_hi{};
+  for (int axis = 0; axis < D; ++axis) {
+    wall_lo[axis] = 0;
+    wall_hi[axis] = n - 1;
+  }
+  wall_lo[0] = wall_hi[0] = n / 2;  // a wall across the grid at x = n / 2
+  Index<D> a{}, b{}, c{};
+  for (int axis = 0; axis < D; ++axis) a[axis] = b[axis] = c[axis] = 1;
+  b[0] = n / 2 - 2;
+  c[0] = n - 2;
+  const Geometry<D>& g = map.geometry();
+  PlanOptions options;
+  options.potential.setting = HpfSetting::kDirichlet;
+  BasicPlanner<D> session(map, options);
+  EXPECT_THROW(session.plan(), Error);  // no start, no goal yet
+  session.set_start(centre(g, a));
+  session.set_goal(centre(g, b));
+  const BasicPlanResult<D> good = session.plan();
+  auto expect_code = [](auto&& call, ErrorCode code) {
+    try {
+      call();
+      ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), code) << e.what();
+    }
+  };
+  Index<D> outside = a;
+  outside[0] = n;
+  // Outside the grid, NaN, negative or above 1, a mismatched call: the map is as it was.
+  expect_code([&] { session.update_cells(std::vector<Index<D>>{a, outside}, std::vector<double>{0.5, 0.5}); },
+              ErrorCode::kInvalidProblem);
+  expect_code([&] { session.update_cells(std::vector<Index<D>>{c}, std::vector<double>{std::nan("")}); },
+              ErrorCode::kInvalidMap);
+  expect_code([&] { session.update_box(a, c, -0.5); }, ErrorCode::kInvalidMap);
+  expect_code([&] { session.update_box(a, c, 1.5); }, ErrorCode::kInvalidMap);
+  expect_code([&] { session.update_box(c, a, 0.5); }, ErrorCode::kUsage);
+  expect_code([&] { session.update_cells(std::vector<Index<D>>{a}, std::vector<double>{}); },
+              ErrorCode::kUsage);
+  EXPECT_EQ(session.map().storage(), map.storage());
+  // A start outside, or in a forbidden cell: the start is as it was.
+  Vec<D> far = centre(g, a);
+  far[0] = -1.0;
+  expect_code([&] { session.set_start(far); }, ErrorCode::kInvalidProblem);
+  session.update_box(wall_lo, wall_hi, 0.0);
+  Index<D> in_wall = a;
+  in_wall[0] = n / 2;
+  expect_code([&] { session.set_start(centre(g, in_wall)); }, ErrorCode::kInvalidProblem);
+  expect_code([&] { session.set_goal(centre(g, in_wall)); }, ErrorCode::kInvalidProblem);
+  EXPECT_EQ(*session.start(), centre(g, a));
+  // The wall leaves start and goal on one side: the plan is a fresh plan's.
+  expect_matches_fresh(session, 1e-7, "walled");
+  // A start beyond the wall is cut off from the goal; the current goal-rooted field knows it
+  // at once, and the session keeps its start and result.
+  expect_code([&] { session.set_start(centre(g, c)); }, ErrorCode::kNoPath);
+  EXPECT_EQ(*session.start(), centre(g, a));
+  EXPECT_EQ(session.plan().path.points, session.last_result()->path.points);
+  EXPECT_EQ(session.report().reuse, SessionReuse::kResult);
+  // A goal beyond the wall: the plan fails as a fresh one does (no path) and the session keeps
+  // its last result; moving the goal back makes it plan again.
+  session.set_goal(centre(g, c));
+  expect_code([&] { session.plan(); }, ErrorCode::kNoPath);
+  ASSERT_TRUE(session.last_result().has_value());
+  session.set_goal(centre(g, b));
+  expect_matches_fresh(session, 1e-7, "goal back");
+  (void)good;
+}
+
+TEST(SessionOptions, RefusedAtConstruction) {
+  const Fitness<2> map(cube<2>(8), 1.0);
+  PlanOptions bad_gamma;
+  bad_gamma.potential.gamma = 0.5;
+  EXPECT_THROW((Planner{map, bad_gamma}), Error);
+  PlanOptions bad_solver;
+  bad_solver.potential.solver = "no-such-solver";
+  EXPECT_THROW((Planner{map, bad_solver}), Error);
+  PlanOptions biharmonic;
+  biharmonic.potential.setting = HpfSetting::kBiharmonic;
+  EXPECT_NO_THROW((Planner{map, biharmonic}));
+  EXPECT_THROW((VolumePlanner{Fitness<3>(cube<3>(4), 1.0), biharmonic}), Error);
+  Fitness<2> nan_map = map;
+  nan_map.storage()[3] = std::nan("");
+  EXPECT_THROW(Planner{nan_map}, Error);
+}
+
+}  // namespace
+}  // namespace ghpf

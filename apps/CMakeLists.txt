@@ -8,6 +8,7 @@ add_executable(ghpf
   bench_command.cpp
   bench_movingai.cpp
   bench_movingai3d.cpp
+  bench_replan.cpp
   bench_records.cpp
   cli_error.cpp
   cli_values.cpp

@@ -44,11 +44,13 @@ BenchCommand::BenchCommand(CLI::App& app) {
   command_->require_subcommand(1);
   suites_.push_back(make_movingai_suite(*command_));
   suites_.push_back(make_movingai3d_suite(*command_));
+  replan_ = std::make_unique<ReplanBench>(*command_);
 }
 
 BenchCommand::~BenchCommand() = default;
 
 int BenchCommand::run(std::stop_token stop) const {
+  if (replan_->selected()) return replan_->run(std::move(stop));
   for (const auto& suite : suites_) {
     if (!suite->selected()) continue;
     const BenchCommonArgs& common = suite->common();
@@ -80,7 +82,7 @@ int BenchCommand::run(std::stop_token stop) const {
     }
     return 0;
   }
-  throw Error(ErrorCode::kUsage, "bench: give a suite (movingai, movingai3d)");
+  throw Error(ErrorCode::kUsage, "bench: give a suite (movingai, movingai3d, replan)");
 }
 
 }  // namespace ghpf::cli

@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_records.hpp"
+#include "bench_replan.hpp"
 #include "file_guard.hpp"
 
 namespace ghpf::cli {
@@ -58,6 +59,8 @@ class BenchCommand {
  private:
   CLI::App* command_ = nullptr;
   std::vector<std::unique_ptr<BenchSuite>> suites_;
+  // Not a problem suite: a sequence of changes to one problem (its own summary).
+  std::unique_ptr<ReplanBench> replan_;
 };
 
 /// Indices of `count` problems spread evenly over 0 .. total - 1 (all if count >= total).

@@ -78,6 +78,34 @@ BasicPlanner<D>::BasicPlanner(Fitness<D> p, PlanOptions options)
 }
 
 template <int D>
+BasicPlanner<D>::~BasicPlanner() = default;
+// The policy and tracer point into result_, whose address a move changes: the moved-to session
+// builds them again on its next trace.
+template <int D>
+BasicPlanner<D>::BasicPlanner(BasicPlanner&& other) noexcept {
+  *this = std::move(other);
+}
+template <int D>
+BasicPlanner<D>& BasicPlanner<D>::operator=(BasicPlanner&& other) noexcept {
+  if (this == &other) return *this;
+  p_ = std::move(other.p_);
+  options_ = std::move(other.options_);
+  start_ = other.start_;
+  goal_ = other.goal_;
+  result_ = std::move(other.result_);
+  report_ = other.report_;
+  changed_cells_ = other.changed_cells_;
+  start_moved_ = other.start_moved_;
+  goal_moved_ = other.goal_moved_;
+  policy_.reset();
+  tracer_.reset();
+  other.policy_.reset();
+  other.tracer_.reset();
+  other.result_.reset();
+  return *this;
+}
+
+template <int D>
 bool BasicPlanner<D>::field_needs_start() const {
   return options_.potential.setting == HpfSetting::kNeumann &&
          options_.potential.objective == Objective::kHarmonic;
@@ -200,18 +228,16 @@ const BasicPlanResult<D>& BasicPlanner<D>::plan(const SolveControl& control) {
   }
   const Vec<D> start = *start_;
   const Vec<D> goal = *goal_;
+  // As ghpf::plan traces: from the source, or checked and traced as one of plan_starts'
+  // starts in a goal-rooted field. The tracer's descent tree is a function of the field alone,
+  // so a tracer kept from an earlier trace gives the path a fresh one gives.
   auto trace = [&](const BasicPotential<D>& potential, BasicPlanResult<D>& r) {
     const auto t1 = std::chrono::steady_clock::now();
-    // As ghpf::plan traces: from the source with trace_path, or checked and traced as one of
-    // plan_starts' starts in a goal-rooted field.
-    const Policy<D> policy(potential);
-    if (field_needs_start()) {
-      r.path = trace_path(potential, policy, start, goal, options_.trace);
-    } else {
-      check_path_start(potential, start, "start");
-      BasicPathTracer<D> tracer(potential, policy, options_.trace);
-      r.path = tracer.trace(start, goal);
+    if (!tracer_) {
+      policy_ = std::make_unique<Policy<D>>(potential);
+      tracer_ = std::make_unique<BasicPathTracer<D>>(potential, *policy_, options_.trace);
     }
+    r.path = tracer_->trace(start, goal);
     r.metrics = evaluate_path(p_, r.path.points);
     r.status = plan_status(r.path);
     r.times.trace = seconds_since(t1);
@@ -220,6 +246,7 @@ const BasicPlanResult<D>& BasicPlanner<D>::plan(const SolveControl& control) {
     // A new start in a goal-rooted field: the field stands, only the path is new. The trace
     // runs before anything is replaced, so a start it refuses leaves the last result whole.
     BasicPlanResult<D> r;
+    check_path_start(result_->potential, start, "start");
     trace(result_->potential, r);
     result_->path = std::move(r.path);
     result_->metrics = r.metrics;
@@ -231,13 +258,20 @@ const BasicPlanResult<D>& BasicPlanner<D>::plan(const SolveControl& control) {
     BasicPlanResult<D> r;
     r.potential = solve(start, goal, control, rep.reuse);
     r.times.solve = seconds_since(t0);
-    trace(r.potential, r);
-    r.times.total = seconds_since(t0);
-    rep.iterations = r.potential.report.iterations;
-    rep.setup_seconds = r.potential.report.setup_seconds;
-    rep.solve_seconds = r.times.solve;
-    rep.trace_seconds = r.times.trace;
-    result_ = std::move(r);
+    // The one error a trace can raise (a start cut off from the goal) is raised before the new
+    // field takes the last result's place; the policy and tracer are then built on it there.
+    if (!field_needs_start()) check_path_start(r.potential, start, "start");
+    tracer_.reset();
+    policy_.reset();
+    result_.reset();
+    result_.emplace(std::move(r));
+    BasicPlanResult<D>& kept = *result_;
+    trace(kept.potential, kept);
+    kept.times.total = seconds_since(t0);
+    rep.iterations = kept.potential.report.iterations;
+    rep.setup_seconds = kept.potential.report.setup_seconds;
+    rep.solve_seconds = kept.times.solve;
+    rep.trace_seconds = kept.times.trace;
   }
   changed_cells_ = 0;
   start_moved_ = false;

@@ -99,6 +99,16 @@ void expect_matches_fresh(BasicPlanner<D>& session, double v_tol, const std::str
   EXPECT_LE(hausdorff_cells<D>(r->path.points, fresh->path.points, g.resolution), 0.1) << where;
 }
 
+// Plans solved to 1e-12 rather than the default 1e-10: where a path passes near a separatrix
+// of V, two fields that both meet 1e-10 (one warm-started, one cold) can steer it a cell apart
+// on these small graded maps (0.88 cell measured at 1e-10, 0.0015 cell at 1e-12), which says
+// nothing about the session; docs/solver.md has the tolerance study.
+PlanOptions tight_options() {
+  PlanOptions o;
+  o.potential.solver_params.rel_tol = 1e-12;
+  return o;
+}
+
 struct SessionCase {
   const char* name;
   HpfSetting setting;
@@ -117,7 +127,7 @@ TYPED_TEST(Session, RandomChangeSequencesMatchFreshPlans) {
   const int n = D == 2 ? 40 : 12;
   const int block = D == 2 ? 5 : 3;
   for (const SessionCase& sc : kCases) {
-    PlanOptions options;
+    PlanOptions options = tight_options();
     options.potential.setting = sc.setting;
     options.potential.objective = sc.objective;
     std::mt19937 rng(20 + static_cast<unsigned>(sc.setting) * 7 +
@@ -207,7 +217,7 @@ TYPED_TEST(Session, ReusesWhatTheChangesLeftValid) {
   Fitness<D> map = p;
   map[free_cell(1)] = map[free_cell(n - 2)] = map[free_cell(2)] = 1.0;
   const Geometry<D>& g = map.geometry();
-  PlanOptions dirichlet;
+  PlanOptions dirichlet = tight_options();
   dirichlet.potential.setting = HpfSetting::kDirichlet;
   BasicPlanner<D> session(map, dirichlet);
   session.set_start(centre(g, free_cell(1)));
@@ -237,8 +247,16 @@ TYPED_TEST(Session, ReusesWhatTheChangesLeftValid) {
   EXPECT_EQ(session.report().reuse, SessionReuse::kWarmStart);
   EXPECT_EQ(session.report().changed_cells, 1u);
   EXPECT_LT(session.report().iterations, first.potential.report.iterations);
+  // A moved session keeps its field; its policy is rebuilt for the field's new address.
+  BasicPlanner<D> moved_session = std::move(session);
+  moved_session.set_start(centre(g, free_cell(1)));
+  const BasicPlanResult<D>& again = moved_session.plan();
+  EXPECT_EQ(moved_session.report().reuse, SessionReuse::kField);
+  const BasicPlanResult<D> fresh_again =
+      plan(moved_session.map(), centre(g, free_cell(1)), centre(g, free_cell(n - 2)), dirichlet);
+  EXPECT_LE(hausdorff_cells<D>(again.path.points, fresh_again.path.points, g.resolution), 0.1);
   // In the neumann setting the start is the source: moving it is a warm-started solve.
-  BasicPlanner<D> neumann(map);
+  BasicPlanner<D> neumann(map, tight_options());
   neumann.set_start(centre(g, free_cell(1)));
   neumann.set_goal(centre(g, free_cell(n - 2)));
   neumann.plan();
@@ -262,7 +280,7 @@ TYPED_TEST(Session, BadCallsChangeNothing) {
   b[0] = n / 2 - 2;
   c[0] = n - 2;
   const Geometry<D>& g = map.geometry();
-  PlanOptions options;
+  PlanOptions options = tight_options();
   options.potential.setting = HpfSetting::kDirichlet;
   BasicPlanner<D> session(map, options);
   EXPECT_THROW(session.plan(), Error);  // no start, no goal yet

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -12,6 +13,8 @@
 #include <vector>
 
 #include "ghpf/grid/grid.hpp"
+#include "ghpf/path/policy.hpp"
+#include "ghpf/path/tracer.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "ghpf/solver/solver.hpp"
 
@@ -57,6 +60,9 @@ class BasicPlanner {
  public:
   /// Validates the map (kInvalidMap) and the options (kUsage) at once; plans nothing yet.
   explicit BasicPlanner(Fitness<D> p, PlanOptions options = {});
+  ~BasicPlanner();
+  BasicPlanner(BasicPlanner&&) noexcept;
+  BasicPlanner& operator=(BasicPlanner&&) noexcept;
 
   void set_start(const Vec<D>& start);
   void set_goal(const Vec<D>& goal);
@@ -94,6 +100,10 @@ class BasicPlanner {
   std::optional<Vec<D>> goal_;
   std::optional<BasicPlanResult<D>> result_;
   SessionReport report_;
+  // The policy of the last field and a tracer on it (with its descent tree, once built): kept
+  // while the field stands, so a new start costs one trace.
+  std::unique_ptr<Policy<D>> policy_;
+  std::unique_ptr<BasicPathTracer<D>> tracer_;
   // Changes since the last successful plan.
   std::size_t changed_cells_ = 0;
   bool start_moved_ = true;

@@ -49,6 +49,7 @@ pybind11_add_module(ghpf_python MODULE NO_EXTRAS
   src/maps.cpp
   src/maptools.cpp
   src/metrics.cpp
+  src/planner.cpp
   src/plan_options.cpp
   src/render.cpp
   src/results.cpp

@@ -297,6 +297,50 @@ def plan(
 ) -> PlanResult:
     """Solve, trace (eq. 11) and score (eq. 5) as `ghpf plan`."""
 
+class SessionReport:
+    """What the last Planner.plan() reused and what it cost."""
+    reuse: str  # 'nothing' (cold solve) | 'warm_start' | 'field' (a new trace only) | 'result'
+    changed_cells: int
+    iterations: int
+    setup_seconds: float
+    solve_seconds: float
+    trace_seconds: float
+
+class Planner:
+    """A planning session on one map: replans pay only for what changed (docs/python.md)."""
+    def __init__(
+        self,
+        p: FitnessLike,
+        *,
+        resolution: Optional[float] = None,
+        origin: Optional[Tuple[float, float]] = None,
+        setting: str = "neumann",
+        gamma: float = 1.0,
+        floor: float = 0.0,
+        solver: str = "mg",
+        tol: float = 1e-10,
+        abs_tol: float = 0.0,
+        max_iter: int = 0,
+        step_cells: float = 0.25,
+        min_step_cells: float = 0.015625,
+        stall_cells: float = 6.0,
+        goal_radius_cells: float = 1.0,
+        objective: str = "harmonic",
+        epsilon: float = 0.0,
+    ) -> None: ...
+    def set_start(self, start: Point) -> None: ...  # (x, y) metres
+    def set_goal(self, goal: Point) -> None: ...  # (x, y) metres
+    def update_cells(self, cells: npt.ArrayLike, values: npt.ArrayLike) -> None:
+        """cells: (N, 2) integer (i, j); values: (N,) P in [0, 1]."""
+    def update_box(self, lo: Tuple[int, int], hi: Tuple[int, int], value: float) -> None:
+        """P = value in the cells lo <= (i, j) <= hi."""
+    def plan(self, progress: Progress = None) -> PlanResult:
+        """The session's own result (not a copy): the next plan() changes it."""
+    @property
+    def report(self) -> SessionReport: ...
+    @property
+    def map(self) -> npt.NDArray[np.float64]: ...  # read-only (ny, nx) view of the session's P
+
 def trace(
     potential: Potential,
     start: Point,

@@ -17,6 +17,9 @@ void bind_results(pybind11::module_& m);
 /// ghpf.solve, plan, policy, trace and their result types.
 void bind_solve(pybind11::module_& m);
 
+/// ghpf.Planner, the planner session, and its SessionReport.
+void bind_planner(pybind11::module_& m);
+
 /// ghpf.plan_drift, the drift generators and DriftPlanResult (section IV).
 void bind_drift(pybind11::module_& m);
 

@@ -20,6 +20,7 @@ PYBIND11_MODULE(ghpf, m) {
   ghpf::python::bind_metrics(m);
   ghpf::python::bind_results(m);
   ghpf::python::bind_solve(m);
+  ghpf::python::bind_planner(m);
   ghpf::python::bind_drift(m);
   ghpf::python::bind_volume(m);
   ghpf::python::bind_baselines(m);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -27,12 +28,24 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
 
 double dot(std::span<const double> a, std::span<const double> b);
 
-/// Builds the preconditioner M from A (timed as setup), then runs run_pcg with it.
+/// The report of a solve that needs no iteration: the initial guess x already meets the
+/// tolerance (a warm start after a change too small to matter); nullopt otherwise. One
+/// residual evaluation.
+std::optional<SolveReport> converged_at_start(const StencilSystem& a, std::span<const double> b,
+                                              std::span<const double> x,
+                                              const SolverParams& params,
+                                              std::string_view solver_name);
+
+/// Builds the preconditioner M from A (timed as setup), then runs run_pcg with it; neither when
+/// the initial guess already meets the tolerance.
 template <class M>
 SolveReport solve_preconditioned(const StencilSystem& a, std::span<const double> b,
                                  std::span<double> x, const SolverParams& params,
                                  const SolveControl& control, std::string_view solver_name,
                                  int default_max_iterations) {
+  if (std::optional<SolveReport> done = converged_at_start(a, b, x, params, solver_name)) {
+    return *done;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   M m(a);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

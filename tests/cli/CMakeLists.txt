@@ -385,6 +385,27 @@ ghpf_cli_test(bench_garbage_scen EXIT 4 ARGS bench movingai ${data}/wall_gap.map
 ghpf_cli_test(bench_scen_other_map EXIT 4 ARGS bench movingai ${data}/wall_gap.map ${gen}/small.scen
   STDERR "4 x 4 map")
 
+# ---- ghpf bench replan: a change sequence on the wall-gap map ------------------------------
+ghpf_cli_test(bench_replan_json EXIT 0 ARGS bench replan --map ${yaml} ${ok_ends} --changes 4
+  --change mixed --block 3 --json --jsonl replan.jsonl
+  CREATES replan.jsonl
+  FILE_REGEX replan.jsonl "^{\"step\":0,\"change\":\"obstruct\",\"cells\":[0-9]+,\"reuse\":\"warm_start\","
+  JSON_KEYS schema replan_median_s fresh_median_s dstar_lite_median_s max_deviation_cells
+            reuse.warm_start outputs.jsonl
+  STDOUT "\"changes\":4,\"skipped\":0,")
+# A goal-rooted setting: the robot advancing is a new trace on the same field.
+ghpf_cli_test(bench_replan_start EXIT 0 ARGS bench replan --map ${yaml} ${ok_ends} --changes 3
+  --change start --setting dirichlet --json STDOUT "\"replan_iterations_median\":0.0,.*\"reuse\":{\"field\":3}}")
+ghpf_cli_test(bench_replan_table EXIT 0 ARGS bench replan --map ${yaml} ${ok_ends} --changes 2
+  --change local --block 2
+  STDOUT "^replan local on 20 x 12: [0-9]+ changes \\([0-9]+ skipped: no path\\)\n  session replan  median")
+ghpf_cli_test(bench_replan_usage_change EXIT 2 ARGS bench replan --map ${yaml} ${ok_ends}
+  --change nope STDERR "--change")
+ghpf_cli_test(bench_replan_forbidden_start EXIT 6 ARGS bench replan --map ${yaml} --start 0.0,-0.35
+  --goal 0.75,-0.35 STDERR "start cell \\(10, 2\\) is forbidden")
+ghpf_cli_test(bench_replan_usage_jsonl_extension EXIT 2 ARGS bench replan --map ${yaml} ${ok_ends}
+  --jsonl replan.txt STDERR "--jsonl" ABSENT replan.txt)
+
 # ---- ghpf bench movingai3d: the volume suite on the 12 x 10 x 8 box ---------------------------
 # 0: over the wall; 1: a short hop on one side (26-connected optimum 1 + sqrt 2); 2: a start in
 # the wall (a failed problem); 3: start == goal (skipped); 4: along row j = k = 1 to the far side

@@ -10,7 +10,7 @@ if(no_pytest)
 endif()
 
 set(files test_arrays.py test_baselines.py test_drift.py test_errors.py test_gamma.py
-          test_interrupt.py test_maptools.py test_objective.py test_plan.py test_render.py test_settings.py test_simulate.py
+          test_interrupt.py test_maptools.py test_objective.py test_plan.py test_planner.py test_render.py test_settings.py test_simulate.py
           test_soak.py test_solve.py test_stubs.py test_volume.py)
 # One OpenMP thread: these test the bindings (the C++ suites test the threaded solver), and on a
 # busy machine spinning OpenMP workers made small solves here 20x slower (docs/python.md).

@@ -8,6 +8,7 @@ add_executable(ghpf_bench
   bench_plan.cpp
   bench_maps.cpp
   bench_drift.cpp
+  bench_session.cpp
 )
 target_link_libraries(ghpf_bench PRIVATE ghpf::core ghpf::io benchmark::benchmark_main ghpf_build_flags)
 target_compile_definitions(ghpf_bench PRIVATE

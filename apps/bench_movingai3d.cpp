@@ -111,10 +111,7 @@ class MovingAi3dSuite final : public BenchSuite {
     return {{"MAP", args_.map}, {"SCEN", args_.scen}};
   }
   void check() const override {
-    // Volumes solve with P as it is (volume_potential.hpp); refuse rather than ignore --gamma.
-    if (args_.gamma != 1.0) {
-      throw Error(ErrorCode::kUsage, "--gamma: sharper paths are for 2D maps, not volumes");
-    }
+    (void)plan_options(args_);  // --gamma, --objective, --epsilon: the usage errors, once
   }
   std::string reference() const override {
     return "the scenario's 26-connected optimal length (a grid path, up to 13 % above the "

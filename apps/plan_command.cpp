@@ -248,11 +248,6 @@ void PlanCommand::add_output_options() {
 int PlanCommand::run(std::stop_token stop) const {
   // Volumes (.3dmap, .vtk, a 3-D .npy) take the same options in three dimensions.
   if (io::is_volume_map(args_.map, args_.map_format)) {
-    if (wants_setting_plan(args_)) {
-      throw Error(ErrorCode::kUsage, "--setting " + args_.setting +
-                                         " and --starts are for 2D maps; '" + args_.map +
-                                         "' is a volume (neumann only)");
-    }
     if (args_.drift.given()) {
       throw Error(ErrorCode::kUsage,
                   "--drift: drift-aware planning is for 2D maps; '" + args_.map + "' is a volume");

@@ -20,6 +20,8 @@
 #include "ghpf/io/vtk.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "ghpf/render/volume_picture.hpp"
+#include "ghpf/potential/hpf_setting.hpp"
+#include "problem_options.hpp"
 #include "progress.hpp"
 #include "volume_plan_report.hpp"
 
@@ -55,10 +57,21 @@ void check_options(const PlanArgs& a) {
   if (a.no_arrows) {
     throw Error(ErrorCode::kUsage, "--no-arrows: pictures of volumes have no arrows");
   }
-  if (a.gamma != 1.0) {
-    throw Error(ErrorCode::kUsage,
-                "--gamma: sharper paths are for 2D maps; '" + a.map + "' is a volume");
+  if (!a.starts_file.empty()) {
+    throw Error(ErrorCode::kUsage, "--starts: many starts read x,y lines for 2D maps; '" + a.map +
+                                       "' is a volume (plan each start with --start X,Y,Z)");
   }
+  // The library refuses what a volume cannot take (the biharmonic setting) with kUsage; the
+  // other options are checked here, before the volume is read.
+  (void)cli::plan_options(a);
+}
+
+// What the potential file says V is: the source and sink of eq. (10), or the goal alone.
+std::string potential_meaning(const PlanArgs& a) {
+  if (a.objective == "risk") return "risk potential v (metres of risk to the goal, v(goal)=0)";
+  if (a.setting == "neumann") return "potential V (dimensionless, V(start)=1, V(goal)=0)";
+  return "potential V of the " + a.setting +
+         " setting (dimensionless, V(goal)=0, 1 in forbidden voxels)";
 }
 
 void check_outputs(const PlanArgs& a) {
@@ -138,8 +151,8 @@ void write_potential(const PlanArgs& a, const VolumePotential& pot, Written& wri
                                static_cast<std::size_t>(g.nx)};
   if (lower_extension(a.potential_file) == ".npy") {
     io::write_npy(a.potential_file, pot.v.storage(), shape);
-    io::write_volume_sidecar(a.potential_file, g, shape,
-                             "potential V (dimensionless, V(start)=1, V(goal)=0)", "1");
+    io::write_volume_sidecar(a.potential_file, g, shape, potential_meaning(a),
+                             a.objective == "risk" ? "m" : "1");
     written.emplace_back("potential", a.potential_file);
     written.emplace_back("potential_sidecar", io::sidecar_path(a.potential_file).string());
     return;
@@ -221,12 +234,12 @@ Written write_outputs(const PlanArgs& a, const io::LoadedVolume& map, const Volu
 int run_volume_plan(const PlanArgs& a, std::stop_token stop) {
   const auto began = Clock::now();
   // Every usage error before any work.
+  check_options(a);
   std::optional<EndSpec> start_spec, goal_spec;
   if (a.scen.empty()) {
     start_spec = parse_end(a.start, a.start_cell, "start");
     goal_spec = parse_end(a.goal, a.goal_cell, "goal");
   }
-  check_options(a);
   check_outputs(a);
   const io::VolumeLoadOptions options = load_options(a);
 
@@ -246,16 +259,14 @@ int run_volume_plan(const PlanArgs& a, std::stop_token stop) {
                                    : from_scenario(a, g);
 
   progress.stage("solve");
-  PlanOptions plan_options;
-  plan_options.potential.floor = a.floor;
-  plan_options.potential.solver = a.solver;
-  plan_options.potential.solver_params.rel_tol = a.tolerance;
-  plan_options.potential.solver_params.max_iterations = a.max_iterations;
+  // The options of a 2D plan, the same in a volume (docs/conventions.md, "One pipeline").
+  PlanOptions plan_request = cli::plan_options(a);
+  plan_request.potential.setting = *parse_hpf_setting(a.setting);
   SolveControl control;
   control.progress = [&progress](int it, double residual) { progress.iteration(it, residual); };
   control.stop = std::move(stop);
   const VolumePlanResult result =
-      plan(map.fitness, ends.start.point, ends.goal.point, plan_options, control);
+      plan(map.fitness, ends.start.point, ends.goal.point, plan_request, control);
   progress.solved(result.potential.report);
   if (!result.path.reached_goal()) {
     throw Error(ErrorCode::kInternal, "the traced path stopped before the goal");
@@ -270,6 +281,8 @@ int run_volume_plan(const PlanArgs& a, std::stop_token stop) {
   report.start = ends.start;
   report.goal = ends.goal;
   report.scenario = ends.scenario;
+  report.setting = a.setting;
+  report.objective = a.objective;
   report.tolerance = a.tolerance;
   report.load_seconds = load_seconds;
   report.total_seconds = seconds_since(began);

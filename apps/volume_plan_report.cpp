@@ -39,6 +39,8 @@ std::string summary_json(const VolumePlanReport& r) {
   for (const auto& [kind, file] : r.outputs) outputs[kind] = file;
   Json doc = {
       {"schema", "ghpf.plan_summary/1"},
+      {"setting", r.setting},
+      {"objective", r.objective},
       {"length_m", number(m.length)},
       {"risk", number(m.risk)},
       {"min_fitness", number(m.min_fitness)},

@@ -513,10 +513,13 @@ ghpf_cli_test(usage_gamma_absurd EXIT 2 ARGS compare --map ${yaml} ${ok_ends} --
   STDERR "gamma must lie in \\[1, 16\\], got 100")
 ghpf_cli_test(usage_gamma_drift EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --gamma 2
   --drift uniform:0.1,0 STDERR "drift: gamma must be 1")
-ghpf_cli_test(usage_gamma_volume EXIT 2 ARGS plan --map ${box} ${box_ends} --gamma 2
-  STDERR "--gamma: sharper paths are for 2D maps")
-ghpf_cli_test(bench3d_usage_gamma EXIT 2 ARGS bench movingai3d ${box_bench} --gamma 2
-  STDERR "--gamma: sharper paths are for 2D maps")
+# Volumes take --gamma as maps do (one pipeline, issue 18); a gamma out of range is refused alike.
+ghpf_cli_test(volume_gamma EXIT 0 ARGS plan --map ${box} ${box_ends} --gamma 2 --json
+  STDOUT "\"reached_goal\":true")
+ghpf_cli_test(usage_gamma_volume_range EXIT 2 ARGS plan --map ${box} ${box_ends} --gamma 20
+  STDERR "--gamma: gamma must lie in")
+ghpf_cli_test(bench3d_gamma EXIT 0 ARGS bench movingai3d ${box_bench} --gamma 2 --json
+  STDOUT "\"planner\":\"ghpf\",\"problems\":4,\"successes\":3,")
 
 # ---- ghpf simulate ---------------------------------------------------------------------------------
 # ---- --objective risk: the screened field (potential/screened_potential.hpp) -----------------
@@ -524,8 +527,10 @@ ghpf_cli_test(objective_risk EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objecti
   JSON_KEYS risk STDOUT "screened-lse")
 ghpf_cli_test(objective_risk_epsilon EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objective risk
   --epsilon 2 STDOUT "risk")
+# The risk objective in a volume is the screened field, not eq. (10) (it was silently eq. 10).
 ghpf_cli_test(objective_risk_volume EXIT 0 ARGS plan --map ${box} ${box_ends} --objective risk
-  STDOUT "risk")
+  --json --potential v.npy STDOUT "\"objective\":\"risk\""
+  CREATES v.npy v.npy.json FILE_REGEX v.npy.json "risk potential v")
 ghpf_cli_test(objective_risk_compare EXIT 0 ARGS compare --map ${yaml} ${ok_ends} --objective risk
   STDOUT "least_risk +[0-9.]+ ")
 ghpf_cli_test(objective_risk_simulate EXIT 0 ARGS simulate --map ${yaml} ${ok_ends} --trials 3

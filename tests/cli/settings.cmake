@@ -70,9 +70,21 @@ ghpf_cli_test(usage_setting_drift EXIT 2
   ARGS plan --map ${yaml} ${ok_ends} --setting dirichlet --drift uniform:1,0 STDERR "--drift")
 ghpf_cli_test(usage_biharmonic_solver EXIT 2
   ARGS plan --map ${yaml} ${ok_ends} --setting biharmonic --solver cg STDERR "biharmonic.*'cg'")
-ghpf_cli_test(usage_setting_volume EXIT 2
+# Volumes take the second-order settings (issue 18); the biharmonic one is 2D (kUsage from the
+# library), --starts reads 2D lines.
+ghpf_cli_test(volume_setting_dirichlet EXIT 0
   ARGS plan --map ${gen}/box.3dmap --start-cell 1,1,1 --goal-cell 10,8,6 --setting dirichlet
-  STDERR "for 2D maps")
+  --json --potential v.npy STDOUT "\"setting\":\"dirichlet\",.*\"reached_goal\":true"
+  CREATES v.npy v.npy.json FILE_REGEX v.npy.json "dirichlet setting")
+ghpf_cli_test(volume_setting_inflow EXIT 0
+  ARGS plan --map ${gen}/box.3dmap --start-cell 1,1,1 --goal-cell 10,8,6 --setting neumann-inflow
+  --json STDOUT "\"setting\":\"neumann-inflow\"")
+ghpf_cli_test(usage_setting_volume_biharmonic EXIT 2
+  ARGS plan --map ${gen}/box.3dmap --start-cell 1,1,1 --goal-cell 10,8,6 --setting biharmonic
+  STDERR "biharmonic setting plans on 2D maps only")
+ghpf_cli_test(usage_starts_volume EXIT 2
+  ARGS plan --map ${gen}/box.3dmap --starts ${gen}/starts.txt --goal-cell 10,8,6
+  --setting dirichlet STDERR "--starts: many starts read x,y lines for 2D maps")
 ghpf_cli_test(format_starts_bad_line EXIT 4
   ARGS plan --map ${yaml} ${goal_only} --setting dirichlet --starts ${gen}/starts_bad.txt --path p.json
   STDERR "starts_bad.txt line 3: expected 'x,y' in metres, got '0.5;0.2'$" ABSENT p.json)

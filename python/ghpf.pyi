@@ -498,7 +498,7 @@ def load_volume(
 
 def solve_volume(
     p: VolumeLike,
-    start: Point3,
+    start: Optional[Point3],
     goal: Point3,
     *,
     resolution: Optional[float] = None,
@@ -509,6 +509,10 @@ def solve_volume(
     abs_tol: float = 0.0,
     max_iter: int = 0,
     progress: Progress = None,
+    setting: str = "neumann",  # neumann | neumann-inflow | dirichlet (biharmonic is 2D only)
+    gamma: float = 1.0,
+    objective: str = "harmonic",  # or 'risk'
+    epsilon: float = 0.0,
 ) -> VolumePotential: ...
 def plan_volume(
     p: VolumeLike,
@@ -527,6 +531,10 @@ def plan_volume(
     min_step_cells: float = 0.015625,
     stall_cells: float = 6.0,
     goal_radius_cells: float = 1.0,
+    setting: str = "neumann",
+    gamma: float = 1.0,
+    objective: str = "harmonic",
+    epsilon: float = 0.0,
 ) -> VolumePlanResult: ...
 
 # ---- baselines (`ghpf compare`): same maps, world points and metrics -------------------------

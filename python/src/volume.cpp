@@ -14,6 +14,7 @@
 #include "ghpf/io/volume_loader.hpp"
 #include "ghpf/limits.hpp"
 #include "ghpf/plan/planner.hpp"
+#include "ghpf/potential/setting_potential.hpp"
 #include "plan_options.hpp"
 #include "solve_guard.hpp"
 
@@ -206,13 +207,26 @@ void bind_volume_results(py::module_& m) {
 VolumePotential solve_volume(const py::handle& p, const py::handle& start, const py::handle& goal,
                              std::optional<double> resolution, std::optional<Triple> origin,
                              double floor, const std::string& solver, double tol, double abs_tol,
-                             int max_iter, py::object progress) {
+                             int max_iter, py::object progress, const std::string& setting,
+                             double gamma, const std::string& objective, double epsilon) {
   const VolumeArg volume(p, resolution, origin);
-  const PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter);
+  PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
+  options.setting = setting_from(setting);
+  set_objective(options, objective, epsilon);
   const VolumeGeometry& g = volume.volume().geometry();
-  const VoxelIndex s = locate(g, point3_from(start, "start"), "start");
   const VoxelIndex t = locate(g, point3_from(goal, "goal"), "goal");
   SolveGuard guard(std::move(progress));
+  // As solve() on a map: the start-free fields are solved towards the goal alone.
+  if (!needs_start(options.setting) || options.objective == Objective::kRisk) {
+    if (!start.is_none()) locate(g, point3_from(start, "start"), "start");
+    return guarded(guard, [&](const SolveControl& control) {
+      return solve_goal_potential(volume.volume(), t, options, control);
+    });
+  }
+  if (start.is_none()) {
+    throw Error(ErrorCode::kUsage, "start: the neumann setting needs a start (its source)");
+  }
+  const VoxelIndex s = locate(g, point3_from(start, "start"), "start");
   return guarded(guard, [&](const SolveControl& control) {
     return solve_potential(volume.volume(), s, t, options, control);
   });
@@ -222,10 +236,14 @@ VolumePlanResult plan_volume(const py::handle& p, const py::handle& start, const
                              std::optional<double> resolution, std::optional<Triple> origin,
                              double floor, const std::string& solver, double tol, double abs_tol,
                              int max_iter, py::object progress, double step_cells,
-                             double min_step_cells, double stall_cells, double goal_radius_cells) {
+                             double min_step_cells, double stall_cells, double goal_radius_cells,
+                             const std::string& setting, double gamma, const std::string& objective,
+                             double epsilon) {
   const VolumeArg volume(p, resolution, origin);
   PlanOptions options;
-  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter);
+  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
+  options.potential.setting = setting_from(setting);
+  set_objective(options.potential, objective, epsilon);
   options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
   const Vec3 from = point3_from(start, "start");
   const Vec3 to = point3_from(goal, "goal");
@@ -247,14 +265,18 @@ void bind_volume(py::module_& m) {
   bind_volume_results(m);
   const PotentialOptions pd;
   const TraceOptions td;
-  m.def("solve_volume", &solve_volume, py::arg("p"), py::arg("start"), py::arg("goal"),
-        py::kw_only(), py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
-        py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+  m.def("solve_volume", &solve_volume, py::arg("p"), py::arg("start").none(true),
+        py::arg("goal"), py::kw_only(), py::arg("resolution") = py::none(),
+        py::arg("origin") = py::none(), py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
         py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
         py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
+        py::arg("setting") = std::string(hpf_setting_name(pd.setting)), py::arg("gamma") = pd.gamma,
+        py::arg("objective") = std::string(objective_name(pd.objective)),
+        py::arg("epsilon") = pd.epsilon_cells,
         "solve on a volume (7-point eq. 10): p a ghpf.Volume or a 3D array [k, j, i] placed by "
-        "resolution (metres) and origin ((x, y, z) metres); start, goal (x, y, z) metres. "
-        "Options as solve. Returns a VolumePotential.");
+        "resolution (metres) and origin ((x, y, z) metres); start, goal (x, y, z) metres (start "
+        "may be None in the start-free settings and the risk objective). Options as solve "
+        "(setting 'biharmonic' is 2D only: UsageError). Returns a VolumePotential.");
   m.def("plan_volume", &plan_volume, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
         py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
         py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
@@ -263,6 +285,9 @@ void bind_volume(py::module_& m) {
         py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,
         py::arg("stall_cells") = td.stall_cells,
         py::arg("goal_radius_cells") = td.goal_radius_cells,
+        py::arg("setting") = std::string(hpf_setting_name(pd.setting)), py::arg("gamma") = pd.gamma,
+        py::arg("objective") = std::string(objective_name(pd.objective)),
+        py::arg("epsilon") = pd.epsilon_cells,
         "plan on a volume: solve, trace (trace options in voxels), score. start, goal (x, y, z) "
         "world metres. Returns a VolumePlanResult with .path an (N, 3) array of metres.");
 }

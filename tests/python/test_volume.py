@@ -46,3 +46,25 @@ def test_volume_errors():
         ghpf.solve_volume(np.ones((3, 3, 3)), (0.5, 0.5), (2.5, 2.5, 2.5))
     with pytest.raises(ghpf.FormatError, match="3D array"):
         ghpf.Volume(np.ones((3, 3)))
+
+
+def test_volume_options_are_the_map_options():
+    # The risk objective in a volume: V is metres of risk to the goal (0 there), start-free.
+    p = np.ones((6, 8, 10))
+    p[:5, :, 5] = 0.0
+    risk = ghpf.solve_volume(p, None, (8.5, 4.5, 1.5), objective="risk")
+    assert risk.start_voxel == (-1, -1, -1) and risk.v[1, 4, 8] == 0.0
+    assert risk.v[1, 4, 1] > 9.0  # at least the straight-line distance over the wall
+    harmonic = ghpf.solve_volume(p, (1.5, 4.5, 1.5), (8.5, 4.5, 1.5))
+    assert harmonic.v[1, 4, 1] == 1.0
+    # A start-free setting, and gamma: planned, different from the default field.
+    d = ghpf.plan_volume(p, (1.5, 4.5, 1.5), (8.5, 4.5, 1.5), setting="dirichlet")
+    assert d.reached_goal and d.potential.start_voxel == (-1, -1, -1)
+    g = 0.2 + 0.8 * np.random.default_rng(2).random((6, 8, 10))
+    a = ghpf.plan_volume(g, (1.5, 4.5, 1.5), (8.5, 4.5, 1.5))
+    b = ghpf.plan_volume(g, (1.5, 4.5, 1.5), (8.5, 4.5, 1.5), gamma=4.0)
+    assert not np.array_equal(np.asarray(a.potential.v), np.asarray(b.potential.v))
+    with pytest.raises(ghpf.UsageError, match="biharmonic"):
+        ghpf.solve_volume(p, None, (8.5, 4.5, 1.5), setting="biharmonic")
+    with pytest.raises(ghpf.UsageError, match="needs a start"):
+        ghpf.solve_volume(p, None, (8.5, 4.5, 1.5))

@@ -100,8 +100,8 @@ class ChangeMaker {
       // A wall dropped on the current path, between a fifth and four fifths of the way.
       restore_previous();
       if (!path.empty()) {
-        const auto k = static_cast<std::size_t>((0.2 + 0.6 * u(rng_)) *
-                                                static_cast<double>(path.size() - 1));
+        const auto k =
+            static_cast<std::size_t>((0.2 + 0.6 * u(rng_)) * static_cast<double>(path.size() - 1));
         if (const auto cell = g.cell_at(path[k])) add_block(*cell, 0.0);
       }
     } else if (kind == "local") {
@@ -187,7 +187,9 @@ ReplanBench::ReplanBench(CLI::App& bench) : args_(std::make_unique<Args>()) {
 
 ReplanBench::~ReplanBench() = default;
 
-bool ReplanBench::selected() const { return command_->parsed(); }
+bool ReplanBench::selected() const {
+  return command_->parsed();
+}
 
 int ReplanBench::run(std::stop_token stop) const {
   const Args& a = *args_;
@@ -253,7 +255,8 @@ int ReplanBench::run(std::stop_token stop) const {
     const SessionReport report = session.report();
     // A fresh plan of the same problem.
     t0 = Clock::now();
-    const PlanResult fresh = plan(session.map(), *session.start(), *session.goal(), options, control);
+    const PlanResult fresh =
+        plan(session.map(), *session.start(), *session.goal(), options, control);
     const double fresh_time = seconds_since(t0);
     // D* Lite repairs its search for cell changes and a moved start; a new goal is a new search
     // (its values are costs to the goal).
@@ -272,8 +275,7 @@ int ReplanBench::run(std::stop_token stop) const {
     const baselines::GridPath dpath = dstar.plan();
     const double dstar_time = seconds_since(t0);
     const double deviation =
-        hausdorff_distance<2>(session.last_result()->path.points, fresh.path.points) /
-        g.resolution;
+        hausdorff_distance<2>(session.last_result()->path.points, fresh.path.points) / g.resolution;
     max_deviation = std::max(max_deviation, deviation);
     replan_s.push_back(replan);
     fresh_s.push_back(fresh_time);
@@ -329,8 +331,8 @@ int ReplanBench::run(std::stop_token stop) const {
   if (a.json) {
     std::cout << doc.dump() << '\n';
   } else {
-    std::printf("replan %s on %d x %d: %zu changes (%d skipped: no path)\n", a.change.c_str(),
-                g.nx, g.ny, replan_s.size(), skipped);
+    std::printf("replan %s on %d x %d: %zu changes (%d skipped: no path)\n", a.change.c_str(), g.nx,
+                g.ny, replan_s.size(), skipped);
     std::printf("  session replan  median %.4f s  (%g iterations)\n", replan_median,
                 median(replan_iterations));
     std::printf("  fresh plan      median %.4f s  (%g iterations)  %.2fx the replan\n",

@@ -64,8 +64,7 @@ void session_block_replan(benchmark::State& state) {
     benchmark::DoNotOptimize(session.plan().path.points.data());
     iterations += session.report().iterations;
   }
-  state.counters["iterations"] =
-      benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
 
 template <int D>
@@ -96,8 +95,7 @@ void fresh_block_plan(benchmark::State& state) {
     benchmark::DoNotOptimize(r.path.points.data());
     iterations += r.potential.report.iterations;
   }
-  state.counters["iterations"] =
-      benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
 
 // A new start each iteration in a goal-rooted field: one trace.
@@ -127,7 +125,10 @@ BENCHMARK(fresh_block_plan<2>)
     ->ArgsProduct({{1000}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK(session_new_start<2>)->ArgsProduct({{1000}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(session_new_start<2>)
+    ->ArgsProduct({{1000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(session_block_replan<3>)
     ->ArgsProduct({{128}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
@@ -138,7 +139,10 @@ BENCHMARK(fresh_block_plan<3>)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);
-BENCHMARK(session_new_start<3>)->ArgsProduct({{128}, {1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(session_new_start<3>)
+    ->ArgsProduct({{128}, {1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace ghpf::bench

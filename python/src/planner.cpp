@@ -80,7 +80,8 @@ void bind_planner(py::module_& m) {
         return "<ghpf.SessionReport reuse " + std::string(session_reuse_name(r.reuse)) + ", " +
                std::to_string(r.iterations) + " iterations>";
       });
-  py::class_<Planner>(m, "Planner", R"(A planning session on one map: it keeps the map, the options and the
+  py::class_<Planner>(m, "Planner",
+                      R"(A planning session on one map: it keeps the map, the options and the
 last field, so a replan pays only for what changed (docs/python.md, "Planner sessions").
 
 Planner(p, *, resolution, origin, setting, gamma, floor, solver, tol, abs_tol, max_iter,
@@ -90,12 +91,11 @@ update_cells(cells (N, 2) of (i, j), values (N,)) and update_box((i0, j0), (i1, 
 change the problem; each checks first and changes nothing when it raises. plan() returns the
 PlanResult, equal to a fresh ghpf.plan of the same problem (to the solver's tolerance after a
 warm start). The result is the session's own, not a copy: the next plan() changes it.)")
-      .def(py::init(&make_planner), py::arg("p"), py::kw_only(),
-           py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
+      .def(py::init(&make_planner), py::arg("p"), py::kw_only(), py::arg("resolution") = py::none(),
+           py::arg("origin") = py::none(),
            py::arg("setting") = std::string(hpf_setting_name(pd.setting)),
-           py::arg("gamma") = pd.gamma, py::arg("floor") = pd.floor,
-           py::arg("solver") = pd.solver, py::arg("tol") = pd.solver_params.rel_tol,
-           py::arg("abs_tol") = pd.solver_params.abs_tol,
+           py::arg("gamma") = pd.gamma, py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+           py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
            py::arg("max_iter") = pd.solver_params.max_iterations,
            py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,
            py::arg("stall_cells") = td.stall_cells,
@@ -109,8 +109,10 @@ warm start). The result is the session's own, not a copy: the next plan() change
           "Start at (x, y) metres. InvalidProblemError outside the map or at P = 0; "
           "NoPathError when the current goal-rooted field shows it cut off from the goal.")
       .def(
-          "set_goal", [](Planner& s, const py::handle& goal) { s.set_goal(point_from(goal, "goal")); },
-          py::arg("goal"), "Goal at (x, y) metres. InvalidProblemError outside the map or at P = 0.")
+          "set_goal",
+          [](Planner& s, const py::handle& goal) { s.set_goal(point_from(goal, "goal")); },
+          py::arg("goal"),
+          "Goal at (x, y) metres. InvalidProblemError outside the map or at P = 0.")
       .def("update_cells", &update_cells_py, py::arg("cells"), py::arg("values"),
            "Sets P at cells (an (N, 2) array of (i, j), row j from the south edge) to values "
            "(N,). InvalidProblemError for a cell outside, InvalidMapError for a P not in [0, 1].")

@@ -265,9 +265,9 @@ void bind_volume(py::module_& m) {
   bind_volume_results(m);
   const PotentialOptions pd;
   const TraceOptions td;
-  m.def("solve_volume", &solve_volume, py::arg("p"), py::arg("start").none(true),
-        py::arg("goal"), py::kw_only(), py::arg("resolution") = py::none(),
-        py::arg("origin") = py::none(), py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+  m.def("solve_volume", &solve_volume, py::arg("p"), py::arg("start").none(true), py::arg("goal"),
+        py::kw_only(), py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
+        py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
         py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
         py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
         py::arg("setting") = std::string(hpf_setting_name(pd.setting)), py::arg("gamma") = pd.gamma,

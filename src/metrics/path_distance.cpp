@@ -33,8 +33,8 @@ template <int D>
 double one_sided(std::span<const Vec<D>> a, std::span<const Vec<D>> b) {
   double worst = 0.0;
   for (const Vec<D>& p : a) {
-    double best = b.size() == 1 ? to_segment<D>(p, b[0], b[0])
-                                : std::numeric_limits<double>::infinity();
+    double best =
+        b.size() == 1 ? to_segment<D>(p, b[0], b[0]) : std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k + 1 < b.size(); ++k) {
       best = std::min(best, to_segment<D>(p, b[k], b[k + 1]));
     }

@@ -24,8 +24,8 @@ template <int D>
 void check_inside(const Geometry<D>& g, const Index<D>& c, const char* what) {
   if (g.contains(c)) return;
   std::ostringstream msg;
-  msg << what << " " << kCellWord<D> << " " << index_text(c) << " is outside the " << kGridWord<D>
-      << " (" << g.nx << " x " << g.ny;
+  msg << what << " " << kCellWord<D> << " " << index_text(c) << " is outside the "
+      << kGridWord<D> << " (" << g.nx << " x " << g.ny;
   if constexpr (D == 3) msg << " x " << g.nz;
   msg << " " << kCellWord<D> << "s)";
   throw Error(ErrorCode::kInvalidProblem, msg.str());
@@ -147,9 +147,8 @@ template <int D>
 void BasicPlanner<D>::update_cells(std::span<const std::type_identity_t<Index<D>>> cells,
                                    std::span<const double> values) {
   if (cells.size() != values.size()) {
-    throw Error(ErrorCode::kUsage, "update: " + std::to_string(cells.size()) + " " +
-                                       kCellWord<D> + "s but " + std::to_string(values.size()) +
-                                       " values");
+    throw Error(ErrorCode::kUsage, "update: " + std::to_string(cells.size()) + " " + kCellWord<D> +
+                                       "s but " + std::to_string(values.size()) + " values");
   }
   // Everything is checked before anything changes: a bad entry leaves the map as it was.
   for (std::size_t k = 0; k < cells.size(); ++k) {

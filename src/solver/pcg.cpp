@@ -32,8 +32,7 @@ void check_stop(const SolveControl& control, int iteration) {
 }  // namespace
 
 std::optional<SolveReport> converged_at_start(const StencilSystem& a, std::span<const double> b,
-                                              std::span<const double> x,
-                                              const SolverParams& params,
+                                              std::span<const double> x, const SolverParams& params,
                                               std::string_view solver_name) {
   const auto t0 = std::chrono::steady_clock::now();
   const double b_norm = norm_unknowns(a, b);
@@ -49,7 +48,8 @@ std::optional<SolveReport> converged_at_start(const StencilSystem& a, std::span<
   report.initial_residual = report.final_residual = r_norm;
   report.relative_residual = b_norm > 0.0 ? r_norm / b_norm : r_norm;
   report.converged = true;
-  report.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }
 

@@ -32,8 +32,7 @@ double dot(std::span<const double> a, std::span<const double> b);
 /// tolerance (a warm start after a change too small to matter); nullopt otherwise. One
 /// residual evaluation.
 std::optional<SolveReport> converged_at_start(const StencilSystem& a, std::span<const double> b,
-                                              std::span<const double> x,
-                                              const SolverParams& params,
+                                              std::span<const double> x, const SolverParams& params,
                                               std::string_view solver_name);
 
 /// Builds the preconditioner M from A (timed as setup), then runs run_pcg with it; neither when

@@ -149,8 +149,8 @@ TYPED_TEST(Session, RandomChangeSequencesMatchFreshPlans) {
     int traced_only = 0;
     for (int step = 0; step < 14; ++step) {
       const int kind = step == 0 ? 5 : op(rng);
-      std::string what = std::string(sc.name) + " step " + std::to_string(step) + " op " +
-                         std::to_string(kind);
+      std::string what =
+          std::string(sc.name) + " step " + std::to_string(step) + " op " + std::to_string(kind);
       if (kind <= 2) {
         // A wall appears (0), a block is restored to the original map (1), P moves (2).
         Index<D> lo = random_cell<D>(rng, n - block);
@@ -194,8 +194,9 @@ TYPED_TEST(Session, RandomChangeSequencesMatchFreshPlans) {
       if (session.last_result() && session.report().reuse == SessionReuse::kWarmStart) ++warm;
       if (session.last_result() && session.report().reuse == SessionReuse::kField) ++traced_only;
     }
-    const bool warmable = sc.objective == Objective::kHarmonic &&
-                          (sc.setting == HpfSetting::kNeumann || sc.setting == HpfSetting::kDirichlet);
+    const bool warmable =
+        sc.objective == Objective::kHarmonic &&
+        (sc.setting == HpfSetting::kNeumann || sc.setting == HpfSetting::kDirichlet);
     if (warmable) {
       EXPECT_GT(warm, 0) << sc.name;
     }
@@ -233,8 +234,8 @@ TYPED_TEST(Session, ReusesWhatTheChangesLeftValid) {
   EXPECT_EQ(session.report().reuse, SessionReuse::kField);
   EXPECT_EQ(session.report().iterations, 0);
   EXPECT_EQ(moved.potential.v.storage(), first.potential.v.storage());
-  const BasicPlanResult<D> fresh = plan(map, centre(g, free_cell(2)),
-                                        centre(g, free_cell(n - 2)), dirichlet);
+  const BasicPlanResult<D> fresh =
+      plan(map, centre(g, free_cell(2)), centre(g, free_cell(n - 2)), dirichlet);
   ASSERT_EQ(moved.path.points.size(), fresh.path.points.size());
   for (std::size_t k = 0; k < fresh.path.points.size(); ++k) {
     EXPECT_EQ(moved.path.points[k], fresh.path.points[k]) << k;
@@ -298,10 +299,14 @@ TYPED_TEST(Session, BadCallsChangeNothing) {
   Index<D> outside = a;
   outside[0] = n;
   // Outside the grid, NaN, negative or above 1, a mismatched call: the map is as it was.
-  expect_code([&] { session.update_cells(std::vector<Index<D>>{a, outside}, std::vector<double>{0.5, 0.5}); },
-              ErrorCode::kInvalidProblem);
-  expect_code([&] { session.update_cells(std::vector<Index<D>>{c}, std::vector<double>{std::nan("")}); },
-              ErrorCode::kInvalidMap);
+  expect_code(
+      [&] {
+        session.update_cells(std::vector<Index<D>>{a, outside}, std::vector<double>{0.5, 0.5});
+      },
+      ErrorCode::kInvalidProblem);
+  expect_code(
+      [&] { session.update_cells(std::vector<Index<D>>{c}, std::vector<double>{std::nan("")}); },
+      ErrorCode::kInvalidMap);
   expect_code([&] { session.update_box(a, c, -0.5); }, ErrorCode::kInvalidMap);
   expect_code([&] { session.update_box(a, c, 1.5); }, ErrorCode::kInvalidMap);
   expect_code([&] { session.update_box(c, a, 0.5); }, ErrorCode::kUsage);

@@ -71,6 +71,7 @@ std::string summary_json(const PlanReport& r) {
       {"relative_residual", number(v.report.relative_residual)},
       {"tolerance", r.tolerance},
       {"converged", v.report.converged},
+      {"threads", v.report.threads},
       {"unknowns", v.unknowns},
       {"excluded_cells", v.excluded_cells},
       {"forbidden_cells", v.forbidden_cells},

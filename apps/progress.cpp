@@ -57,7 +57,8 @@ void ProgressReporter::solved(const SolveReport& report) {
                {"solver", report.solver},
                {"iterations", report.iterations},
                {"relative_residual", report.relative_residual},
-               {"converged", report.converged}});
+               {"converged", report.converged},
+               {"threads", report.threads}});
   } else if (style_ == Style::kTerminal) {
     std::fprintf(stderr, "\rghpf: solved: %d iterations (%s), relative residual %.2e\x1b[K\n",
                  report.iterations, report.solver.c_str(), report.relative_residual);

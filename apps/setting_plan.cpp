@@ -243,6 +243,7 @@ std::string summary_json(const Report& r) {
   doc["relative_residual"] = number(v.report.relative_residual);
   doc["tolerance"] = r.args->tolerance;
   doc["converged"] = v.report.converged;
+  doc["threads"] = v.report.threads;
   doc["unknowns"] = v.unknowns;
   doc["excluded_cells"] = v.excluded_cells;
   doc["forbidden_cells"] = v.forbidden_cells;

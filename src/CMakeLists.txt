@@ -30,6 +30,7 @@ add_library(ghpf_core
   # solver: the stencil system, the registry, CG and the aggregation multigrid
   solver/stencil.cpp
   solver/pcg.cpp
+  solver/solve_threads.cpp
   solver/cg_solver.cpp
   solver/solver.cpp
   solver/mg/levels.cpp

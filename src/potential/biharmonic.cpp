@@ -169,6 +169,9 @@ SolveReport solve_biharmonic(const Field<CellState>& state, const PotentialOptio
                 "by mg; solver '" +
                     options.solver + "' does not apply");
   }
+  // The thread guard of every solve (solver/solve_threads.hpp): its mg preconditioners do not
+  // go through solve_preconditioned.
+  const detail::SolveThreads threads(state.size(), options.solver_params.threads);
   const auto t0 = std::chrono::steady_clock::now();
   const Biharmonic a(state);
   const std::size_t n = state.size();
@@ -190,6 +193,7 @@ SolveReport solve_biharmonic(const Field<CellState>& state, const PotentialOptio
   SolveReport report;
   report.solver = "biharmonic-pcg(mg^2)";
   report.setup_seconds = setup;
+  report.threads = threads.threads();
   const SolverParams& params = options.solver_params;
   const int max_iterations =
       params.max_iterations > 0 ? params.max_iterations : kDefaultMaxIterations;

@@ -8,6 +8,7 @@
 
 #include "ghpf/solver/solver.hpp"
 #include "ghpf/solver/stencil.hpp"
+#include "solver/solve_threads.hpp"
 
 namespace ghpf::detail {
 
@@ -27,17 +28,20 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
 
 double dot(std::span<const double> a, std::span<const double> b);
 
-/// Builds the preconditioner M from A (timed as setup), then runs run_pcg with it.
+/// Builds the preconditioner M from A (timed as setup), then runs run_pcg with it, both on the
+/// thread count SolveThreads decides.
 template <class M>
 SolveReport solve_preconditioned(const StencilSystem& a, std::span<const double> b,
                                  std::span<double> x, const SolverParams& params,
                                  const SolveControl& control, std::string_view solver_name,
                                  int default_max_iterations) {
+  const SolveThreads threads(a.size(), params.threads);
   const auto t0 = std::chrono::steady_clock::now();
   M m(a);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   SolveReport report = run_pcg(a, b, x, m, params, control, solver_name, default_max_iterations);
   report.setup_seconds = setup;
+  report.threads = threads.threads();
   return report;
 }
 

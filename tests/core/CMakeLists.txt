@@ -16,7 +16,10 @@ ghpf_add_test(core_tests
   test_biharmonic.cpp
   test_plan_starts.cpp
   test_dimensions.cpp
+  test_solve_threads.cpp
   LIBS ghpf::core)
+# test_solve_threads.cpp tests an internal header (solver/solve_threads.hpp).
+target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The same solver test bodies on the hypre backend (when built), in an executable of its own: it
 # starts MPI, whose start-up allocations OpenMPI never frees, so under ASan (GHPF_SANITIZE) leak

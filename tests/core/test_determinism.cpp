@@ -34,12 +34,11 @@ FitnessMap determinism_map() {
 }
 
 PlanResult plan_with_threads(const FitnessMap& p, int threads) {
-#if defined(_OPENMP)
-  omp_set_num_threads(threads);
-#else
-  (void)threads;
-#endif
-  return plan(p, {4.5, 4.5}, {251.5, 251.5});
+  // Asked for explicitly, so that the solve's load guard (solver/solve_threads.hpp) keeps the
+  // count on a machine that ctest -j keeps busy: the guarantee is for a given thread count.
+  PlanOptions options;
+  options.potential.solver_params.threads = threads;
+  return plan(p, {4.5, 4.5}, {251.5, 251.5}, options);
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -79,7 +78,8 @@ TEST(Determinism, BitIdenticalRunToRunAtTwoThreads) {
     EXPECT_TRUE(same_points(again.path.points, first.path.points))
         << "the path differs between runs at 2 threads (run " << run << ")";
   }
-  omp_set_num_threads(saved);
+  // The count asked for is scoped to the solve: the caller's is back afterwards.
+  EXPECT_EQ(omp_get_max_threads(), saved);
 #endif
 }
 
@@ -91,7 +91,9 @@ TEST(Determinism, OneAndTwoThreadsAgreeWithinTolerance) {
   const int saved = omp_get_max_threads();
   const PlanResult one = plan_with_threads(p, 1);
   const PlanResult two = plan_with_threads(p, 2);
-  omp_set_num_threads(saved);
+  EXPECT_EQ(omp_get_max_threads(), saved);
+  EXPECT_EQ(one.potential.report.threads, 1);
+  EXPECT_EQ(two.potential.report.threads, 2);
   // V to the solver's tolerance (relative residual 1e-10): far below a cell's V difference.
   double dv = 0.0;
   for (std::size_t k = 0; k < one.potential.v.storage().size(); ++k)

@@ -19,6 +19,11 @@ struct SolverParams {
   double rel_tol = 1e-10;  ///< relative residual, default 1e-10 (docs/solver.md)
   double abs_tol = 0.0;    ///< absolute residual floor
   int max_iterations = 0;  ///< 0 = the solver's own default
+  /// OpenMP threads of the solve. 0 (default): OpenMP's count (OMP_NUM_THREADS), cut to one
+  /// thread for a small problem or when other runnable threads leave no core free, unless
+  /// OMP_NUM_THREADS is set, which is obeyed as it is (docs/solver.md, "Threads and load").
+  /// n > 0: exactly n. Bit-identical results need a fixed count (docs/reliability.md).
+  int threads = 0;
 };
 
 /// Progress (iteration, relative residual) and cancellation. The library never prints.
@@ -35,6 +40,7 @@ struct SolveReport {
   double final_residual = 0.0;
   double relative_residual = 0.0;  ///< final_residual / ||b||
   bool converged = false;
+  int threads = 1;  ///< OpenMP threads the solve ran on (SolverParams::threads)
   double setup_seconds = 0.0;
   double solve_seconds = 0.0;
 };

@@ -9,8 +9,9 @@
 namespace ghpf::detail {
 
 /// Below this many cells a solve runs on one thread unless a thread count was asked for
-/// explicitly: its levels are too small for the forks and barriers of the parallel loops to
-/// pay (docs/solver.md, "Threads and load").
+/// explicitly: there the second thread gains little and a load spike turns it into a loss
+/// (256^2 on the 2-core VM: 0.91x one thread's time when quiet, 1.9x beside one busy process;
+/// docs/solver.md, "Threads and load"). The load sample alone misses spikes after it is taken.
 inline constexpr std::size_t kSolveParallelMin = 100000;
 
 /// What the decision reads, all sampled once when the solve starts.

@@ -9,6 +9,7 @@
 
 #include "ghpf/solver/solver.hpp"
 #include "ghpf/solver/stencil.hpp"
+#include "solver/solve_threads.hpp"
 
 namespace ghpf::detail {
 
@@ -35,14 +36,17 @@ std::optional<SolveReport> converged_at_start(const StencilSystem& a, std::span<
                                               std::span<const double> x, const SolverParams& params,
                                               std::string_view solver_name);
 
-/// Builds the preconditioner M from A (timed as setup), then runs run_pcg with it; neither when
-/// the initial guess already meets the tolerance.
+/// Builds the preconditioner M from A (timed as setup), then runs run_pcg with it, both on the
+/// thread count SolveThreads decides; neither when the initial guess already meets the
+/// tolerance.
 template <class M>
 SolveReport solve_preconditioned(const StencilSystem& a, std::span<const double> b,
                                  std::span<double> x, const SolverParams& params,
                                  const SolveControl& control, std::string_view solver_name,
                                  int default_max_iterations) {
+  const SolveThreads threads(a.size(), params.threads);
   if (std::optional<SolveReport> done = converged_at_start(a, b, x, params, solver_name)) {
+    done->threads = threads.threads();
     return *done;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -50,6 +54,7 @@ SolveReport solve_preconditioned(const StencilSystem& a, std::span<const double>
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   SolveReport report = run_pcg(a, b, x, m, params, control, solver_name, default_max_iterations);
   report.setup_seconds = setup;
+  report.threads = threads.threads();
   return report;
 }
 

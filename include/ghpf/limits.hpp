@@ -23,6 +23,14 @@ std::uint64_t max_plan_cells();
 /// planned in memory, and Error(kFormat) if a dimension is zero or negative.
 void check_grid_size(std::int64_t nx, std::int64_t ny, std::string_view what);
 
+/// No deflate stream inflates to more than 1032 times its own length (a run of 258 bytes coded in
+/// 2 bits; zlib's technical notes give the same bound). A PNG whose image data (its IDAT
+/// chunks) is too short to inflate to the rows its header declares is refused from its chunk
+/// lengths, before any row is allocated: a 165-byte PNG declaring 11000 x 11000 16-bit RGBA
+/// pixels, under the cell limit of a 24 GiB machine, made ghpf take 965 MB before libpng found
+/// the data missing (issue 14).
+inline constexpr std::uint64_t kMaxInflateRatio = 1032;
+
 /// Bytes of working memory a volume plan needs per voxel at its peak (the mg solve: P, states,
 /// the 7-point system, the solution and the solver's vectors and hierarchy), used to refuse
 /// volumes before allocating. Measured peak resident memory of `ghpf plan` with the default `mg`

@@ -129,9 +129,11 @@ void check_declared_size(std::string_view bytes, const std::filesystem::path& fi
 // declared length before reading it: a 210-byte file declaring a 2 GB tEXt made it take 2 GB
 // (found by the png fuzzer; tests/fuzz/regressions/png), its default chunk limit
 // notwithstanding. Walking the chunk lengths first bounds every such allocation by the file.
-void check_chunk_lengths(std::string_view bytes, const std::filesystem::path& file) {
+// Returns the bytes of image data (all IDAT chunks).
+std::uint64_t check_chunk_lengths(std::string_view bytes, const std::filesystem::path& file) {
   const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
   std::size_t pos = sizeof kPngSignature;
+  std::uint64_t image_data = 0;
   while (bytes.size() - pos >= 12) {
     const std::uint64_t length = big_endian_u32(p + pos);
     const std::string type(reinterpret_cast<const char*>(p + pos + 4), 4);
@@ -142,8 +144,57 @@ void check_chunk_lengths(std::string_view bytes, const std::filesystem::path& fi
                " declares " + std::to_string(length) + " bytes, the file has " +
                std::to_string(left) + " left");
     }
-    if (type == "IEND") return;
+    if (type == "IEND") break;
+    if (type == "IDAT") image_data += length;
     pos += 12 + static_cast<std::size_t>(length);
+  }
+  return image_data;
+}
+
+// The bytes the image data must inflate to: per row a filter byte and the packed pixels, for
+// each of the seven Adam7 passes of an interlaced image (a pass with no pixels has no rows).
+// 0 for a colour type libpng will refuse. The caller has checked width x height against the
+// cell limit, so nothing here overflows.
+std::uint64_t inflated_size(std::uint64_t width, std::uint64_t height, unsigned bit_depth,
+                            unsigned color_type, bool interlaced) {
+  // Samples per pixel of colour types 0 (grey), 2 (RGB), 3 (palette index), 4 (grey + alpha)
+  // and 6 (RGBA); 1 and 5 are not PNG colour types.
+  constexpr std::uint64_t kChannels[7] = {1, 0, 3, 1, 2, 0, 4};
+  if (color_type > 6 || kChannels[color_type] == 0) return 0;
+  const std::uint64_t channels = kChannels[color_type];
+  const std::uint64_t bits = channels * bit_depth;
+  const auto rows_of = [&](std::uint64_t cols, std::uint64_t rows) {
+    return cols == 0 || rows == 0 ? 0 : rows * (1 + (cols * bits + 7) / 8);
+  };
+  if (!interlaced) return rows_of(width, height);
+  // Adam7: first column, first row, column step, row step of each pass.
+  constexpr unsigned kPasses[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4},
+                                      {0, 2, 2, 4}, {1, 0, 2, 2}, {0, 1, 1, 2}};
+  std::uint64_t total = 0;
+  for (const auto& pass : kPasses) {
+    const auto count = [](std::uint64_t n, unsigned first, unsigned step) {
+      return n > first ? (n - first + step - 1) / step : 0;
+    };
+    total += rows_of(count(width, pass[0], pass[2]), count(height, pass[1], pass[3]));
+  }
+  return total;
+}
+
+// A small file cannot hold a large image (limits.hpp, kMaxInflateRatio): refused before libpng
+// or we allocate the rows, which otherwise happened for any size under the cell limit.
+void check_image_data(std::string_view bytes, std::uint64_t image_data,
+                      const std::filesystem::path& file) {
+  const auto* p = reinterpret_cast<const unsigned char*>(bytes.data());
+  if (bytes.size() < 29 || std::memcmp(p + 12, "IHDR", 4) != 0) return;  // libpng says why
+  const std::uint32_t width = big_endian_u32(p + 16);
+  const std::uint32_t height = big_endian_u32(p + 20);
+  const std::uint64_t needed = inflated_size(width, height, p[24], p[25], p[28] != 0);
+  if (needed > kMaxInflateRatio * image_data) {
+    fail(ErrorCode::kFormat, file,
+         "corrupt PNG: " + std::to_string(image_data) + " bytes of image data cannot hold " +
+             std::to_string(width) + " x " + std::to_string(height) + " pixels (" +
+             std::to_string(needed) + " bytes inflated; deflate expands at most " +
+             std::to_string(kMaxInflateRatio) + "-fold)");
   }
 }
 
@@ -161,7 +212,7 @@ bool looks_like_png(std::string_view bytes) {
 Image decode_png(std::string_view bytes, const std::filesystem::path& file) {
   if (!looks_like_png(bytes)) fail(ErrorCode::kFormat, file, "not a PNG file (bad signature)");
   check_declared_size(bytes, file);
-  check_chunk_lengths(bytes, file);
+  check_image_data(bytes, check_chunk_lengths(bytes, file), file);
 
   PngIo io;
   io.data = reinterpret_cast<const unsigned char*>(bytes.data());

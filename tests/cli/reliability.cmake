@@ -110,6 +110,16 @@ ghpf_cli_test(format_npy3d_truncated EXIT 4
   STDERR "truncated3d.npy: truncated .npy data")
 ghpf_cli_test(format_npy3d_huge EXIT 4
   ARGS plan --map ${data}/huge3d.npy --start-cell 0,0,0 --goal-cell 1,1,1 STDERR "huge3d.npy")
+# A small PNG declaring a large image is refused from its header and chunk lengths, before a
+# row is allocated: data/small_declares_large.png (111 bytes) declares 4000 x 3000 16-bit RGBA
+# pixels (96 MB inflated; ghpf allocated 113 MB before libpng found the data missing), and
+# data/small_declares_huge.png (177 bytes) 100000 x 100000, beyond the cell limit.
+ghpf_cli_test(format_png_small_declares_large EXIT 4
+  ARGS map show --map ${data}/small_declares_large.png --png out.png ABSENT out.png
+  STDERR "small_declares_large.png: corrupt PNG: 54 bytes of image data cannot hold 4000 x 3000 pixels")
+ghpf_cli_test(too_large_png_small_declares_huge EXIT 8
+  ARGS plan --map ${data}/small_declares_huge.png --start-cell 1,1 --goal-cell 2,2
+  STDERR "small_declares_huge.png: grid 100000 x 100000 exceeds the [0-9]+ cells that fit")
 
 # ---- accepted nonsense, now refused -----------------------------------------------------------
 file(WRITE ${gen}/thresholds.yaml "image: ${data}/wall_gap.pgm\nresolution: 0.1\n"

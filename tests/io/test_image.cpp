@@ -238,6 +238,52 @@ TEST(Png, CorruptFilesAreFormatErrorsNotCrashes) {
   check("zero.png", encode_test_png(empty), ErrorCode::kFormat, {"0 x 4"});
 }
 
+// Issue 14: a small PNG declaring a large image under the cell limit had its rows allocated (a
+// 165-byte file of 11000 x 11000 16-bit RGBA pixels: 965 MB) before libpng found the data
+// missing. Deflate inflates at most 1032-fold (kMaxInflateRatio), so the chunk lengths refuse
+// it first. The sizes stay far below the cell limit of any machine the tests run on.
+TEST(Png, SmallFileDeclaringALargeImageIsRefusedBeforeDecoding) {
+  TempDir dir;
+  const auto check = [&](const std::string& name, const std::string& data,
+                         std::vector<std::string> parts) {
+    test::write_bytes(dir / name, data);
+    parts.push_back(name);
+    expect_error([&] { read_image(dir / name); }, ErrorCode::kFormat, parts);
+  };
+  // No rows at all: the IDAT is an empty zlib stream of 11 bytes.
+  PngSpec rgba{4000, 3000, 16, 6, {}, {}, {}};
+  check("rgba.png", encode_test_png(rgba),
+        {"11 bytes of image data cannot hold 4000 x 3000 pixels", "96003000 bytes inflated",
+         "1032-fold"});
+  // Interlaced: the seven passes' rows, each with its filter byte (4000 x 3000 1-bit grey).
+  PngSpec bits{4000, 3000, 1, 0, {bytes({0})}, {}, {}};
+  std::string interlaced = encode_test_png(bits);
+  std::string ihdr = interlaced.substr(16, 13);
+  ihdr[12] = 1;  // Adam7
+  interlaced.replace(8, 25, test::png_chunk("IHDR", ihdr));
+  check("adam7.png", interlaced, {"cannot hold 4000 x 3000 pixels", "1506000 bytes inflated"});
+
+  // At the bound exactly (11352 = 1032 x 11 bytes: one filter byte and 11351 pixels) the file
+  // is libpng's to judge, and it finds the pixels missing.
+  PngSpec at_bound{11351, 1, 8, 0, {}, {}, {}};
+  test::write_bytes(dir / "bound.png", encode_test_png(at_bound));
+  try {
+    read_image(dir / "bound.png");
+    ADD_FAILURE() << "bound.png was read";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kFormat);
+    EXPECT_EQ(std::string(e.what()).find("cannot hold"), std::string::npos) << e.what();
+  }
+  PngSpec past_bound{11352, 1, 8, 0, {}, {}, {}};
+  check("past.png", encode_test_png(past_bound), {"cannot hold 11352 x 1 pixels"});
+
+  // A real, highly compressed image (libpng's own deflate of 3000 x 3000 white) is read.
+  write_gray(dir / "white.png", 3000, 3000, std::vector<std::uint8_t>(9000000, 255));
+  const Image white = read_image(dir / "white.png");
+  EXPECT_EQ(white.samples.size(), 9000000u);
+  EXPECT_LT(std::filesystem::file_size(dir / "white.png"), 100000u);
+}
+
 // ---- image as fitness ------------------------------------------------------------------------
 
 TEST(ImageToFitness, BrightnessOverMaxWithRowsFlippedToTheSouth) {

@@ -6,7 +6,7 @@
 # found (regressions/<harness>/), so a finding stays fixed in the Release and sanitizer trees too.
 set(ghpf_fuzz_harnesses
   pgm png npy_dict npy nav2_yaml movingai_map movingai_scen movingai_3dmap movingai_3dscen vtk
-  path drift starts)
+  path drift starts dem netcdf)
 set(GHPF_FUZZ_HARNESSES ${ghpf_fuzz_harnesses} CACHE INTERNAL "the libFuzzer harnesses")
 
 find_package(CLI11 CONFIG REQUIRED)
@@ -34,3 +34,6 @@ target_sources(fuzz_starts PRIVATE ${PROJECT_SOURCE_DIR}/apps/starts_file.cpp
                                    ${PROJECT_SOURCE_DIR}/apps/cli_values.cpp)
 target_include_directories(fuzz_starts PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(fuzz_starts PRIVATE CLI11::CLI11)
+# The DEM harness runs `ghpf map terrain`'s steps after the reader too (the fuzz tree builds no
+# ghpf::maptools; terrain.cpp needs only the core's errors and limits).
+target_sources(fuzz_dem PRIVATE ${PROJECT_SOURCE_DIR}/src/maptools/terrain.cpp)

@@ -3,8 +3,9 @@
 # Runs every libFuzzer harness of a GHPF_FUZZ tree for a bounded time (docs/reliability.md):
 #   bash scripts/fuzz.sh [BUILD_DIR [SECONDS_EACH [HARNESS...]]]    (default build/fuzz 20, all)
 # Each starts from its seeds (tests/fuzz/corpus/<harness>) plus what earlier runs in this tree
-# found (BUILD_DIR/corpus/<harness>); a crash, leak, sanitizer report, uncaught exception, > 10 s
-# on one input or > 2 GB of memory leaves an artifact in BUILD_DIR/artifacts/ and fails the run.
+# found (BUILD_DIR/corpus/<harness>); a crash, leak (but those of third-party libraries listed in
+# tests/fuzz/lsan.supp), sanitizer report, uncaught exception, > 10 s on one input or > 2 GB of
+# memory leaves an artifact in BUILD_DIR/artifacts/ and fails the run.
 # The wall and CPU seconds and executions of each run are appended to BUILD_DIR/fuzz_runs.log.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -25,6 +26,7 @@ for h in "${harnesses[@]}"; do
   # bash's `time` keyword: the CPU seconds (user + sys) of the fuzzer, into $DIR/fuzz_$h.cpu.
   TIMEFORMAT='%U %S'
   { time ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} \
+      LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0} \
       UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1} \
       "$exe" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$DIR/artifacts/$h-" \

@@ -23,6 +23,7 @@ add_library(ghpf_io
   movingai_map.cpp
   movingai_scen.cpp
   movingai_3d.cpp
+  netcdf_classic.cpp
   nav2_occupancy.cpp
   nav2_yaml.cpp
   npy_header.cpp

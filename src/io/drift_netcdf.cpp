@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "drift_sources.hpp"
+#include "ghpf/limits.hpp"
 #include "io_error.hpp"
+#include "netcdf_classic.hpp"
 
 namespace ghpf::io::detail {
 namespace {
@@ -25,6 +27,7 @@ class NcFile {
  public:
   explicit NcFile(const fs::path& path) : path_(path) {
     detail::require_regular_file(path);
+    check_netcdf_classic_header(path);
     check(nc_open(path.c_str(), NC_NOWRITE, &id_), "cannot open as NetCDF", ErrorCode::kFormat);
   }
   ~NcFile() { nc_close(id_); }
@@ -249,6 +252,13 @@ DriftSource read_drift_netcdf(const fs::path& path, const DriftLoadOptions& opti
     fail(ErrorCode::kFormat, path,
          "variables '" + f.name(u) + "' and '" + f.name(v) + "' have different dimensions");
   }
+  // The grid is refused by its size before anything is allocated for it: a NetCDF-4 file of a
+  // few kB may declare a variable of any size whose unwritten chunks read as fill values.
+  const auto side = [&](int dim) {
+    return static_cast<std::int64_t>(std::min<std::size_t>(f.length(dim), std::size_t{1} << 40));
+  };
+  check_grid_size(side(dims[dims.size() - 1]), side(dims[dims.size() - 2]),
+                  path.string() + ": drift variable '" + f.name(u) + "'");
   Axis ya = read_axis(f, dims[dims.size() - 2], false);
   Axis xa = read_axis(f, dims[dims.size() - 1], true);
   if (xa.degrees != ya.degrees) {

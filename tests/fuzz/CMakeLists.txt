@@ -22,7 +22,9 @@ foreach(h IN LISTS ghpf_fuzz_harnesses)
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${h})
     endif()
     add_test(NAME fuzz.${h}.regressions COMMAND fuzz_${h} ${inputs})
-    set_tests_properties(fuzz.${h}.regressions PROPERTIES TIMEOUT 60 LABELS fuzz)
+    # The sanitizer tree's LeakSanitizer skips only the third-party leaks of lsan.supp.
+    set_tests_properties(fuzz.${h}.regressions PROPERTIES TIMEOUT 60 LABELS fuzz ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
   endif()
   # The in-memory entry points (decode_pgm, parse_npy_dict) are internal headers of ghpf::io.
   target_include_directories(fuzz_${h} PRIVATE ${PROJECT_SOURCE_DIR}/src/io)

@@ -207,6 +207,41 @@ TEST(DriftNetcdf, BadFilesGiveClearErrors) {
                {"junk.nc", "NetCDF"});
 }
 
+// Issue 14 (the netcdf fuzzer): libnetcdf allocates by the lengths a classic header declares,
+// and ghpf by a variable's declared shape. Both are bounded before anything is read: a classic
+// file cut short, and a NetCDF-4 file of a few kB declaring a grid beyond the cell limit.
+TEST(DriftNetcdf, DeclaredSizesAreBoundedBeforeReading) {
+  TempDir dir;
+  const GridGeometry map{2, 2, 1000.0, {0.0, 0.0}};
+  write_nc(dir / "whole.nc", false);
+  const std::string whole = test::read_bytes(dir / "whole.nc");
+  test::write_bytes(dir / "cut.nc", whole.substr(0, whole.size() - 8));
+  expect_error([&] { load_drift((dir / "cut.nc").string(), map); }, ErrorCode::kFormat,
+               {"cut.nc", "corrupt NetCDF header: the data of variable 'V'", "runs past the end"});
+  // A name of 2^31 bytes in a header of a few hundred (the length sits right after the 4-byte
+  // count of the dimension list: magic, numrecs, tag, count, then the first name's length).
+  std::string long_name = whole;
+  long_name.replace(16, 4, std::string("\x7f\xff\xff\xff", 4));
+  test::write_bytes(dir / "name.nc", long_name);
+  expect_error([&] { load_drift((dir / "name.nc").string(), map); }, ErrorCode::kFormat,
+               {"name.nc", "a dimension name at byte 16 declares 2147483647 bytes"});
+
+  int id = 0, dlat = 0, dlon = 0, vlat = 0, vlon = 0, vu = 0, vv = 0;
+  const std::string huge = (dir / "huge.nc").string();
+  ASSERT_EQ(nc_create(huge.c_str(), NC_CLOBBER | NC_NETCDF4, &id), NC_NOERR);
+  nc_def_dim(id, "lat", 200000, &dlat);
+  nc_def_dim(id, "lon", 200000, &dlon);
+  nc_def_var(id, "lat", NC_DOUBLE, 1, &dlat, &vlat);
+  nc_def_var(id, "lon", NC_DOUBLE, 1, &dlon, &vlon);
+  const int dims[2] = {dlat, dlon};
+  nc_def_var(id, "U", NC_FLOAT, 2, dims, &vu);
+  nc_def_var(id, "V", NC_FLOAT, 2, dims, &vv);
+  ASSERT_EQ(nc_close(id), NC_NOERR);  // nothing written: every value reads as the fill value
+  EXPECT_LT(std::filesystem::file_size(huge), 100000u);
+  expect_error([&] { load_drift(huge, map); }, ErrorCode::kTooLarge,
+               {"huge.nc", "drift variable 'U'", "200000 x 200000"});
+}
+
 TEST(DriftNetcdf, RealWindFileAgreesWithItsCsv) {
   GHPF_REQUIRE_SHARED("drift/ncar_uv300_wind/uv300.nc");
   // January 300 hPa winds: the NetCDF (float) and its CSV (3 decimals) on a 64 x 32 map of the

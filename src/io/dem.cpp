@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include "ghpf/io/atomic_file.hpp"
@@ -33,6 +34,24 @@ void metres_per_degree(double lat_deg, double& m_lat, double& m_lon) {
   const double phi = lat_deg * (std::numbers::pi / 180.0);  // as Python's math.radians
   m_lat = 111132.954 - 559.822 * std::cos(2 * phi) + 1.175 * std::cos(4 * phi);
   m_lon = 111412.84 * std::cos(phi) - 93.5 * std::cos(3 * phi);
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// The cells and the whole extent must have a finite, positive size in metres: `ghpf map terrain`
+// resamples over that extent. `file` and `source` name what set the cell size.
+void check_extent(const Dem& dem, ErrorCode code, const fs::path& file, const char* source) {
+  const double width = dem.dx * dem.z.nx();
+  const double height = dem.dy * dem.z.ny();
+  if (!(dem.dx > 0.0 && dem.dy > 0.0 && std::isfinite(width) && std::isfinite(height))) {
+    detail::fail(code, file,
+                 "cells of " + number_text(dem.dx) + " x " + number_text(dem.dy) + " m (from " +
+                     source + ") make no finite, positive extent");
+  }
 }
 
 }  // namespace
@@ -75,13 +94,23 @@ Dem read_dem(const fs::path& npy, const std::optional<fs::path>& georef,
     // Matplotlib's naming: "ymin" is the latitude of row 0, the NORTH edge.
     const double lat_north = number(doc, "ymin", *georef);
     const double lat_south = number(doc, "ymax", *georef);
-    double m_lat = 0.0, m_lon = 0.0;
-    metres_per_degree(0.5 * (lat_north + lat_south), m_lat, m_lon);
-    dem.dx = number(doc, "dx", *georef) * m_lon;
-    dem.dy = number(doc, "dy", *georef) * m_lat;
-    if (!(dem.dx > 0.0 && dem.dy > 0.0)) {
+    // A degree of longitude has no length at a pole (and a negative one past it), so the mean
+    // latitude must lie strictly between them; cells beyond the float range are no DEM either.
+    if (!(std::abs(lat_north) <= 90.0 && std::abs(lat_south) <= 90.0 &&
+          std::abs(lat_north + lat_south) < 180.0)) {
+      detail::fail(ErrorCode::kFormat, *georef,
+                   "'ymin' and 'ymax' must be latitudes in [-90, 90] whose mean is not a pole");
+    }
+    const double dx_deg = number(doc, "dx", *georef);
+    const double dy_deg = number(doc, "dy", *georef);
+    if (!(dx_deg > 0.0 && dy_deg > 0.0)) {
       detail::fail(ErrorCode::kFormat, *georef, "'dx' and 'dy' must be positive degrees");
     }
+    double m_lat = 0.0, m_lon = 0.0;
+    metres_per_degree(0.5 * (lat_north + lat_south), m_lat, m_lon);
+    dem.dx = dx_deg * m_lon;
+    dem.dy = dy_deg * m_lat;
+    check_extent(dem, ErrorCode::kFormat, *georef, "'dx' and 'dy'");
     for (std::int64_t r = 0; r < rows; ++r) {  // row 0 north in the file, south in memory
       for (std::int64_t c = 0; c < cols; ++c) {
         dem.z(static_cast<int>(c), static_cast<int>(rows - 1 - r)) =
@@ -102,6 +131,11 @@ Dem read_dem(const fs::path& npy, const std::optional<fs::path>& georef,
                  "or a georeference (--georef)");
   }
   if (placement) dem.origin = placement->origin;
+  if (resolution) {
+    check_extent(dem, ErrorCode::kUsage, npy, "--dem-resolution");
+  } else {
+    check_extent(dem, ErrorCode::kFormat, sidecar_path(npy), "'resolution'");
+  }
   return dem;
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "ghpf/error.hpp"
 #include "ghpf/limits.hpp"
@@ -25,6 +26,15 @@ Field<double> resample_bilinear(const ElevationGrid& dem, double resolution) {
   const double ny_cells = std::floor(height / resolution);
   if (nx_cells < 1 || ny_cells < 1) {
     throw Error(ErrorCode::kUsage, "terrain: --resolution is larger than the DEM");
+  }
+  // A side beyond any grid would overflow the conversion to an integer (undefined behaviour):
+  // refused here, in doubles; the rest by the cell limit.
+  if (!(nx_cells <= 0x1p31 && ny_cells <= 0x1p31)) {
+    std::ostringstream what;
+    what << "terrain: --resolution " << resolution << " m over the DEM's " << width << " x "
+         << height << " m makes a grid of " << nx_cells << " x " << ny_cells
+         << " cells, beyond any that fits in memory";
+    throw Error(ErrorCode::kTooLarge, what.str());
   }
   check_grid_size(static_cast<std::int64_t>(nx_cells), static_cast<std::int64_t>(ny_cells),
                   "terrain: the resampled grid");

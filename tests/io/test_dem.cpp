@@ -53,5 +53,41 @@ TEST(ReadDem, GeoreferenceMustMatchTheArray) {
                {"shape_rows_cols"});
 }
 
+// Issue 14 (the dem fuzzer's invariant): a georeference at or past a pole, or cells whose extent
+// overflows, gave negative or infinite cell sizes that were refused later as a usage error of
+// `ghpf map terrain` ("DEM cell sizes must be positive"), or blamed the positive dx.
+TEST(ReadDem, GeoreferenceAndCellSizesMustGiveAFiniteExtent) {
+  TempDir dir;
+  write_npy(dir / "z.npy", {1, 2, 3, 4, 5, 6}, {2, 3});
+  const auto georef = [&](const std::string& lats, const std::string& cell) {
+    test::write_bytes(dir / "g.json", "{" + lats + ", \"dx\": " + cell + ", \"dy\": " + cell +
+                                          ", \"shape_rows_cols\": [2, 3]}");
+    return dir / "g.json";
+  };
+  expect_error(
+      [&] { read_dem(dir / "z.npy", georef(R"("ymin": 100, "ymax": 99)", "0.001"), std::nullopt); },
+      ErrorCode::kFormat, {"g.json", "latitudes in [-90, 90]"});
+  expect_error(
+      [&] { read_dem(dir / "z.npy", georef(R"("ymin": 90, "ymax": 90)", "0.001"), std::nullopt); },
+      ErrorCode::kFormat, {"g.json", "not a pole"});
+  expect_error(
+      [&] {
+        read_dem(dir / "z.npy", georef(R"("ymin": 36.7, "ymax": 36.4)", "1e306"), std::nullopt);
+      },
+      ErrorCode::kFormat, {"g.json", "no finite, positive extent"});
+  expect_error(
+      [&] { read_dem(dir / "z.npy", georef(R"("ymin": 36.7, "ymax": 36.4)", "-1"), std::nullopt); },
+      ErrorCode::kFormat, {"g.json", "positive degrees"});
+  EXPECT_NO_THROW(
+      read_dem(dir / "z.npy", georef(R"("ymin": 89.9, "ymax": 89.8)", "0.001"), std::nullopt));
+
+  expect_error([&] { read_dem(dir / "z.npy", std::nullopt, 1e308); }, ErrorCode::kUsage,
+               {"z.npy", "--dem-resolution", "no finite, positive extent"});
+  write_grid_sidecar(dir / "z.npy", GridGeometry{3, 2, 1e308, {0.0, 0.0}}, {2, 3}, "elevation",
+                     "m");
+  expect_error([&] { read_dem(dir / "z.npy", std::nullopt, std::nullopt); }, ErrorCode::kFormat,
+               {"z.npy.json", "'resolution'", "no finite, positive extent"});
+}
+
 }  // namespace
 }  // namespace ghpf::io

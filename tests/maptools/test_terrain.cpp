@@ -94,5 +94,19 @@ TEST(Resample, PlaneOnNonSquareCellsStaysThePlane) {
   EXPECT_THROW(resample_bilinear(dem, 0.0), Error);
 }
 
+// A resolution so fine that a side exceeds any integer was converted to int64 before the size
+// check (undefined behaviour, UBSan's float-cast-overflow); refused in doubles now.
+TEST(Terrain, ResolutionFinerThanAnyGridIsTooLarge) {
+  ElevationGrid dem{Field<double>(GridGeometry{4, 3, 1.0, {}}, 0.0), 1e300, 1e300};
+  try {
+    resample_bilinear(dem, 1e-300);
+    ADD_FAILURE() << "resampled";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kTooLarge);
+    EXPECT_NE(std::string(e.what()).find("beyond any that fits in memory"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace ghpf::maptools

@@ -80,7 +80,8 @@ Dem read_dem(const fs::path& npy, const std::optional<fs::path>& georef,
     json doc;
     try {
       doc = json::parse(read_file(*georef));
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+      // Not only parse_error: a number beyond double's range is an out_of_range (406).
       detail::fail(ErrorCode::kFormat, *georef,
                    "invalid JSON: " + detail::json_error_text(e.what()));
     }

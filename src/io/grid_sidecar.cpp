@@ -92,7 +92,8 @@ std::optional<Placement> read_placement(const fs::path& npy, const std::vector<s
   json doc;
   try {
     doc = json::parse(read_file(file));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // Not only parse_error: a number beyond double's range is an out_of_range (406).
     fail(ErrorCode::kFormat, file, "invalid JSON: " + detail::json_error_text(e.what()));
   }
   if (!doc.is_object()) fail(ErrorCode::kFormat, file, "expected a JSON object");

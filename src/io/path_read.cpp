@@ -30,7 +30,8 @@ std::vector<Vec2> read_json_path(const fs::path& file) {
   json doc;
   try {
     doc = json::parse(read_file(file));
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // Not only parse_error: a number beyond double's range is an out_of_range (406).
     detail::fail(ErrorCode::kFormat, file, "invalid JSON: " + detail::json_error_text(e.what()));
   }
   if (!doc.is_object()) detail::fail(ErrorCode::kFormat, file, "expected a JSON object");

@@ -94,6 +94,12 @@ file(WRITE ${gen}/bad_json_path.json "not json at all")
 ghpf_cli_test(format_path_json_raw EXIT 4
   ARGS map risk --map ${yaml} --path ${gen}/bad_json_path.json
   STDERR "bad_json_path.json: invalid JSON: parse error at line 1, column 2")
+# A number beyond double's range is nlohmann::json's out_of_range, not a parse_error: it left the
+# readers of paths, sidecars and DEM georeferences uncaught (exit 1; found by the dem fuzzer).
+file(WRITE ${gen}/overflow_path.json "{\"schema\": \"ghpf.path/1\", \"poses\": [1e999]}")
+ghpf_cli_test(format_path_json_number_overflow EXIT 4
+  ARGS map risk --map ${yaml} --path ${gen}/overflow_path.json
+  STDERR "overflow_path.json: invalid JSON: number overflow parsing '1e999'")
 # Control bytes and invalid UTF-8 of a file come back escaped (\x01, \xff) and cut short.
 string(ASCII 1 27 soh_esc)
 string(REPEAT "junk " 200 long_junk)

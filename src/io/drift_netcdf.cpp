@@ -176,6 +176,33 @@ double speed_scale(const NcFile& f, int var) {
        "variable '" + f.name(var) + "' has units '" + *units + "'; expected m/s, cm/s or knots");
 }
 
+// The value that marks a missing one: the variable's _FillValue, else its type's default fill,
+// which libnetcdf returns for data never written (9.96921e36 for a float); none for a variable
+// stored without fill or of no numeric type.
+std::optional<double> fill_value(const NcFile& f, int var) {
+  if (const auto given = f.number_attribute(var, "_FillValue")) return given;
+  int no_fill = 0;
+  f.check(nc_inq_var_fill(f.id(), var, &no_fill, nullptr), "cannot read the fill mode");
+  if (no_fill != 0) return std::nullopt;
+  nc_type type = 0;
+  f.check(nc_inq_vartype(f.id(), var, &type), "cannot read a variable's type");
+  // By nc_type, NC_BYTE (1) to NC_UINT64 (11); a char variable is refused when it is read.
+  constexpr double kDefaults[12] = {0.0,
+                                    NC_FILL_BYTE,
+                                    0.0,
+                                    NC_FILL_SHORT,
+                                    NC_FILL_INT,
+                                    NC_FILL_FLOAT,
+                                    NC_FILL_DOUBLE,
+                                    NC_FILL_UBYTE,
+                                    NC_FILL_USHORT,
+                                    NC_FILL_UINT,
+                                    static_cast<double>(NC_FILL_INT64),
+                                    static_cast<double>(NC_FILL_UINT64)};
+  if (type < NC_BYTE || type > NC_UINT64 || type == NC_CHAR) return std::nullopt;
+  return kDefaults[type];
+}
+
 std::vector<double> read_component(const NcFile& f, int var, const std::vector<int>& dims,
                                    const DriftLoadOptions& o) {
   const std::size_t rank = dims.size();
@@ -201,7 +228,7 @@ std::vector<double> read_component(const NcFile& f, int var, const std::vector<i
   std::vector<double> data(count[rank - 2] * count[rank - 1]);
   f.check(nc_get_vara_double(f.id(), var, start.data(), count.data(), data.data()),
           "cannot read '" + f.name(var) + "'", ErrorCode::kIo);
-  const auto fill = f.number_attribute(var, "_FillValue");
+  const auto fill = fill_value(f, var);
   const auto missing = f.number_attribute(var, "missing_value");
   const double scale = f.number_attribute(var, "scale_factor").value_or(1.0);
   const double offset = f.number_attribute(var, "add_offset").value_or(0.0);

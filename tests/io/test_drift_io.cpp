@@ -242,6 +242,35 @@ TEST(DriftNetcdf, DeclaredSizesAreBoundedBeforeReading) {
                {"huge.nc", "drift variable 'U'", "200000 x 200000"});
 }
 
+// Issue 14: U and V defined but never written, without a _FillValue attribute, read as the
+// type's default fill value (9.96921e36 m/s for a float) and were planned with. libnetcdf's fill
+// value is a missing value whether the attribute names it or not.
+TEST(DriftNetcdf, UnwrittenValuesAreMissingWithoutAFillValueAttribute) {
+  TempDir dir;
+  const GridGeometry map{2, 2, 1.0, {0.0, 0.0}};
+  for (const int format : {NC_CLOBBER, NC_CLOBBER | NC_NETCDF4}) {
+    const std::string path = (dir / "unwritten.nc").string();
+    int id = 0, dy = 0, dx = 0, vy = 0, vx = 0, vu = 0, vv = 0;
+    ASSERT_EQ(nc_create(path.c_str(), format, &id), NC_NOERR);
+    nc_def_dim(id, "y", 3, &dy);
+    nc_def_dim(id, "x", 4, &dx);
+    nc_def_var(id, "y", NC_DOUBLE, 1, &dy, &vy);
+    nc_def_var(id, "x", NC_DOUBLE, 1, &dx, &vx);
+    nc_put_att_text(id, vy, "units", 1, "m");
+    nc_put_att_text(id, vx, "units", 1, "m");
+    const int dims[2] = {dy, dx};
+    nc_def_var(id, "U", NC_FLOAT, 2, dims, &vu);
+    nc_def_var(id, "V", NC_FLOAT, 2, dims, &vv);
+    ASSERT_EQ(nc_enddef(id), NC_NOERR);
+    const double ys[3] = {-1, 0, 1}, xs[4] = {-1, 0, 1, 2};
+    nc_put_var_double(id, vy, ys);
+    nc_put_var_double(id, vx, xs);
+    ASSERT_EQ(nc_close(id), NC_NOERR);
+    expect_error([&] { load_drift(path, map); }, ErrorCode::kInvalidMap,
+                 {"unwritten.nc", "variable 'U' has a missing value at row 0, column 0"});
+  }
+}
+
 TEST(DriftNetcdf, RealWindFileAgreesWithItsCsv) {
   GHPF_REQUIRE_SHARED("drift/ncar_uv300_wind/uv300.nc");
   // January 300 hPa winds: the NetCDF (float) and its CSV (3 decimals) on a 64 x 32 map of the

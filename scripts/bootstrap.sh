@@ -26,7 +26,7 @@ readonly RELEASE_DIR=build/release
 readonly SANITIZE_DIR=build/sanitize
 readonly SERIAL_DIR=build/serial
 readonly FUZZ_DIR=build/fuzz
-# Seconds each libFuzzer harness runs in `test` (13 harnesses: about 5 minutes in all).
+# Seconds each libFuzzer harness runs in `test` (15 harnesses: 5 minutes in all).
 readonly FUZZ_SECONDS=${GHPF_FUZZ_SECONDS:-20}
 
 # The default demo (maps/README.md): across the Jacksboro fault DEM, slope-graded P, 90 m cells.

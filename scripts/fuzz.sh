@@ -6,7 +6,8 @@
 # found (BUILD_DIR/corpus/<harness>); a crash, leak (but those of third-party libraries listed in
 # tests/fuzz/lsan.supp), sanitizer report, uncaught exception, > 10 s on one input or > 2 GB of
 # memory leaves an artifact in BUILD_DIR/artifacts/ and fails the run.
-# The wall and CPU seconds and executions of each run are appended to BUILD_DIR/fuzz_runs.log.
+# The wall and CPU seconds, executions and coverage of each run are appended to
+# BUILD_DIR/fuzz_runs.log.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 readonly DIR=${1:-build/fuzz}
@@ -35,8 +36,15 @@ for h in "${harnesses[@]}"; do
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$DIR/fuzz_$h.log" | grep -o '[0-9]*$' || echo 0)
   secs=$(( $(date +%s) - start ))
   cpu=$(awk '{printf "%.0f", $1 + $2}' "$DIR/fuzz_$h.cpu" 2>/dev/null || echo "?")
-  printf '%s %s %ss wall %ss cpu %s runs rc=%s\n' "$(date -u +%FT%TZ)" "$h" "$secs" "$cpu" \
-    "${runs:-0}" "$rc" | tee -a "$DIR/fuzz_runs.log"
+  # libFuzzer's last status line: edges covered (of the instrumented code: ghpf and the harness,
+  # not the third-party libraries), features, and inputs in the corpus.
+  last=$(grep -E '^#[0-9]+.*cov: ' "$DIR/fuzz_$h.log" | tail -n 1)
+  cov=$(grep -o 'cov: [0-9]*' <<<"$last" | grep -o '[0-9]*' || echo 0)
+  ft=$(grep -o 'ft: [0-9]*' <<<"$last" | grep -o '[0-9]*' || echo 0)
+  corp=$(grep -o 'corp: [0-9]*' <<<"$last" | grep -o '[0-9]*' || echo 0)
+  printf '%s %s %ss wall %ss cpu %s runs cov %s ft %s corpus %s rc=%s\n' "$(date -u +%FT%TZ)" \
+    "$h" "$secs" "$cpu" "${runs:-0}" "${cov:-0}" "${ft:-0}" "${corp:-0}" "$rc" |
+    tee -a "$DIR/fuzz_runs.log"
   if [[ $rc -ne 0 ]]; then
     failed+=("$h")
     grep -m 3 -E 'ERROR|SUMMARY|uncaught|deadly' "$DIR/fuzz_$h.log" >&2 || true

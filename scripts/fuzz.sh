@@ -3,9 +3,11 @@
 # Runs every libFuzzer harness of a GHPF_FUZZ tree for a bounded time (docs/reliability.md):
 #   bash scripts/fuzz.sh [BUILD_DIR [SECONDS_EACH [HARNESS...]]]    (default build/fuzz 20, all)
 # Each starts from its seeds (tests/fuzz/corpus/<harness>) plus what earlier runs in this tree
-# found (BUILD_DIR/corpus/<harness>); a crash, leak, sanitizer report, uncaught exception, > 10 s
-# on one input or > 2 GB of memory leaves an artifact in BUILD_DIR/artifacts/ and fails the run.
-# The wall and CPU seconds and executions of each run are appended to BUILD_DIR/fuzz_runs.log.
+# found (BUILD_DIR/corpus/<harness>); a crash, leak (but those of third-party libraries listed in
+# tests/fuzz/lsan.supp), sanitizer report, uncaught exception, > 10 s on one input or > 2 GB of
+# memory leaves an artifact in BUILD_DIR/artifacts/ and fails the run.
+# The wall and CPU seconds, executions and coverage of each run are appended to
+# BUILD_DIR/fuzz_runs.log.
 set -uo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 readonly DIR=${1:-build/fuzz}
@@ -25,6 +27,7 @@ for h in "${harnesses[@]}"; do
   # bash's `time` keyword: the CPU seconds (user + sys) of the fuzzer, into $DIR/fuzz_$h.cpu.
   TIMEFORMAT='%U %S'
   { time ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1} \
+      LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0} \
       UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1} \
       "$exe" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$DIR/artifacts/$h-" \
@@ -33,8 +36,15 @@ for h in "${harnesses[@]}"; do
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$DIR/fuzz_$h.log" | grep -o '[0-9]*$' || echo 0)
   secs=$(( $(date +%s) - start ))
   cpu=$(awk '{printf "%.0f", $1 + $2}' "$DIR/fuzz_$h.cpu" 2>/dev/null || echo "?")
-  printf '%s %s %ss wall %ss cpu %s runs rc=%s\n' "$(date -u +%FT%TZ)" "$h" "$secs" "$cpu" \
-    "${runs:-0}" "$rc" | tee -a "$DIR/fuzz_runs.log"
+  # libFuzzer's last status line: edges covered (of the instrumented code: ghpf and the harness,
+  # not the third-party libraries), features, and inputs in the corpus.
+  last=$(grep -E '^#[0-9]+.*cov: ' "$DIR/fuzz_$h.log" | tail -n 1)
+  cov=$(grep -o 'cov: [0-9]*' <<<"$last" | grep -o '[0-9]*' || echo 0)
+  ft=$(grep -o 'ft: [0-9]*' <<<"$last" | grep -o '[0-9]*' || echo 0)
+  corp=$(grep -o 'corp: [0-9]*' <<<"$last" | grep -o '[0-9]*' || echo 0)
+  printf '%s %s %ss wall %ss cpu %s runs cov %s ft %s corpus %s rc=%s\n' "$(date -u +%FT%TZ)" \
+    "$h" "$secs" "$cpu" "${runs:-0}" "${cov:-0}" "${ft:-0}" "${corp:-0}" "$rc" |
+    tee -a "$DIR/fuzz_runs.log"
   if [[ $rc -ne 0 ]]; then
     failed+=("$h")
     grep -m 3 -E 'ERROR|SUMMARY|uncaught|deadly' "$DIR/fuzz_$h.log" >&2 || true

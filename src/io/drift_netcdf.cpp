@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "drift_sources.hpp"
+#include "ghpf/limits.hpp"
 #include "io_error.hpp"
+#include "netcdf_classic.hpp"
 
 namespace ghpf::io::detail {
 namespace {
@@ -25,6 +27,7 @@ class NcFile {
  public:
   explicit NcFile(const fs::path& path) : path_(path) {
     detail::require_regular_file(path);
+    check_netcdf_classic_header(path);
     check(nc_open(path.c_str(), NC_NOWRITE, &id_), "cannot open as NetCDF", ErrorCode::kFormat);
   }
   ~NcFile() { nc_close(id_); }
@@ -173,6 +176,33 @@ double speed_scale(const NcFile& f, int var) {
        "variable '" + f.name(var) + "' has units '" + *units + "'; expected m/s, cm/s or knots");
 }
 
+// The value that marks a missing one: the variable's _FillValue, else its type's default fill,
+// which libnetcdf returns for data never written (9.96921e36 for a float); none for a variable
+// stored without fill or of no numeric type.
+std::optional<double> fill_value(const NcFile& f, int var) {
+  if (const auto given = f.number_attribute(var, "_FillValue")) return given;
+  int no_fill = 0;
+  f.check(nc_inq_var_fill(f.id(), var, &no_fill, nullptr), "cannot read the fill mode");
+  if (no_fill != 0) return std::nullopt;
+  nc_type type = 0;
+  f.check(nc_inq_vartype(f.id(), var, &type), "cannot read a variable's type");
+  // By nc_type, NC_BYTE (1) to NC_UINT64 (11); a char variable is refused when it is read.
+  constexpr double kDefaults[12] = {0.0,
+                                    NC_FILL_BYTE,
+                                    0.0,
+                                    NC_FILL_SHORT,
+                                    NC_FILL_INT,
+                                    NC_FILL_FLOAT,
+                                    NC_FILL_DOUBLE,
+                                    NC_FILL_UBYTE,
+                                    NC_FILL_USHORT,
+                                    NC_FILL_UINT,
+                                    static_cast<double>(NC_FILL_INT64),
+                                    static_cast<double>(NC_FILL_UINT64)};
+  if (type < NC_BYTE || type > NC_UINT64 || type == NC_CHAR) return std::nullopt;
+  return kDefaults[type];
+}
+
 std::vector<double> read_component(const NcFile& f, int var, const std::vector<int>& dims,
                                    const DriftLoadOptions& o) {
   const std::size_t rank = dims.size();
@@ -198,7 +228,7 @@ std::vector<double> read_component(const NcFile& f, int var, const std::vector<i
   std::vector<double> data(count[rank - 2] * count[rank - 1]);
   f.check(nc_get_vara_double(f.id(), var, start.data(), count.data(), data.data()),
           "cannot read '" + f.name(var) + "'", ErrorCode::kIo);
-  const auto fill = f.number_attribute(var, "_FillValue");
+  const auto fill = fill_value(f, var);
   const auto missing = f.number_attribute(var, "missing_value");
   const double scale = f.number_attribute(var, "scale_factor").value_or(1.0);
   const double offset = f.number_attribute(var, "add_offset").value_or(0.0);
@@ -249,6 +279,13 @@ DriftSource read_drift_netcdf(const fs::path& path, const DriftLoadOptions& opti
     fail(ErrorCode::kFormat, path,
          "variables '" + f.name(u) + "' and '" + f.name(v) + "' have different dimensions");
   }
+  // The grid is refused by its size before anything is allocated for it: a NetCDF-4 file of a
+  // few kB may declare a variable of any size whose unwritten chunks read as fill values.
+  const auto side = [&](int dim) {
+    return static_cast<std::int64_t>(std::min<std::size_t>(f.length(dim), std::size_t{1} << 40));
+  };
+  check_grid_size(side(dims[dims.size() - 1]), side(dims[dims.size() - 2]),
+                  path.string() + ": drift variable '" + f.name(u) + "'");
   Axis ya = read_axis(f, dims[dims.size() - 2], false);
   Axis xa = read_axis(f, dims[dims.size() - 1], true);
   if (xa.degrees != ya.degrees) {

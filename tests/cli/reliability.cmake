@@ -94,6 +94,12 @@ file(WRITE ${gen}/bad_json_path.json "not json at all")
 ghpf_cli_test(format_path_json_raw EXIT 4
   ARGS map risk --map ${yaml} --path ${gen}/bad_json_path.json
   STDERR "bad_json_path.json: invalid JSON: parse error at line 1, column 2")
+# A number beyond double's range is nlohmann::json's out_of_range, not a parse_error: it left the
+# readers of paths, sidecars and DEM georeferences uncaught (exit 1; found by the dem fuzzer).
+file(WRITE ${gen}/overflow_path.json "{\"schema\": \"ghpf.path/1\", \"poses\": [1e999]}")
+ghpf_cli_test(format_path_json_number_overflow EXIT 4
+  ARGS map risk --map ${yaml} --path ${gen}/overflow_path.json
+  STDERR "overflow_path.json: invalid JSON: number overflow parsing '1e999'")
 # Control bytes and invalid UTF-8 of a file come back escaped (\x01, \xff) and cut short.
 string(ASCII 1 27 soh_esc)
 string(REPEAT "junk " 200 long_junk)
@@ -110,6 +116,16 @@ ghpf_cli_test(format_npy3d_truncated EXIT 4
   STDERR "truncated3d.npy: truncated .npy data")
 ghpf_cli_test(format_npy3d_huge EXIT 4
   ARGS plan --map ${data}/huge3d.npy --start-cell 0,0,0 --goal-cell 1,1,1 STDERR "huge3d.npy")
+# A small PNG declaring a large image is refused from its header and chunk lengths, before a
+# row is allocated: data/small_declares_large.png (111 bytes) declares 4000 x 3000 16-bit RGBA
+# pixels (96 MB inflated; ghpf allocated 113 MB before libpng found the data missing), and
+# data/small_declares_huge.png (177 bytes) 100000 x 100000, beyond the cell limit.
+ghpf_cli_test(format_png_small_declares_large EXIT 4
+  ARGS map show --map ${data}/small_declares_large.png --png out.png ABSENT out.png
+  STDERR "small_declares_large.png: corrupt PNG: 54 bytes of image data cannot hold 4000 x 3000 pixels")
+ghpf_cli_test(too_large_png_small_declares_huge EXIT 8
+  ARGS plan --map ${data}/small_declares_huge.png --start-cell 1,1 --goal-cell 2,2
+  STDERR "small_declares_huge.png: grid 100000 x 100000 exceeds the [0-9]+ cells that fit")
 
 # ---- accepted nonsense, now refused -----------------------------------------------------------
 file(WRITE ${gen}/thresholds.yaml "image: ${data}/wall_gap.pgm\nresolution: 0.1\n"

@@ -6,7 +6,7 @@
 # found (regressions/<harness>/), so a finding stays fixed in the Release and sanitizer trees too.
 set(ghpf_fuzz_harnesses
   pgm png npy_dict npy nav2_yaml movingai_map movingai_scen movingai_3dmap movingai_3dscen vtk
-  path drift starts)
+  path drift starts dem netcdf)
 set(GHPF_FUZZ_HARNESSES ${ghpf_fuzz_harnesses} CACHE INTERNAL "the libFuzzer harnesses")
 
 find_package(CLI11 CONFIG REQUIRED)
@@ -22,7 +22,9 @@ foreach(h IN LISTS ghpf_fuzz_harnesses)
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${h})
     endif()
     add_test(NAME fuzz.${h}.regressions COMMAND fuzz_${h} ${inputs})
-    set_tests_properties(fuzz.${h}.regressions PROPERTIES TIMEOUT 60 LABELS fuzz)
+    # The sanitizer tree's LeakSanitizer skips only the third-party leaks of lsan.supp.
+    set_tests_properties(fuzz.${h}.regressions PROPERTIES TIMEOUT 60 LABELS fuzz ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
   endif()
   # The in-memory entry points (decode_pgm, parse_npy_dict) are internal headers of ghpf::io.
   target_include_directories(fuzz_${h} PRIVATE ${PROJECT_SOURCE_DIR}/src/io)
@@ -34,3 +36,6 @@ target_sources(fuzz_starts PRIVATE ${PROJECT_SOURCE_DIR}/apps/starts_file.cpp
                                    ${PROJECT_SOURCE_DIR}/apps/cli_values.cpp)
 target_include_directories(fuzz_starts PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 target_link_libraries(fuzz_starts PRIVATE CLI11::CLI11)
+# The DEM harness runs `ghpf map terrain`'s steps after the reader too (the fuzz tree builds no
+# ghpf::maptools; terrain.cpp needs only the core's errors and limits).
+target_sources(fuzz_dem PRIVATE ${PROJECT_SOURCE_DIR}/src/maptools/terrain.cpp)

@@ -1,12 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// Issue 14, finding 1: the same map and options give bit-identical V and path for a given
-// OpenMP thread count, run after run; across thread counts the paths agree within the tolerance
-// stated in docs/reliability.md.
+// Issue 14, finding 1: the same map and options give bit-identical V and path run after run,
+// and for every OpenMP thread count.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -49,20 +45,6 @@ bool same_points(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec2)) == 0;
 }
 
-// Largest distance from a point of `a` to the nearest point of `b`, and back (metres).
-double hausdorff(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  auto one_way = [](const std::vector<Vec2>& from, const std::vector<Vec2>& to) {
-    double worst = 0.0;
-    for (const Vec2& p : from) {
-      double best = INFINITY;
-      for (const Vec2& q : to) best = std::min(best, std::hypot(p.x - q.x, p.y - q.y));
-      worst = std::max(worst, best);
-    }
-    return worst;
-  };
-  return std::max(one_way(a, b), one_way(b, a));
-}
-
 TEST(Determinism, BitIdenticalRunToRunAtTwoThreads) {
 #if !defined(_OPENMP)
   GTEST_SKIP() << "built without OpenMP: one thread, nothing to compare";
@@ -83,28 +65,27 @@ TEST(Determinism, BitIdenticalRunToRunAtTwoThreads) {
 #endif
 }
 
-TEST(Determinism, OneAndTwoThreadsAgreeWithinTolerance) {
+// The sums (fixed blocks, solver/ordered_sum.hpp) and the coarse smoother (fixed row blocks,
+// mg/levels.cpp) do not depend on the thread count, so neither does V: the thread guard of
+// each solve, which picks the count from the machine's load, never changes an answer.
+TEST(Determinism, BitIdenticalForEveryThreadCount) {
 #if !defined(_OPENMP)
   GTEST_SKIP() << "built without OpenMP";
 #else
   const FitnessMap p = determinism_map();
   const int saved = omp_get_max_threads();
   const PlanResult one = plan_with_threads(p, 1);
-  const PlanResult two = plan_with_threads(p, 2);
-  EXPECT_EQ(omp_get_max_threads(), saved);
   EXPECT_EQ(one.potential.report.threads, 1);
-  EXPECT_EQ(two.potential.report.threads, 2);
-  // V to the solver's tolerance (relative residual 1e-10): far below a cell's V difference.
-  double dv = 0.0;
-  for (std::size_t k = 0; k < one.potential.v.storage().size(); ++k)
-    dv = std::max(dv, std::abs(one.potential.v.storage()[k] - two.potential.v.storage()[k]));
-  EXPECT_LT(dv, 1e-6);
-  // The stated tolerance (docs/reliability.md): length within 1 %, no point farther than 2
-  // cells from the other path.
-  EXPECT_NEAR(one.metrics.length, two.metrics.length, 0.01 * one.metrics.length);
-  EXPECT_LE(hausdorff(one.path.points, two.path.points), 2.0);
-  std::printf("1 vs 2 threads: max |dV| %.3g, lengths %.6f / %.6f m, Hausdorff %.4f m\n", dv,
-              one.metrics.length, two.metrics.length, hausdorff(one.path.points, two.path.points));
+  for (const int threads : {2, 3}) {
+    const PlanResult other = plan_with_threads(p, threads);
+    EXPECT_EQ(other.potential.report.threads, threads);
+    EXPECT_EQ(other.potential.report.iterations, one.potential.report.iterations) << threads;
+    EXPECT_TRUE(same_bits(other.potential.v.storage(), one.potential.v.storage()))
+        << "V differs between 1 and " << threads << " threads";
+    EXPECT_TRUE(same_points(other.path.points, one.path.points))
+        << "the path differs between 1 and " << threads << " threads";
+  }
+  EXPECT_EQ(omp_get_max_threads(), saved);
 #endif
 }
 

@@ -215,71 +215,64 @@ void forward_from_zero_rows(const Level& l, std::span<const float> b, std::span<
   }
 }
 
-// omp_get_thread_num(), 0 without OpenMP (GHPF_OPENMP=OFF: the parallel branches never run but
-// must compile).
-int thread_index() {
-#if defined(_OPENMP)
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
+// The blocks of rows of the hybrid Gauss-Seidel on a level above kParallelMin rows: a constant,
+// not the thread count, so that the smoother (and with it V) is the same for every thread
+// count and for a build without OpenMP; each thread sweeps whole blocks. Eight keep the Jacobi
+// couplings between blocks a small share of a level's rows and feed up to eight cores.
+constexpr std::size_t kRowBlocks = 8;
 
-int threads_for(const Level& l) {
-#if defined(_OPENMP)
-  if (l.n > kParallelMin) return omp_get_max_threads();
-#else
-  (void)l;
-#endif
-  return 1;
-}
+bool blocked(const Level& l) { return l.n > kParallelMin; }
 
 }  // namespace
 
 void gauss_seidel(Level& l, std::span<const float> b, std::span<float> x, bool forward) {
   const std::size_t n = l.n;
-  const int threads = threads_for(l);
-  if (threads <= 1) {
+  if (!blocked(l)) {
     gauss_seidel_rows<false>(l, b, x, x, 0, n, forward);
     return;
   }
-  // Hybrid Gauss-Seidel (as hypre's default relaxation): Gauss-Seidel inside each thread's
-  // contiguous block of rows, Jacobi across the block borders. The forward and the backward
-  // sweep stay each other's adjoint, so the K-cycle remains a symmetric preconditioner.
+  // Hybrid Gauss-Seidel (as hypre's default relaxation): Gauss-Seidel inside each block of
+  // rows, Jacobi across the block borders. The forward and the backward sweep stay each other's
+  // adjoint, so the K-cycle remains a symmetric preconditioner.
   l.frozen.resize(n);
   std::copy(x.begin(), x.end(), l.frozen.begin());
-#pragma omp parallel num_threads(threads)
-  {
-    const std::size_t t = static_cast<std::size_t>(thread_index());
-    const std::size_t count = static_cast<std::size_t>(threads);
-    gauss_seidel_rows<true>(l, b, x, l.frozen, n * t / count, n * (t + 1) / count, forward);
+#pragma omp parallel for schedule(static)
+  for (std::size_t t = 0; t < kRowBlocks; ++t) {
+    gauss_seidel_rows<true>(l, b, x, l.frozen, n * t / kRowBlocks, n * (t + 1) / kRowBlocks,
+                            forward);
   }
 }
 
 void smooth_from_zero(Level& l, std::span<const float> b, std::span<float> x, std::span<float> r) {
   const std::size_t n = l.n;
-  const int threads = threads_for(l);
-  l.border.resize(static_cast<std::size_t>(threads));
-  if (threads <= 1) {
+  if (!blocked(l)) {
+    l.border.resize(1);
     forward_from_zero_rows<false>(l, b, x, r, 0, n, l.border[0]);
     return;
   }
-#pragma omp parallel num_threads(threads)
+  l.border.resize(kRowBlocks);
+#pragma omp parallel
   {
-    const std::size_t t = static_cast<std::size_t>(thread_index());
-    const std::size_t count = static_cast<std::size_t>(threads);
-    const std::size_t begin = n * t / count, end = n * (t + 1) / count;
-    std::vector<Index>& border = l.border[t];
-    border.clear();
-    forward_from_zero_rows<true>(l, b, x, r, begin, end, border);
-#pragma omp barrier
-    for (const Index i : border) {
-      float s = r[i];
-      for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) {
-        const Index j = l.col[k];
-        if (j < begin || j >= end) s -= l.val[k] * x[j];
+#pragma omp for schedule(static)
+    for (std::size_t t = 0; t < kRowBlocks; ++t) {
+      std::vector<Index>& border = l.border[t];
+      border.clear();
+      forward_from_zero_rows<true>(l, b, x, r, n * t / kRowBlocks, n * (t + 1) / kRowBlocks,
+                                   border);
+    }
+    // The implicit barrier of the loop above: every block's x is final before the borders
+    // take their couplings to the other blocks.
+#pragma omp for schedule(static)
+    for (std::size_t t = 0; t < kRowBlocks; ++t) {
+      const std::size_t begin = n * t / kRowBlocks, end = n * (t + 1) / kRowBlocks;
+      for (const Index i : l.border[t]) {
+        float s = r[i];
+        for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) {
+          const Index j = l.col[k];
+          if (j < begin || j >= end) s -= l.val[k] * x[j];
+        }
+        r[i] = s;
       }
-      r[i] = s;
     }
   }
 }

@@ -229,6 +229,8 @@ def simulate(
     drift: Optional[npt.ArrayLike] = None,  # (ny, nx, 2) m/s
     recorded_trials: int = 0,
     progress: Progress = None,
+    objective: str = "harmonic",  # or 'risk': the policy agent follows the risk field
+    epsilon: float = 0.0,
 ) -> SimulationResult:
     """As `ghpf simulate`: the policy agent against replayed fixed paths, same seeded kicks."""
 

@@ -80,11 +80,13 @@ Simulation simulate_py(const py::handle& p, const py::handle& start, const py::h
                        double kick_size, double kick_rate, const std::string& kick_per,
                        const std::string& walls, double time_limit, double goal_radius,
                        double lookahead, const std::string& replay, bool with_astar,
-                       const py::handle& drift_array, int recorded_trials, py::object progress) {
+                       const py::handle& drift_array, int recorded_trials, py::object progress,
+                       const std::string& objective, double epsilon) {
   const FitnessArg map(p, resolution, origin);
   const FitnessMap& fitness = map.map();
   PlanOptions plan_options;
   plan_options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
+  set_objective(plan_options.potential, objective, epsilon);  // as `ghpf simulate --objective`
   SimulateOptions o;
   o.trials = trials;  // simulate checks the numbers, naming them
   o.seed = seed;
@@ -234,8 +236,11 @@ void bind_simulate(py::module_& m) {
         py::arg("lookahead") = sd.lookahead, py::arg("replay") = "both", py::arg("astar") = false,
         py::arg("drift") = py::none(), py::arg("recorded_trials") = sd.recorded_trials,
         py::arg("progress") = py::none(),
+        py::arg("objective") = std::string(objective_name(pd.objective)),
+        py::arg("epsilon") = pd.epsilon_cells,
         R"(As `ghpf simulate` (docs/simulate.md): plans with the GHPF (the options of plan:
-p, start, goal in (x, y) world metres, gamma, floor, solver, tol, abs_tol, max_iter), then runs
+p, start, goal in (x, y) world metres, gamma, floor, solver, tol, abs_tol, max_iter, objective,
+epsilon), then runs
 `trials` trials of the policy agent (following u = -grad V from wherever it is) and of agents
 that replay fixed paths without replanning, all under the same seeded disturbances. Returns a
 SimulationResult: .policy and .replays (AgentSummary: success_rate, mean_time s, mean_deviation

@@ -43,3 +43,17 @@ def test_risk_objective_refuses_what_it_does_not_take():
         ghpf.plan(p, (2.5, 3.5), (33.5, 20.5), objective="fast")
     with pytest.raises(ghpf.UsageError, match="epsilon"):
         ghpf.plan(p, (2.5, 3.5), (33.5, 20.5), epsilon=3.0)
+
+
+def test_simulate_follows_the_objective_asked_for():
+    # The policy agent's plan is the risk field's: its nominal path is ghpf.plan's with the
+    # same objective, not the harmonic one's.
+    p = graded()
+    s, g = (2.5, 3.5), (33.5, 20.5)
+    sim = ghpf.simulate(p, s, g, objective="risk", trials=2, seed=3)
+    risk_plan = ghpf.plan(p, s, g, objective="risk")
+    assert sim.plan.report.solver == "screened-lse"
+    np.testing.assert_array_equal(np.asarray(sim.plan.path), np.asarray(risk_plan.path))
+    assert ghpf.simulate(p, s, g, trials=2, seed=3).plan.report.solver == "mg"
+    with pytest.raises(ghpf.UsageError, match="gamma must stay 1"):
+        ghpf.simulate(p, s, g, objective="risk", gamma=2.0, trials=1)

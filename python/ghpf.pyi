@@ -490,6 +490,40 @@ class VolumePlanResult:
     @property
     def potential(self) -> VolumePotential: ...
 
+class VolumePlanner:
+    """ghpf.Planner in a volume: (x, y, z) metres, (i, j, k) voxels."""
+    def __init__(
+        self,
+        p: VolumeLike,
+        *,
+        resolution: Optional[float] = None,
+        origin: Optional[Tuple[float, float, float]] = None,
+        setting: str = "neumann",
+        gamma: float = 1.0,
+        floor: float = 0.0,
+        solver: str = "mg",
+        tol: float = 1e-10,
+        abs_tol: float = 0.0,
+        max_iter: int = 0,
+        step_cells: float = 0.25,
+        min_step_cells: float = 0.015625,
+        stall_cells: float = 6.0,
+        goal_radius_cells: float = 1.0,
+        objective: str = "harmonic",
+        epsilon: float = 0.0,
+    ) -> None: ...
+    def set_start(self, start: Point3) -> None: ...
+    def set_goal(self, goal: Point3) -> None: ...
+    def update_cells(self, cells: npt.ArrayLike, values: npt.ArrayLike) -> None:
+        """cells: (N, 3) integer (i, j, k); values: (N,) P in [0, 1]."""
+    def update_box(self, lo: Tuple[int, int, int], hi: Tuple[int, int, int], value: float) -> None: ...
+    def plan(self, progress: Progress = None) -> VolumePlanResult:
+        """The session's own result (not a copy): the next plan() changes it."""
+    @property
+    def report(self) -> SessionReport: ...
+    @property
+    def map(self) -> npt.NDArray[np.float64]: ...  # read-only (nz, ny, nx) view
+
 def load_volume(
     path: Union[str, PathLike],
     format: str = "auto",

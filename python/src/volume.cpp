@@ -4,8 +4,11 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+#include <limits>
 #include <sstream>
 #include <tuple>
+#include <vector>
 
 #include "arrays.hpp"
 #include "bindings.hpp"
@@ -14,6 +17,7 @@
 #include "ghpf/io/volume_loader.hpp"
 #include "ghpf/limits.hpp"
 #include "ghpf/plan/planner.hpp"
+#include "ghpf/plan/planner_session.hpp"
 #include "ghpf/potential/setting_potential.hpp"
 #include "plan_options.hpp"
 #include "solve_guard.hpp"
@@ -258,11 +262,105 @@ VolumePlanResult plan_volume(const py::handle& p, const py::handle& start, const
   return r;
 }
 
+VolumePlanner make_volume_planner(const py::handle& p, std::optional<double> resolution,
+                                  std::optional<Triple> origin, const std::string& setting,
+                                  double gamma, double floor, const std::string& solver, double tol,
+                                  double abs_tol, int max_iter, double step_cells,
+                                  double min_step_cells, double stall_cells,
+                                  double goal_radius_cells, const std::string& objective,
+                                  double epsilon) {
+  const VolumeArg volume(p, resolution, origin);
+  PlanOptions options;
+  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
+  options.potential.setting = setting_from(setting);
+  set_objective(options.potential, objective, epsilon);
+  options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
+  return VolumePlanner(volume.volume(), options);
+}
+
+// (N, 3) integer voxels (i, j, k) and N values, as Planner.update_cells takes (N, 2) cells.
+void update_voxels(VolumePlanner& session, const py::handle& cells, const py::handle& values) {
+  const auto c = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(cells);
+  const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
+  if (!c || c.ndim() != 2 || c.shape(1) != 3) {
+    throw Error(ErrorCode::kUsage, "update_cells: cells must be an (N, 3) array of (i, j, k)");
+  }
+  if (!v || v.ndim() != 1) {
+    throw Error(ErrorCode::kUsage, "update_cells: values must be a 1-D array of P");
+  }
+  // Beyond int, a voxel is outside every volume: clamped to one the session refuses by name.
+  auto narrow = [](long long x) {
+    return static_cast<int>(std::clamp<long long>(x, -1, std::numeric_limits<int>::max()));
+  };
+  std::vector<VoxelIndex> at(static_cast<std::size_t>(c.shape(0)));
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    at[k] = {narrow(c.at(k, 0)), narrow(c.at(k, 1)), narrow(c.at(k, 2))};
+  }
+  session.update_cells(at, std::vector<double>(v.data(), v.data() + v.size()));
+}
+
+void bind_volume_planner(py::module_& m) {
+  using Voxel = std::tuple<int, int, int>;
+  const PotentialOptions pd;
+  const TraceOptions td;
+  py::class_<VolumePlanner>(m, "VolumePlanner",
+                            "ghpf.Planner in a volume: the same session, (x, y, z) metres and "
+                            "(i, j, k) voxels; plan() returns the session's own VolumePlanResult.")
+      .def(py::init(&make_volume_planner), py::arg("p"), py::kw_only(),
+           py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
+           py::arg("setting") = std::string(hpf_setting_name(pd.setting)),
+           py::arg("gamma") = pd.gamma, py::arg("floor") = pd.floor, py::arg("solver") = pd.solver,
+           py::arg("tol") = pd.solver_params.rel_tol, py::arg("abs_tol") = pd.solver_params.abs_tol,
+           py::arg("max_iter") = pd.solver_params.max_iterations,
+           py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,
+           py::arg("stall_cells") = td.stall_cells,
+           py::arg("goal_radius_cells") = td.goal_radius_cells,
+           py::arg("objective") = std::string(objective_name(pd.objective)),
+           py::arg("epsilon") = pd.epsilon_cells)
+      .def(
+          "set_start",
+          [](VolumePlanner& s, const py::handle& x) { s.set_start(point3_from(x, "start")); },
+          py::arg("start"), "Start at (x, y, z) metres (errors as Planner.set_start).")
+      .def(
+          "set_goal",
+          [](VolumePlanner& s, const py::handle& x) { s.set_goal(point3_from(x, "goal")); },
+          py::arg("goal"), "Goal at (x, y, z) metres.")
+      .def("update_cells", &update_voxels, py::arg("cells"), py::arg("values"),
+           "Sets P at voxels (an (N, 3) array of (i, j, k)) to values (N,).")
+      .def(
+          "update_box",
+          [](VolumePlanner& s, Voxel lo, Voxel hi, double value) {
+            s.update_box({std::get<0>(lo), std::get<1>(lo), std::get<2>(lo)},
+                         {std::get<0>(hi), std::get<1>(hi), std::get<2>(hi)}, value);
+          },
+          py::arg("lo"), py::arg("hi"), py::arg("value"),
+          "Sets P = value in the voxels lo <= (i, j, k) <= hi.")
+      .def(
+          "plan",
+          [](VolumePlanner& s, py::object progress) -> const VolumePlanResult& {
+            SolveGuard guard(std::move(progress));
+            return *guarded(guard, [&](const SolveControl& control) { return &s.plan(control); });
+          },
+          py::arg("progress") = py::none(), py::return_value_policy::reference_internal,
+          "Plans, reusing what the changes left valid (see report).")
+      .def_property_readonly(
+          "report", [](const VolumePlanner& s) { return s.report(); },
+          "The SessionReport of the last plan()")
+      .def_property_readonly(
+          "map",
+          [](py::object self) {
+            auto& s = self.cast<VolumePlanner&>();
+            return volume_view(const_cast<FitnessVolume&>(s.map()), self, false);
+          },
+          "The session's P, a read-only (nz, ny, nx) view");
+}
+
 }  // namespace
 
 void bind_volume(py::module_& m) {
   bind_volume_class(m);
   bind_volume_results(m);
+  bind_volume_planner(m);
   const PotentialOptions pd;
   const TraceOptions td;
   m.def("solve_volume", &solve_volume, py::arg("p"), py::arg("start").none(true), py::arg("goal"),

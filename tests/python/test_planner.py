@@ -81,3 +81,29 @@ def test_bad_calls_raise_and_change_nothing():
     assert s.report.reuse == "result"
     with pytest.raises(ghpf.UsageError):
         ghpf.Planner(p, gamma=0.5)
+
+
+def test_volume_planner_is_the_same_session_in_3d():
+    p = np.ones((6, 8, 10))
+    p[:5, :, 5] = 0.0  # a wall with a gap in the top layer
+    s = ghpf.VolumePlanner(p, setting="dirichlet", tol=1e-12)
+    s.set_start((1.5, 4.5, 1.5))
+    s.set_goal((8.5, 4.5, 1.5))
+    r = s.plan()
+    assert r.reached_goal and s.report.reuse == "nothing"
+    s.set_start((2.5, 3.5, 1.5))
+    moved = np.array(s.plan().path)
+    assert s.report.reuse == "field"
+    fresh = ghpf.plan_volume(p, (2.5, 3.5, 1.5), (8.5, 4.5, 1.5), setting="dirichlet", tol=1e-12)
+    np.testing.assert_array_equal(moved, fresh.path)
+    s.update_box((0, 0, 3), (9, 7, 3), 0.5)
+    s.update_cells(np.array([[1, 1, 1]]), np.array([0.25]))
+    s.plan()
+    assert s.report.reuse == "warm_start" and s.report.changed_cells == 81
+    assert s.map[3, 0, 0] == 0.5 and s.map[1, 1, 1] == 0.25 and not s.map.flags.writeable
+    with pytest.raises(ghpf.InvalidProblemError, match="forbidden"):
+        s.set_start((5.5, 4.5, 1.5))  # in the wall
+    with pytest.raises(ghpf.UsageError, match=r"\(N, 3\)"):
+        s.update_cells(np.array([[1, 1]]), np.array([0.5]))
+    with pytest.raises(ghpf.UsageError, match="biharmonic"):
+        ghpf.VolumePlanner(p, setting="biharmonic")

@@ -55,7 +55,8 @@ std::optional<SolveReport> converged_at_start(const StencilSystem& a, std::span<
 
 SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span<double> x,
                     Preconditioner& m, const SolverParams& params, const SolveControl& control,
-                    std::string_view solver_name, int default_max_iterations) {
+                    std::string_view solver_name, int default_max_iterations,
+                    SolveThreads* threads) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t n = a.size();
   SolveReport report;
@@ -85,6 +86,7 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
   int restarts = 0;
   for (int it = 1; it <= max_iterations; ++it) {
     check_stop(control, it);
+    if (threads != nullptr) threads->refresh();
     apply(a, p, q);
     const double pq = dot(p, q);
     if (!(pq > 0.0)) break;  // breakdown: p has no energy left (converged to rounding)

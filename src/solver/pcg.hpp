@@ -23,9 +23,11 @@ class Preconditioner {
 
 /// Runs flexible PCG from the x given. The stopping test uses the true residual b - A x
 /// (recomputed when the recurrence claims convergence), so the reported residual is honest.
+/// `threads`, if given, decides the thread count again before every iteration.
 SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span<double> x,
                     Preconditioner& m, const SolverParams& params, const SolveControl& control,
-                    std::string_view solver_name, int default_max_iterations);
+                    std::string_view solver_name, int default_max_iterations,
+                    SolveThreads* threads = nullptr);
 
 double dot(std::span<const double> a, std::span<const double> b);
 
@@ -44,7 +46,7 @@ SolveReport solve_preconditioned(const StencilSystem& a, std::span<const double>
                                  std::span<double> x, const SolverParams& params,
                                  const SolveControl& control, std::string_view solver_name,
                                  int default_max_iterations) {
-  const SolveThreads threads(a.size(), params.threads);
+  SolveThreads threads(a.size(), params.threads);
   if (std::optional<SolveReport> done = converged_at_start(a, b, x, params, solver_name)) {
     done->threads = threads.threads();
     return *done;
@@ -52,7 +54,8 @@ SolveReport solve_preconditioned(const StencilSystem& a, std::span<const double>
   const auto t0 = std::chrono::steady_clock::now();
   M m(a);
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  SolveReport report = run_pcg(a, b, x, m, params, control, solver_name, default_max_iterations);
+  SolveReport report =
+      run_pcg(a, b, x, m, params, control, solver_name, default_max_iterations, &threads);
   report.setup_seconds = setup;
   report.threads = threads.threads();
   return report;

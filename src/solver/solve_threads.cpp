@@ -63,14 +63,26 @@ SolveThreads::SolveThreads(std::size_t cells, int param_threads) {
   in.cores = omp_get_num_procs();
   in.cells = cells;
   // /proc is read only when its answer could matter.
-  if (!in.explicit_count && in.requested > 1 && cells >= kSolveParallelMin) {
-    in.runnable_others = runnable_other_threads();
-  }
-  threads_ = solve_thread_count(in);
+  adaptive_ = !in.explicit_count && in.requested > 1 && cells >= kSolveParallelMin;
+  if (adaptive_) in.runnable_others = runnable_other_threads();
+  inputs_ = in;
+  threads_ = most_ = solve_thread_count(in);
   if (threads_ != saved_) omp_set_num_threads(threads_);
 #else
   (void)cells;
   (void)param_threads;
+#endif
+}
+
+void SolveThreads::refresh() {
+#if defined(_OPENMP)
+  if (!adaptive_) return;
+  inputs_.runnable_others = runnable_other_threads();
+  const int now = solve_thread_count(inputs_);
+  if (now == threads_) return;
+  threads_ = now;
+  most_ = std::max(most_, now);
+  omp_set_num_threads(now);
 #endif
 }
 

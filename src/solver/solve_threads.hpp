@@ -20,7 +20,7 @@ struct ThreadInputs {
   bool explicit_count = false;  ///< OMP_NUM_THREADS set, or SolverParams::threads > 0
   int cores = 1;                ///< CPUs this process may run on (omp_get_num_procs)
   int runnable_others = 0;      ///< runnable threads not of this process (/proc/loadavg)
-  std::size_t cells = 0;  ///< cells of the grid (StencilSystem::size)
+  std::size_t cells = 0;        ///< cells of the grid (StencilSystem::size)
 };
 
 /// The threads of one solve. An explicit count is obeyed as it is. Otherwise: one thread for a
@@ -41,9 +41,9 @@ inline int solve_thread_count(const ThreadInputs& in) {
 /// 0 where /proc cannot be read (not Linux): the guard then only looks at the problem size.
 int runnable_other_threads();
 
-/// Sets the thread count of the solves on this thread for its lifetime (one decision per solve,
-/// one read of /proc when the count could drop) and restores the previous count after. A no-op
-/// without OpenMP (GHPF_OPENMP=OFF).
+/// Sets the thread count of the solves on this thread for its lifetime (one read of /proc when
+/// the count could drop) and restores the previous count after. A no-op without OpenMP
+/// (GHPF_OPENMP=OFF).
 class SolveThreads {
  public:
   /// `param_threads`: SolverParams::threads (0 = automatic).
@@ -51,11 +51,22 @@ class SolveThreads {
   ~SolveThreads();
   SolveThreads(const SolveThreads&) = delete;
   SolveThreads& operator=(const SolveThreads&) = delete;
-  int threads() const { return threads_; }
+  /// Decides again from a new load sample (between iterations), where the count is automatic.
+  /// One sample at the start cannot tell a process that stays from one that is starting up (the
+  /// `jq` of `ghpf plan --json | jq` took the second core at the very moment the solve began,
+  /// and an idle machine solved 1000^2 on one thread, 1.4-1.7 s instead of 0.8 s); a sample per
+  /// iteration (tens of microseconds against tens of milliseconds) follows load that comes and
+  /// goes. V does not depend on the count (solver/ordered_sum.hpp), so changing it is safe.
+  void refresh();
+  /// The most threads the solve ran on.
+  int threads() const { return most_; }
 
  private:
   int saved_ = 1;
   int threads_ = 1;
+  int most_ = 1;
+  bool adaptive_ = false;  // automatic, large enough, more than one thread to give
+  ThreadInputs inputs_;
 };
 
 }  // namespace ghpf::detail

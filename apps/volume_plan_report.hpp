@@ -24,8 +24,8 @@ struct VolumePlanReport {
   VolumeEndpoint start;
   VolumeEndpoint goal;
   std::optional<std::pair<int, double>> scenario;  ///< (index, optimal length) with --scen
-  std::string setting = "neumann";      ///< the HPF setting (Fig. 7)
-  std::string objective = "harmonic";  ///< harmonic or risk
+  std::string setting = "neumann";                 ///< the HPF setting (Fig. 7)
+  std::string objective = "harmonic";              ///< harmonic or risk
   double tolerance = 0.0;
   double load_seconds = 0.0;
   double total_seconds = 0.0;

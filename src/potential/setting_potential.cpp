@@ -91,8 +91,7 @@ void add_edge_inflow(const Field<CellState, D>& state, AssembledSystem& s) {
 
 template <int D>
 BasicPotential<D> solve_goal_potential(const Fitness<D>& p_in, Index<D> goal,
-                                       const PotentialOptions& options,
-                                       const SolveControl& control,
+                                       const PotentialOptions& options, const SolveControl& control,
                                        const std::type_identity_t<Field<double, D>>* warm_start) {
   validate_fitness(p_in);
   if (options.objective == Objective::kRisk) {

@@ -49,7 +49,8 @@ TEST(SolveThreads, NeverMoreThanAsked) {
 TEST(SolveThreads, ExplicitCountIsObeyed) {
   // OMP_NUM_THREADS (or SolverParams::threads) set: kept on a loaded machine and a small map,
   // also above the cores, so that runs with a fixed count stay bit-identical (issue 14).
-  for (const ThreadInputs& base : {inputs(2, 2, 5, kLarge), inputs(2, 2, 0, 64), inputs(4, 2, 0, kLarge)}) {
+  for (const ThreadInputs& base :
+       {inputs(2, 2, 5, kLarge), inputs(2, 2, 0, 64), inputs(4, 2, 0, kLarge)}) {
     ThreadInputs in = base;
     in.explicit_count = true;
     EXPECT_EQ(solve_thread_count(in), in.requested);

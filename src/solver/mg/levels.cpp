@@ -221,7 +221,9 @@ void forward_from_zero_rows(const Level& l, std::span<const float> b, std::span<
 // couplings between blocks a small share of a level's rows and feed up to eight cores.
 constexpr std::size_t kRowBlocks = 8;
 
-bool blocked(const Level& l) { return l.n > kParallelMin; }
+bool blocked(const Level& l) {
+  return l.n > kParallelMin;
+}
 
 }  // namespace
 

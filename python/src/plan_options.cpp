@@ -72,4 +72,16 @@ TraceOptions trace_options(double step_cells, double min_step_cells, double stal
   return {step_cells, min_step_cells, stall_cells, goal_radius_cells};
 }
 
+PlanOptions plan_options(const std::string& setting, double gamma, double floor,
+                         const std::string& solver, double tol, double abs_tol, int max_iter,
+                         double step_cells, double min_step_cells, double stall_cells,
+                         double goal_radius_cells, const std::string& objective, double epsilon) {
+  PlanOptions options;
+  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
+  options.potential.setting = setting_from(setting);
+  set_objective(options.potential, objective, epsilon);
+  options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
+  return options;
+}
+
 }  // namespace ghpf::python

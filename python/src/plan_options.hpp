@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ghpf/path/tracer.hpp"
+#include "ghpf/plan/planner.hpp"
 #include "ghpf/potential/potential.hpp"
 
 namespace ghpf::python {
@@ -29,5 +30,12 @@ HpfSetting setting_from(const std::string& name);
 /// The tracer's step_cells, min_step_cells, stall_cells, goal_radius_cells, all > 0.
 TraceOptions trace_options(double step_cells, double min_step_cells, double stall_cells,
                            double goal_radius_cells);
+
+/// The keywords of plan, plan_volume and the planner sessions as PlanOptions, checked in that
+/// order: the solve's (potential_options), setting, objective and epsilon, then the tracer's.
+PlanOptions plan_options(const std::string& setting, double gamma, double floor,
+                         const std::string& solver, double tol, double abs_tol, int max_iter,
+                         double step_cells, double min_step_cells, double stall_cells,
+                         double goal_radius_cells, const std::string& objective, double epsilon);
 
 }  // namespace ghpf::python

@@ -4,8 +4,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <algorithm>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,6 +13,7 @@
 #include "ghpf/plan/planner_session.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"
+#include "session_cells.hpp"
 #include "solve_guard.hpp"
 
 namespace ghpf::python {
@@ -29,36 +28,10 @@ Planner make_planner(const py::handle& p, std::optional<double> resolution,
                      int max_iter, double step_cells, double min_step_cells, double stall_cells,
                      double goal_radius_cells, const std::string& objective, double epsilon) {
   const FitnessArg map(p, resolution, origin);
-  PlanOptions options;
-  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
-  options.potential.setting = setting_from(setting);
-  set_objective(options.potential, objective, epsilon);
-  options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
+  const PlanOptions options =
+      plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
+                   min_step_cells, stall_cells, goal_radius_cells, objective, epsilon);
   return Planner(map.map(), options);
-}
-
-// (N, 2) integer cells (i, j) and N values: checked here for shape, by the session for sense.
-void update_cells_py(Planner& session, const py::handle& cells, const py::handle& values) {
-  const auto c = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(cells);
-  const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
-  if (!c || c.ndim() != 2 || c.shape(1) != 2) {
-    throw Error(ErrorCode::kUsage, "update_cells: cells must be an (N, 2) array of (i, j)");
-  }
-  if (!v || v.ndim() != 1) {
-    throw Error(ErrorCode::kUsage, "update_cells: values must be a 1-D array of P");
-  }
-  std::vector<CellIndex> at(static_cast<std::size_t>(c.shape(0)));
-  for (std::size_t k = 0; k < at.size(); ++k) {
-    const long long i = c.at(k, 0);
-    const long long j = c.at(k, 1);
-    // Beyond int, a cell is outside every map: clamped to one the session refuses by name.
-    auto narrow = [](long long x) {
-      return static_cast<int>(std::clamp<long long>(x, -1, std::numeric_limits<int>::max()));
-    };
-    at[k] = {narrow(i), narrow(j)};
-  }
-  const std::vector<double> p(v.data(), v.data() + v.size());
-  session.update_cells(at, p);
 }
 
 }  // namespace
@@ -113,7 +86,7 @@ warm start). The result is the session's own, not a copy: the next plan() change
           [](Planner& s, const py::handle& goal) { s.set_goal(point_from(goal, "goal")); },
           py::arg("goal"),
           "Goal at (x, y) metres. InvalidProblemError outside the map or at P = 0.")
-      .def("update_cells", &update_cells_py, py::arg("cells"), py::arg("values"),
+      .def("update_cells", &update_session_cells<2>, py::arg("cells"), py::arg("values"),
            "Sets P at cells (an (N, 2) array of (i, j), row j from the south edge) to values "
            "(N,). InvalidProblemError for a cell outside, InvalidMapError for a P not in [0, 1].")
       .def(

@@ -55,11 +55,9 @@ PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handl
                    double stall_cells, double goal_radius_cells, const std::string& objective,
                    double epsilon) {
   const FitnessArg map(p, resolution, origin);
-  PlanOptions options;
-  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
-  options.potential.setting = setting_from(setting);
-  set_objective(options.potential, objective, epsilon);
-  options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
+  const PlanOptions options =
+      plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
+                   min_step_cells, stall_cells, goal_radius_cells, objective, epsilon);
   const Vec2 from = point_from(start, "start");
   const Vec2 to = point_from(goal, "goal");
   SolveGuard guard(std::move(progress));

@@ -4,8 +4,6 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include <algorithm>
-#include <limits>
 #include <sstream>
 #include <tuple>
 #include <vector>
@@ -20,6 +18,7 @@
 #include "ghpf/plan/planner_session.hpp"
 #include "ghpf/potential/setting_potential.hpp"
 #include "plan_options.hpp"
+#include "session_cells.hpp"
 #include "solve_guard.hpp"
 
 namespace ghpf::python {
@@ -244,11 +243,9 @@ VolumePlanResult plan_volume(const py::handle& p, const py::handle& start, const
                              const std::string& setting, double gamma, const std::string& objective,
                              double epsilon) {
   const VolumeArg volume(p, resolution, origin);
-  PlanOptions options;
-  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
-  options.potential.setting = setting_from(setting);
-  set_objective(options.potential, objective, epsilon);
-  options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
+  const PlanOptions options =
+      plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
+                   min_step_cells, stall_cells, goal_radius_cells, objective, epsilon);
   const Vec3 from = point3_from(start, "start");
   const Vec3 to = point3_from(goal, "goal");
   SolveGuard guard(std::move(progress));
@@ -270,33 +267,10 @@ VolumePlanner make_volume_planner(const py::handle& p, std::optional<double> res
                                   double goal_radius_cells, const std::string& objective,
                                   double epsilon) {
   const VolumeArg volume(p, resolution, origin);
-  PlanOptions options;
-  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
-  options.potential.setting = setting_from(setting);
-  set_objective(options.potential, objective, epsilon);
-  options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
+  const PlanOptions options =
+      plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
+                   min_step_cells, stall_cells, goal_radius_cells, objective, epsilon);
   return VolumePlanner(volume.volume(), options);
-}
-
-// (N, 3) integer voxels (i, j, k) and N values, as Planner.update_cells takes (N, 2) cells.
-void update_voxels(VolumePlanner& session, const py::handle& cells, const py::handle& values) {
-  const auto c = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(cells);
-  const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values);
-  if (!c || c.ndim() != 2 || c.shape(1) != 3) {
-    throw Error(ErrorCode::kUsage, "update_cells: cells must be an (N, 3) array of (i, j, k)");
-  }
-  if (!v || v.ndim() != 1) {
-    throw Error(ErrorCode::kUsage, "update_cells: values must be a 1-D array of P");
-  }
-  // Beyond int, a voxel is outside every volume: clamped to one the session refuses by name.
-  auto narrow = [](long long x) {
-    return static_cast<int>(std::clamp<long long>(x, -1, std::numeric_limits<int>::max()));
-  };
-  std::vector<VoxelIndex> at(static_cast<std::size_t>(c.shape(0)));
-  for (std::size_t k = 0; k < at.size(); ++k) {
-    at[k] = {narrow(c.at(k, 0)), narrow(c.at(k, 1)), narrow(c.at(k, 2))};
-  }
-  session.update_cells(at, std::vector<double>(v.data(), v.data() + v.size()));
 }
 
 void bind_volume_planner(py::module_& m) {
@@ -325,7 +299,7 @@ void bind_volume_planner(py::module_& m) {
           "set_goal",
           [](VolumePlanner& s, const py::handle& x) { s.set_goal(point3_from(x, "goal")); },
           py::arg("goal"), "Goal at (x, y, z) metres.")
-      .def("update_cells", &update_voxels, py::arg("cells"), py::arg("values"),
+      .def("update_cells", &update_session_cells<3>, py::arg("cells"), py::arg("values"),
            "Sets P at voxels (an (N, 3) array of (i, j, k)) to values (N,).")
       .def(
           "update_box",

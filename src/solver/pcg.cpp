@@ -31,30 +31,9 @@ void check_stop(const SolveControl& control, int iteration) {
 
 }  // namespace
 
-std::optional<SolveReport> converged_at_start(const StencilSystem& a, std::span<const double> b,
-                                              std::span<const double> x, const SolverParams& params,
-                                              std::string_view solver_name) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const double b_norm = norm_unknowns(a, b);
-  LargeVector<double> r(a.size());
-  residual(a, b, x, r);
-  const double r_norm = norm_unknowns(a, r);
-  // The same test as run_pcg's first one.
-  if (!(r_norm <= std::max(params.rel_tol * b_norm, params.abs_tol)) && b_norm != 0.0) {
-    return std::nullopt;
-  }
-  SolveReport report;
-  report.solver = std::string(solver_name);
-  report.initial_residual = report.final_residual = r_norm;
-  report.relative_residual = b_norm > 0.0 ? r_norm / b_norm : r_norm;
-  report.converged = true;
-  report.solve_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return report;
-}
-
 SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span<double> x,
-                    Preconditioner& m, const SolverParams& params, const SolveControl& control,
+                    const std::function<Preconditioner&()>& preconditioner,
+                    const SolverParams& params, const SolveControl& control,
                     std::string_view solver_name, int default_max_iterations,
                     SolveThreads* threads) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -75,10 +54,15 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
     report.relative_residual = b_norm > 0.0 ? r_norm / b_norm : r_norm;
     report.converged = converged;
     report.solve_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+        report.setup_seconds;
     return report;
   };
   if (r_norm <= target || b_norm == 0.0) return finish(true);
+  const auto setup_began = std::chrono::steady_clock::now();
+  Preconditioner& m = preconditioner();
+  report.setup_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_began).count();
 
   m.apply(r, z);
   std::copy(z.begin(), z.end(), p.begin());

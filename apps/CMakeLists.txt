@@ -28,14 +28,14 @@ add_executable(ghpf
   map_show.cpp
   map_terrain.cpp
   plan_command.cpp
-  problem_options.cpp
+  plan_outputs.cpp
+  plan_pipeline.cpp
   plan_report.cpp
+  problem_options.cpp
   progress.cpp
   simulate_command.cpp
-  setting_plan.cpp
   starts_file.cpp
-  volume_plan.cpp
-  volume_plan_report.cpp
+  volume_problem.cpp
 )
 set_target_properties(ghpf PROPERTIES OUTPUT_NAME ghpf)
 # The version shown by `ghpf --version` comes from project(VERSION ...), never from a header.

@@ -31,12 +31,8 @@ struct PlanArgs : ProblemArgs, SolverArgs {
   DriftArgs drift;  ///< --drift and its companions (docs/drift.md)
 
   std::string setting = "neumann";  ///< --setting: an hpf_setting_name (docs/settings.md)
-  std::string starts_file;          ///< --starts: many starts, one solve (setting_plan.hpp)
+  std::string starts_file;          ///< --starts: many starts, one solve (plan_pipeline.hpp)
 };
-
-/// Checks every output of `plan` before any work: extensions, folders, no two outputs (or an
-/// output and the map) the same file. Error(kUsage) or Error(kIo).
-void check_plan_outputs(const PlanArgs& args);
 
 /// Registers `plan` on the top-level app; run() does the work once the command line is parsed.
 class PlanCommand {

@@ -86,7 +86,8 @@ Endpoint resolve(const GridGeometry& g, const EndSpec& spec, const char* name) {
   return {*spec.point, locate(g, *spec.point, name)};
 }
 
-std::pair<Endpoint, Endpoint> from_scenario(const ProblemArgs& a, const GridGeometry& g) {
+void place_from_scenario(const ProblemArgs& a, LoadedProblem& out) {
+  const GridGeometry& g = out.map.fitness.geometry();
   const auto entries = io::read_movingai_scen(a.scen);
   if (a.scen_index < 0 || static_cast<std::size_t>(a.scen_index) >= entries.size()) {
     throw Error(ErrorCode::kUsage, "--scen-index " + std::to_string(a.scen_index) + ": '" + a.scen +
@@ -100,8 +101,9 @@ std::pair<Endpoint, Endpoint> from_scenario(const ProblemArgs& a, const GridGeom
                                         std::to_string(e.height) + " map, but '" + a.map + "' is " +
                                         std::to_string(g.nx) + " x " + std::to_string(g.ny));
   }
-  return {at_cell(g, io::scenario_start_cell(e), "start"),
-          at_cell(g, io::scenario_goal_cell(e), "goal")};
+  out.start = at_cell(g, io::scenario_start_cell(e), "start");
+  out.goal = at_cell(g, io::scenario_goal_cell(e), "goal");
+  out.scenario = ScenarioProblem{a.scen_index, e.optimal_length};
 }
 
 }  // namespace
@@ -226,7 +228,7 @@ LoadedProblem load_problem(const ProblemArgs& a, bool start_optional) {
   check_overrides_apply(a, out.map);
   const GridGeometry& g = out.map.fitness.geometry();
   if (!a.scen.empty()) {
-    std::tie(out.start, out.goal) = from_scenario(a, g);
+    place_from_scenario(a, out);
   } else {
     const EndSpec start = parse_end(a.start, a.start_cell, "start");
     out.has_start = start.point || start.cell || !start_optional;

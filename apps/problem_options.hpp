@@ -3,8 +3,10 @@
 // loading of the problem they describe (docs/cli.md).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -12,8 +14,8 @@
 
 #include "file_guard.hpp"
 #include "ghpf/io/map_loader.hpp"
+#include "ghpf/io/volume_loader.hpp"
 #include "ghpf/plan/planner.hpp"
-#include "plan_report.hpp"
 
 namespace ghpf::cli {
 
@@ -63,19 +65,48 @@ void check_problem_args(const ProblemArgs& args, std::string_view command,
 /// check_no_overwrite.
 std::vector<NamedFile> problem_input_files(const ProblemArgs& args);
 
-/// The loaded map with the start and goal placed on it.
-struct LoadedProblem {
-  io::LoadedMap map;
-  Endpoint start;
-  Endpoint goal;
+/// A start or goal as the user will want to see it: the world point and its cell (voxel).
+template <int D>
+struct BasicEndpoint {
+  Vec<D> point{};  ///< metres
+  Index<D> cell{};
+};
+using Endpoint = BasicEndpoint<2>;
+using VolumeEndpoint = BasicEndpoint<3>;
+
+/// What a map file loads as: a 2D map or a volume.
+template <int D>
+using LoadedGrid = std::conditional_t<D == 2, io::LoadedMap, io::LoadedVolume>;
+
+/// A MovingAI scenario's problem: its index and its published optimal length (metres).
+struct ScenarioProblem {
+  int index = 0;
+  double optimal_length = 0.0;
+};
+
+/// The loaded map or volume with the start and goal placed on it.
+template <int D>
+struct BasicLoadedProblem {
+  LoadedGrid<D> map;
+  BasicEndpoint<D> start;
+  BasicEndpoint<D> goal;
   bool has_start = true;  ///< false: start_optional and none given (`start` is then unset)
+  std::optional<ScenarioProblem> scenario;  ///< with --scen
   double load_seconds = 0.0;
 };
+using LoadedProblem = BasicLoadedProblem<2>;
+using LoadedVolumeProblem = BasicLoadedProblem<3>;
 
 /// Loads the map and places start and goal (from the options or the scenario). Errors: those of
 /// load_map, Error(kUsage) for overrides that do not apply or a bad --scen-index,
 /// Error(kInvalidProblem) for ends outside the map or a scenario for another map size.
 LoadedProblem load_problem(const ProblemArgs& args, bool start_optional = false);
+
+/// check_problem_args for a volume: ends are X,Y,Z metres or I,J,K voxels, or a .3dscen.
+void check_volume_problem_args(const ProblemArgs& args, bool start_optional = false);
+
+/// load_problem for a volume (.3dmap, VTK, a 3-D .npy): the same errors, in voxels.
+LoadedVolumeProblem load_volume_problem(const ProblemArgs& args, bool start_optional = false);
 
 /// The GHPF plan options of the solver flags.
 PlanOptions plan_options(const SolverArgs& args);

@@ -14,20 +14,34 @@
 namespace ghpf::cli {
 namespace {
 
-bool is_header(std::string_view s) {
+// What a line holds, as the messages say it.
+template <int D>
+constexpr const char* kLineShape = D == 2 ? "x,y" : "x,y,z";
+
+template <int D>
+Vec<D> parse_start(std::string_view text) {
+  if constexpr (D == 2) {
+    return parse_point(text, "start");
+  } else {
+    return parse_point3(text, "start");
+  }
+}
+
+bool is_header(std::string_view s, std::string_view shape) {
   std::string folded;
   for (const char ch : s) {
     if (!std::isspace(static_cast<unsigned char>(ch)))
       folded += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   }
-  return folded == "x,y";
+  return folded == shape;
 }
 
 }  // namespace
 
-std::vector<StartLine> read_starts(const std::string& file) {
+template <int D>
+std::vector<BasicStartLine<D>> read_starts(const std::string& file) {
   const std::string bytes = io::read_file(file);
-  std::vector<StartLine> starts;
+  std::vector<BasicStartLine<D>> starts;
   std::istringstream in(bytes);
   std::string raw;
   int line = 0;
@@ -36,25 +50,28 @@ std::vector<StartLine> read_starts(const std::string& file) {
     ++line;
     const std::string_view text = trim(raw);
     if (text.empty() || text.front() == '#') continue;
-    if (first && is_header(text)) {
+    if (first && is_header(text, kLineShape<D>)) {
       first = false;
       continue;
     }
     first = false;
     try {
-      starts.push_back({parse_point(text, "start"), line});
+      starts.push_back({parse_start<D>(text), line});
     } catch (const Error&) {
       const std::string shown = printable(text, kEchoBytes);
       throw Error(ErrorCode::kFormat, "--starts " + file + " line " + std::to_string(line) +
-                                          ": expected 'x,y' in metres, got '" + shown + "'");
+                                          ": expected '" + kLineShape<D> + "' in metres, got '" +
+                                          shown + "'");
     }
   }
   if (starts.empty()) {
-    throw Error(ErrorCode::kFormat, "--starts " + file +
-                                        ": no start in the file (one 'x,y' "
-                                        "line in metres per start)");
+    throw Error(ErrorCode::kFormat, "--starts " + file + ": no start in the file (one '" +
+                                        kLineShape<D> + "' line in metres per start)");
   }
   return starts;
 }
+
+template std::vector<BasicStartLine<2>> read_starts<2>(const std::string&);
+template std::vector<BasicStartLine<3>> read_starts<3>(const std::string&);
 
 }  // namespace ghpf::cli

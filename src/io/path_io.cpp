@@ -56,55 +56,19 @@ std::string lower_extension(const std::filesystem::path& path) {
   return ext;
 }
 
-}  // namespace
-
-std::string path_json(std::span<const Vec2> points, const std::string& frame_id, int indent) {
+// The unit quaternion (x, y, z, w) of each pose. In 2D a rotation by the heading about z, kept
+// as the yaw alone so that x and y are exactly 0.
+std::vector<std::array<double, 4>> orientations(std::span<const Vec2> points) {
   const std::vector<double> yaw = headings(points);
-  json poses = json::array();
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    // A rotation by yaw about z as a unit quaternion (x, y, z, w).
-    poses.push_back({
-        {"header", {{"frame_id", frame_id}}},
-        {"pose",
-         {{"position", {{"x", points[k].x}, {"y", points[k].y}, {"z", 0.0}}},
-          {"orientation",
-           {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(yaw[k] / 2)}, {"w", std::cos(yaw[k] / 2)}}}}},
-    });
-  }
-  const json doc = {
-      {"schema", "ghpf.path/1"},
-      {"header", {{"frame_id", frame_id}}},
-      {"poses", std::move(poses)},
-  };
-  return doc.dump(indent);
+  std::vector<std::array<double, 4>> out;
+  out.reserve(yaw.size());
+  for (const double a : yaw) out.push_back({0.0, 0.0, std::sin(a / 2), std::cos(a / 2)});
+  return out;
 }
 
-void write_path_json(const std::filesystem::path& path, std::span<const Vec2> points,
-                     const std::string& frame_id) {
-  write_file_atomically(path, path_json(points, frame_id, 2) + "\n");
-}
-
-void write_path_csv(const std::filesystem::path& path, std::span<const Vec2> points) {
-  std::string text = "x,y\n";
-  for (const Vec2& p : points) text += shortest(p.x) + "," + shortest(p.y) + "\n";
-  write_file_atomically(path, text);
-}
-
-void write_path(const std::filesystem::path& path, std::span<const Vec2> points,
-                const std::string& frame_id) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".json") return write_path_json(path, points, frame_id);
-  if (ext == ".csv") return write_path_csv(path, points);
-  detail::fail(
-      ErrorCode::kUsage, path,
-      "cannot tell the path format from the extension '" + ext + "' (expected .json or .csv)");
-}
-
-namespace {
-
-// The unit quaternion (x, y, z, w) that turns the x axis onto the direction of each segment:
-// yaw about z, then pitch about the new y axis. A zero-length segment keeps the previous
-// direction, as in 2D; the last pose keeps the one it arrived with.
+// In 3D the rotation that turns the x axis onto the direction of each segment: yaw about z, then
+// pitch about the new y axis. A zero-length segment keeps the previous direction, as in 2D; the
+// last pose keeps the one it arrived with.
 std::vector<std::array<double, 4>> orientations(std::span<const Vec3> points) {
   const std::size_t n = points.size();
   std::vector<std::optional<Vec3>> dirs;
@@ -134,17 +98,24 @@ std::vector<std::array<double, 4>> orientations(std::span<const Vec3> points) {
   return out;
 }
 
-}  // namespace
+template <int D>
+double z_of(const Vec<D>& p) {
+  if constexpr (D == 3) {
+    return p.z;
+  } else {
+    return 0.0;
+  }
+}
 
-void write_path_json(const std::filesystem::path& path, std::span<const Vec3> points,
-                     const std::string& frame_id) {
+template <int D>
+std::string path_document(std::span<const Vec<D>> points, const std::string& frame_id, int indent) {
   const auto q = orientations(points);
   json poses = json::array();
   for (std::size_t k = 0; k < points.size(); ++k) {
     poses.push_back({
         {"header", {{"frame_id", frame_id}}},
         {"pose",
-         {{"position", {{"x", points[k].x}, {"y", points[k].y}, {"z", points[k].z}}},
+         {{"position", {{"x", points[k].x}, {"y", points[k].y}, {"z", z_of<D>(points[k])}}},
           {"orientation", {{"x", q[k][0]}, {"y", q[k][1]}, {"z", q[k][2]}, {"w", q[k][3]}}}}},
     });
   }
@@ -153,25 +124,69 @@ void write_path_json(const std::filesystem::path& path, std::span<const Vec3> po
       {"header", {{"frame_id", frame_id}}},
       {"poses", std::move(poses)},
   };
-  write_file_atomically(path, doc.dump(2) + "\n");
+  return doc.dump(indent);
+}
+
+template <int D>
+std::string path_csv(std::span<const Vec<D>> points) {
+  std::string text = D == 2 ? "x,y\n" : "x,y,z\n";
+  for (const Vec<D>& p : points) {
+    for (int axis = 0; axis < D; ++axis) {
+      if (axis > 0) text += ',';
+      text += shortest(p[axis]);
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+template <int D>
+void write_by_extension(const std::filesystem::path& path, std::span<const Vec<D>> points,
+                        const std::string& frame_id) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".json") return write_file_atomically(path, path_document(points, frame_id, 2) + "\n");
+  if (ext == ".csv") return write_file_atomically(path, path_csv(points));
+  detail::fail(
+      ErrorCode::kUsage, path,
+      "cannot tell the path format from the extension '" + ext + "' (expected .json or .csv)");
+}
+
+}  // namespace
+
+std::string path_json(std::span<const Vec2> points, const std::string& frame_id, int indent) {
+  return path_document(points, frame_id, indent);
+}
+
+std::string path_json(std::span<const Vec3> points, const std::string& frame_id, int indent) {
+  return path_document(points, frame_id, indent);
+}
+
+void write_path_json(const std::filesystem::path& path, std::span<const Vec2> points,
+                     const std::string& frame_id) {
+  write_file_atomically(path, path_document(points, frame_id, 2) + "\n");
+}
+
+void write_path_json(const std::filesystem::path& path, std::span<const Vec3> points,
+                     const std::string& frame_id) {
+  write_file_atomically(path, path_document(points, frame_id, 2) + "\n");
+}
+
+void write_path_csv(const std::filesystem::path& path, std::span<const Vec2> points) {
+  write_file_atomically(path, path_csv(points));
 }
 
 void write_path_csv(const std::filesystem::path& path, std::span<const Vec3> points) {
-  std::string text = "x,y,z\n";
-  for (const Vec3& p : points) {
-    text += shortest(p.x) + "," + shortest(p.y) + "," + shortest(p.z) + "\n";
-  }
-  write_file_atomically(path, text);
+  write_file_atomically(path, path_csv(points));
+}
+
+void write_path(const std::filesystem::path& path, std::span<const Vec2> points,
+                const std::string& frame_id) {
+  write_by_extension(path, points, frame_id);
 }
 
 void write_path(const std::filesystem::path& path, std::span<const Vec3> points,
                 const std::string& frame_id) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".json") return write_path_json(path, points, frame_id);
-  if (ext == ".csv") return write_path_csv(path, points);
-  detail::fail(
-      ErrorCode::kUsage, path,
-      "cannot tell the path format from the extension '" + ext + "' (expected .json or .csv)");
+  write_by_extension(path, points, frame_id);
 }
 
 }  // namespace ghpf::io

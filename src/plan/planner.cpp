@@ -96,7 +96,8 @@ template <int D>
 BasicMultiPlanResult<D> plan_starts(const Fitness<D>& p,
                                     std::span<const std::type_identity_t<Vec<D>>> starts,
                                     const Vec<D>& goal, const PlanOptions& options,
-                                    const SolveControl& control) {
+                                    const SolveControl& control,
+                                    std::span<const std::string> names) {
   if (options.potential.setting == HpfSetting::kNeumann &&
       options.potential.objective != Objective::kRisk) {
     throw Error(ErrorCode::kUsage,
@@ -105,7 +106,12 @@ BasicMultiPlanResult<D> plan_starts(const Fitness<D>& p,
   }
   check_trace_options(options.trace);
   const auto t0 = std::chrono::steady_clock::now();
+  if (!names.empty() && names.size() != starts.size()) {
+    throw Error(ErrorCode::kUsage, "plan_starts: " + std::to_string(names.size()) + " names for " +
+                                       std::to_string(starts.size()) + " starts");
+  }
   auto name = [&](std::size_t k) {
+    if (!names.empty()) return names[k];
     return starts.size() == 1 ? std::string("start") : "start " + std::to_string(k + 1);
   };
   // Every start outside the grid is refused before the solve.
@@ -169,10 +175,10 @@ template Index<2> check_path_start<2>(const BasicPotential<2>&, const Vec<2>&, s
 template Index<3> check_path_start<3>(const BasicPotential<3>&, const Vec<3>&, std::string_view);
 template BasicMultiPlanResult<2> plan_starts<2>(const Fitness<2>&, std::span<const Vec<2>>,
                                                 const Vec<2>&, const PlanOptions&,
-                                                const SolveControl&);
+                                                const SolveControl&, std::span<const std::string>);
 template BasicMultiPlanResult<3> plan_starts<3>(const Fitness<3>&, std::span<const Vec<3>>,
                                                 const Vec<3>&, const PlanOptions&,
-                                                const SolveControl&);
+                                                const SolveControl&, std::span<const std::string>);
 template BasicPlanResult<2> plan<2>(const Fitness<2>&, const Vec<2>&, const Vec<2>&,
                                     const PlanOptions&, const SolveControl&);
 template BasicPlanResult<3> plan<3>(const Fitness<3>&, const Vec<3>&, const Vec<3>&,

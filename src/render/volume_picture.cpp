@@ -85,10 +85,12 @@ RgbImage draw_panel(const VolumeScene& scene, const Plane& plane, const PictureO
   PlanScene s;
   s.fitness = &panel.fitness;
   s.potential = panel.has_potential ? &panel.potential : nullptr;
-  std::vector<Vec2> path;
-  for (const Vec3& q : scene.path) path.push_back(project(plane, q));
-  s.paths.push_back(std::move(path));
-  s.starts.push_back(project(plane, scene.start));
+  for (const std::vector<Vec3>& path3 : scene.paths) {
+    std::vector<Vec2> path;
+    for (const Vec3& q : path3) path.push_back(project(plane, q));
+    s.paths.push_back(std::move(path));
+  }
+  for (const Vec3& q : scene.starts) s.starts.push_back(project(plane, q));
   s.goals.push_back(project(plane, scene.goal));
   PictureOptions o = options;
   o.arrows = false;
@@ -108,8 +110,12 @@ void paste(RgbImage& into, const RgbImage& panel, int x0, int y0) {
 RgbImage draw_volume_plan(const VolumeScene& scene, const PictureOptions& options) {
   if (scene.fitness == nullptr) throw Error(ErrorCode::kUsage, "draw_volume_plan: no volume");
   const VolumeGeometry& g = scene.fitness->geometry();
-  // The slices go through the path's middle point (the start when there is no path).
-  const Vec3 middle = scene.path.empty() ? scene.start : scene.path[scene.path.size() / 2];
+  // The slices go through the first path's middle point (the first start, or the goal, when
+  // there is no path).
+  const Vec3 middle = !scene.paths.empty() && !scene.paths.front().empty()
+                          ? scene.paths.front()[scene.paths.front().size() / 2]
+                      : !scene.starts.empty() ? scene.starts.front()
+                                              : scene.goal;
   const VoxelIndex c = g.cell_at(middle).value_or(VoxelIndex{g.nx / 2, g.ny / 2, g.nz / 2});
   const RgbImage panels[4] = {
       draw_panel(scene, {0, 1, 2, c.k}, options),

@@ -103,7 +103,13 @@ ghpf_cli_test(image_cells EXIT 0
   STDOUT "\"resolution\":0.5" JSON_KEYS length_m)
 ghpf_cli_test(movingai_scen EXIT 0
   ARGS plan --map ${data}/wall_gap.map --scen ${data}/wall_gap.scen --scen-index 1 --json
-  STDOUT "\"start\":{[^}]*\"cell\":\\[1,10\\]" JSON_KEYS length_m)
+  STDOUT "\"start\":{[^}]*\"cell\":\\[1,10\\]" JSON_KEYS length_m scenario.optimal_length)
+# The summary names the objective and how the path ended (PlanStatus), in 2D as in 3D.
+ghpf_cli_test(json_objective_status EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --json
+  STDOUT "^{\"schema\":\"ghpf.plan_summary/1\",\"setting\":\"neumann\",\"objective\":\"harmonic\",\"status\":\"reached\",")
+# V of the risk objective is metres of risk to the goal, on maps too (it said V(start)=1).
+ghpf_cli_test(objective_risk_sidecar EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objective risk
+  --quiet --potential v.npy CREATES v.npy v.npy.json FILE_REGEX v.npy.json "risk potential v")
 ghpf_cli_test(map_format_any_case EXIT 0 ARGS plan --map ${data}/wall_gap.pgm --map-format Image
   --start-cell 2,2 --goal-cell 17,2 --quiet)
 ghpf_cli_test(npy_map EXIT 0 ARGS plan --map ${data}/open_4x6.npy --start-cell 0,0 --goal-cell 5,3)

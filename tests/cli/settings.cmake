@@ -82,9 +82,25 @@ ghpf_cli_test(volume_setting_inflow EXIT 0
 ghpf_cli_test(usage_setting_volume_biharmonic EXIT 2
   ARGS plan --map ${gen}/box.3dmap --start-cell 1,1,1 --goal-cell 10,8,6 --setting biharmonic
   STDERR "biharmonic setting plans on 2D maps only")
-ghpf_cli_test(usage_starts_volume EXIT 2
-  ARGS plan --map ${gen}/box.3dmap --starts ${gen}/starts.txt --goal-cell 10,8,6
-  --setting dirichlet STDERR "--starts: many starts read x,y lines for 2D maps")
+# Many starts in a volume: x,y,z lines, one solve, a path from each (paths.json, the starts in
+# the summary with their z and voxel, the picture with every path).
+file(WRITE ${gen}/starts3d.txt "x,y,z\n1.5,1.5,1.5\n# a second start\n2.5,7.5,5.5\n")
+file(WRITE ${gen}/starts3d_flat.txt "1.5,1.5,1.5\n2.5,7.5\n")
+ghpf_cli_test(volume_starts_dirichlet EXIT 0
+  ARGS plan --map ${gen}/box.3dmap --starts ${gen}/starts3d.txt --goal-cell 10,8,6
+  --setting dirichlet --json --path p.json --png pic.png
+  STDOUT "\"starts\":.{\"index\":0,\"x\":1.5,\"y\":1.5,\"z\":1.5,\"cell\":.1,1,1.,\"line\":2,\"status\":\"reached\".*\"index\":1,.*\"line\":4,.*\"reached_goal\":true"
+  CREATES p.json pic.png FILE_REGEX p.json "\"schema\":\"ghpf.paths/1\"" p.json "\"index\":1,\"start\":{\"x\":2.5,\"y\":7.5,\"z\":5.5},\"line\":4")
+ghpf_cli_test(volume_starts_csv EXIT 0
+  ARGS plan --map ${gen}/box.3dmap --starts ${gen}/starts3d.txt --goal-cell 10,8,6
+  --setting neumann-inflow --quiet --path p.csv
+  CREATES p.csv FILE_REGEX p.csv "^path,x,y,z$" p.csv "^0,1.5,1.5,1.5$" p.csv "^1,2.5,7.5,5.5$")
+ghpf_cli_test(format_starts_volume_2d_line EXIT 4
+  ARGS plan --map ${gen}/box.3dmap --starts ${gen}/starts3d_flat.txt --goal-cell 10,8,6
+  --setting dirichlet STDERR "line 2: expected 'x,y,z' in metres, got '2.5,7.5'")
+ghpf_cli_test(usage_starts_volume_neumann EXIT 2
+  ARGS plan --map ${gen}/box.3dmap --starts ${gen}/starts3d.txt --goal-cell 10,8,6
+  STDERR "--starts: the neumann setting's source is the start")
 ghpf_cli_test(format_starts_bad_line EXIT 4
   ARGS plan --map ${yaml} ${goal_only} --setting dirichlet --starts ${gen}/starts_bad.txt --path p.json
   STDERR "starts_bad.txt line 3: expected 'x,y' in metres, got '0.5;0.2'$" ABSENT p.json)

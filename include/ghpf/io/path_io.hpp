@@ -34,6 +34,10 @@ void write_path(const std::filesystem::path& path, std::span<const Vec2> points,
 void write_path_json(const std::filesystem::path& path, std::span<const Vec3> points,
                      const std::string& frame_id = "map");
 
+/// The same document as text (indent -1: one line), for tools that embed it.
+std::string path_json(std::span<const Vec3> points, const std::string& frame_id = "map",
+                      int indent = -1);
+
 /// "x,y,z" header then one line per point, metres. Written atomically.
 void write_path_csv(const std::filesystem::path& path, std::span<const Vec3> points);
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
@@ -92,12 +93,14 @@ using VolumeMultiPlanResult = BasicMultiPlanResult<3>;
 /// Solves a start-free field (options.potential.setting other than kNeumann, or objective kRisk)
 /// once and traces one path per start (world metres; none is fine: the field and policy only).
 /// Starts are checked with check_path_start, named "start K" (K from 1; "start" when there is
-/// one). kNeumann with objective kHarmonic is Error(kUsage): its source is the start, so it
-/// needs one solve per start (call plan() for each).
+/// one), or by `names` when given (one per start: a file and line, say). kNeumann with objective
+/// kHarmonic is Error(kUsage): its source is the start, so it needs one solve per start (call
+/// plan() for each).
 template <int D>
 BasicMultiPlanResult<D> plan_starts(const Fitness<D>& p,
                                     std::span<const std::type_identity_t<Vec<D>>> starts,
                                     const Vec<D>& goal, const PlanOptions& options = {},
-                                    const SolveControl& control = {});
+                                    const SolveControl& control = {},
+                                    std::span<const std::string> names = {});
 
 }  // namespace ghpf

@@ -2,6 +2,7 @@
 #include "bench_command.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 
@@ -36,6 +37,22 @@ std::vector<std::size_t> spread_indices(std::size_t total, std::size_t count) {
         static_cast<double>(k) * static_cast<double>(total - 1) / static_cast<double>(count - 1))));
   }
   return out;
+}
+
+void for_each_problem(std::size_t total, const BenchCommonArgs& common, const std::stop_token& stop,
+                      const std::function<bool(std::size_t)>& body) {
+  const std::vector<std::size_t> picked =
+      spread_indices(total, static_cast<std::size_t>(common.count));
+  std::size_t done = 0;
+  for (const std::size_t k : picked) {
+    if (stop.stop_requested()) throw Error(ErrorCode::kCancelled, "bench: interrupted");
+    ++done;
+    if (!body(k)) continue;
+    if (common.progress) {
+      std::fprintf(stderr, "{\"event\":\"problem\",\"done\":%zu,\"of\":%zu,\"index\":%zu}\n", done,
+                   picked.size(), k);
+    }
+  }
 }
 
 BenchCommand::BenchCommand(CLI::App& app) {

@@ -66,4 +66,10 @@ class BenchCommand {
 /// Indices of `count` problems spread evenly over 0 .. total - 1 (all if count >= total).
 std::vector<std::size_t> spread_indices(std::size_t total, std::size_t count);
 
+/// The problem loop of a suite: for each of the `common.count` problems spread_indices picks
+/// out of `total`, stops on Ctrl-C (Error(kCancelled)), runs `body(k)`, and with --progress
+/// prints a line for each problem `body` did not skip (it returns false for a zero-length one).
+void for_each_problem(std::size_t total, const BenchCommonArgs& common, const std::stop_token& stop,
+                      const std::function<bool(std::size_t)>& body);
+
 }  // namespace ghpf::cli

@@ -80,18 +80,13 @@ class MovingAiSuite final : public BenchSuite {
       }
     }
     const FitnessMap p = blur_binary_map(binary, args_.blur);
-    const std::vector<std::size_t> picked =
-        spread_indices(problems.size(), static_cast<std::size_t>(args_.common.count));
     SolveControl control;
     control.stop = stop;
-    std::size_t done = 0;
-    for (const std::size_t k : picked) {
-      if (stop.stop_requested()) throw Error(ErrorCode::kCancelled, "bench: interrupted");
+    for_each_problem(problems.size(), args_.common, stop, [&](std::size_t k) {
       const io::ScenarioEntry& e = problems[k];
       const CellIndex s = io::scenario_start_cell(e);
       const CellIndex t = io::scenario_goal_cell(e);
-      ++done;
-      if (s == t) continue;  // a zero-length problem: nothing to compare
+      if (s == t) return false;  // a zero-length problem: nothing to compare
       nlohmann::ordered_json extra = {{"scen", args_.scen},
                                       {"bucket", e.bucket},
                                       {"scen_optimal", e.optimal_length},
@@ -114,11 +109,8 @@ class MovingAiSuite final : public BenchSuite {
         }
       }
       sink(records_of("movingai", args_.map, k, runs, extra));
-      if (args_.common.progress) {
-        std::fprintf(stderr, "{\"event\":\"problem\",\"done\":%zu,\"of\":%zu,\"index\":%zu}\n",
-                     done, picked.size(), k);
-      }
-    }
+      return true;
+    });
   }
 
  private:

@@ -122,19 +122,14 @@ class MovingAi3dSuite final : public BenchSuite {
     const FitnessVolume p = io::read_movingai_3dmap(args_.map);
     const io::VolumeScenario scen = io::read_movingai_3dscen(args_.scen);
     check_scenario_fits(scen, p.geometry(), args_.scen, args_.map);
-    const std::vector<std::size_t> picked =
-        spread_indices(scen.entries.size(), static_cast<std::size_t>(args_.common.count));
     SolveControl control;
     control.stop = stop;
     // The window's margin, or null for the whole volume.
     const nlohmann::ordered_json window =
         args_.window < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(args_.window);
-    std::size_t done = 0;
-    for (const std::size_t k : picked) {
-      if (stop.stop_requested()) throw Error(ErrorCode::kCancelled, "bench: interrupted");
+    for_each_problem(scen.entries.size(), args_.common, stop, [&](std::size_t k) {
       const io::VolumeScenarioEntry& e = scen.entries[k];
-      ++done;
-      if (e.start == e.goal) continue;  // a zero-length problem: nothing to compare
+      if (e.start == e.goal) return false;  // a zero-length problem: nothing to compare
       BenchRecord record;
       try {
         record = record_of(
@@ -150,11 +145,8 @@ class MovingAi3dSuite final : public BenchSuite {
       record.extra["scen"] = args_.scen;
       record.extra["window"] = window;
       sink({std::move(record)});
-      if (args_.common.progress) {
-        std::fprintf(stderr, "{\"event\":\"problem\",\"done\":%zu,\"of\":%zu,\"index\":%zu}\n",
-                     done, picked.size(), k);
-      }
-    }
+      return true;
+    });
   }
 
  private:

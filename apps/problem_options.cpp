@@ -13,6 +13,7 @@
 #include "cli_values.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/movingai.hpp"
+#include "ghpf/io/volume_loader.hpp"
 #include "ghpf/solver/solver.hpp"
 
 namespace ghpf::cli {
@@ -204,6 +205,12 @@ io::MapLoadOptions map_load_options(const ProblemArgs& a) {
 }
 
 void check_problem_args(const ProblemArgs& a, std::string_view command, bool start_optional) {
+  // A volume given to a 2D-only command: say so, not that its X,Y,Z start is malformed.
+  if (io::is_volume_map(a.map, a.map_format)) {
+    throw Error(ErrorCode::kUsage, std::string(command) + ": '" + a.map + "' is a volume; " +
+                                       std::string(command) +
+                                       " takes 2D maps (ghpf plan takes volumes)");
+  }
   const EndSpec start = parse_end(a.start, a.start_cell, "start");
   const EndSpec goal = parse_end(a.goal, a.goal_cell, "goal");
   if (a.scen.empty()) {

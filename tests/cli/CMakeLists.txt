@@ -533,6 +533,12 @@ ghpf_cli_test(objective_risk EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objecti
   JSON_KEYS risk STDOUT "screened-lse")
 ghpf_cli_test(objective_risk_epsilon EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objective risk
   --epsilon 2 STDOUT "risk")
+# Commands whose planners are 2D say so for a volume (they blamed its X,Y,Z start, or the
+# .3dmap extension).
+ghpf_cli_test(usage_compare_volume EXIT 2 ARGS compare --map ${box} ${box_ends}
+  STDERR "compare: '.*box.3dmap' is a volume; compare takes 2D maps")
+ghpf_cli_test(usage_bench_replan_volume EXIT 2 ARGS bench replan --map ${box} ${box_ends}
+  STDERR "bench replan: '.*box.3dmap' is a volume")
 # The risk objective in a volume is the screened field, not eq. (10) (it was silently eq. 10).
 ghpf_cli_test(objective_risk_volume EXIT 0 ARGS plan --map ${box} ${box_ends} --objective risk
   --json --potential v.npy STDOUT "\"objective\":\"risk\""

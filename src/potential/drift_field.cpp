@@ -2,6 +2,7 @@
 #include "ghpf/potential/drift_field.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -61,115 +62,170 @@ class NormalSource {
 
 }  // namespace
 
-void validate_drift(const DriftField& drift, std::string_view source) {
-  const GridGeometry& g = drift.geometry();
-  if (drift.size() != g.cell_count() || g.nx <= 0 || g.ny <= 0) {
+template <int D>
+void validate_drift(const BasicDriftField<D>& drift, std::string_view source) {
+  const Geometry<D>& g = drift.geometry();
+  bool empty = false;
+  for (int axis = 0; axis < D; ++axis) empty = empty || g.extent(axis) <= 0;
+  if (drift.size() != g.cell_count() || empty) {
     throw Error(ErrorCode::kFormat, std::string(source) + ": empty drift or size mismatch");
   }
   for (std::size_t k = 0; k < drift.size(); ++k) {
-    const Vec2 v = drift.storage()[k];
-    if (std::isfinite(v.x) && std::isfinite(v.y)) continue;
-    const CellIndex c = g.cell_of_index(k);
+    const Vec<D> v = drift.storage()[k];
+    bool finite = true;
+    for (int axis = 0; axis < D; ++axis) finite = finite && std::isfinite(v[axis]);
+    if (finite) continue;
     std::ostringstream msg;
-    msg << source << ": drift at cell (" << c.i << ", " << c.j << ") is not finite (" << v.x << ", "
-        << v.y << ") m/s";
+    msg << source << ": drift at " << kCellWord<D> << ' ' << index_text(g.cell_of_index(k))
+        << " is not finite (";
+    for (int axis = 0; axis < D; ++axis) msg << (axis > 0 ? ", " : "") << v[axis];
+    msg << ") m/s";
     throw Error(ErrorCode::kInvalidMap, msg.str());
   }
 }
 
-double max_speed(const DriftField& drift) {
+template <int D>
+double max_speed(const BasicDriftField<D>& drift) {
   double m = 0.0;
-  for (const Vec2 v : drift.values()) m = std::max(m, norm(v));
+  for (const Vec<D>& v : drift.values()) m = std::max(m, norm(v));
   return m;
 }
 
-Vec2 drift_at(const DriftField& drift, Vec2 point) {
-  const GridGeometry& g = drift.geometry();
-  const Vec2 q = g.world_to_grid(point);
-  // Cell centres sit at half-integers; clamp to the outermost centres (constant edge halves).
-  const double gx = std::clamp(q.x - 0.5, 0.0, static_cast<double>(g.nx - 1));
-  const double gy = std::clamp(q.y - 0.5, 0.0, static_cast<double>(g.ny - 1));
-  const int i0 = std::min(static_cast<int>(gx), std::max(g.nx - 2, 0));
-  const int j0 = std::min(static_cast<int>(gy), std::max(g.ny - 2, 0));
-  const int i1 = std::min(i0 + 1, g.nx - 1);
-  const int j1 = std::min(j0 + 1, g.ny - 1);
-  const double tx = gx - i0;
-  const double ty = gy - j0;
-  const Vec2 south = (1.0 - tx) * drift(i0, j0) + tx * drift(i1, j0);
-  const Vec2 north = (1.0 - tx) * drift(i0, j1) + tx * drift(i1, j1);
-  return (1.0 - ty) * south + ty * north;
+template <int D>
+Vec<D> drift_at(const BasicDriftField<D>& drift, const std::type_identity_t<Vec<D>>& point) {
+  const Geometry<D>& g = drift.geometry();
+  const Vec<D> q = g.world_to_grid(point);
+  // Per axis the two cell centres around the point and the weight of the upper one. Centres sit
+  // at half-integers; clamping to the outermost centres holds the edge values in the outer halves.
+  Index<D> lo{};
+  Index<D> hi{};
+  Vec<D> t{};
+  for (int axis = 0; axis < D; ++axis) {
+    const int n = g.extent(axis);
+    const double s = std::clamp(q[axis] - 0.5, 0.0, static_cast<double>(n - 1));
+    lo[axis] = std::min(static_cast<int>(s), std::max(n - 2, 0));
+    hi[axis] = std::min(lo[axis] + 1, n - 1);
+    t[axis] = s - lo[axis];
+  }
+  // The 2^D corners, bit a of the slot choosing hi along axis a; then interpolate along x (pairs
+  // of slots), then y, then z: in 2D exactly south/north along x, then between them along y.
+  constexpr int kCorners = 1 << D;
+  std::array<Vec<D>, kCorners> v{};
+  for (int corner = 0; corner < kCorners; ++corner) {
+    Index<D> c{};
+    for (int axis = 0; axis < D; ++axis) c[axis] = (corner >> axis) & 1 ? hi[axis] : lo[axis];
+    v[static_cast<std::size_t>(corner)] = drift[c];
+  }
+  for (int axis = 0, left = kCorners; axis < D; ++axis) {
+    left /= 2;
+    for (int m = 0; m < left; ++m) {
+      const auto a = static_cast<std::size_t>(2 * m);
+      v[static_cast<std::size_t>(m)] = (1.0 - t[axis]) * v[a] + t[axis] * v[a + 1];
+    }
+  }
+  return v[0];
 }
 
-DriftField uniform_drift(const GridGeometry& geometry, Vec2 velocity) {
-  return DriftField(geometry, velocity);
+template <int D>
+BasicDriftField<D> uniform_drift(const Geometry<D>& geometry,
+                                 const std::type_identity_t<Vec<D>>& velocity) {
+  return BasicDriftField<D>(geometry, velocity);
 }
 
-DriftField vortex_drift(const GridGeometry& g, Rotation rotation, double strength) {
-  const Vec2 centre = 0.5 * (g.lower_corner() + g.upper_corner());
+template <int D>
+BasicDriftField<D> vortex_drift(const Geometry<D>& g, Rotation rotation, double strength) {
+  const Vec<D> centre = 0.5 * (g.lower_corner() + g.upper_corner());
   const double radius = 0.5 * std::min(g.nx, g.ny) * g.resolution;
   const double omega = (rotation == Rotation::kCounterClockwise ? 1.0 : -1.0) * strength / radius;
-  DriftField d(g);
-  for (int j = 0; j < g.ny; ++j) {
-    for (int i = 0; i < g.nx; ++i) {
-      const Vec2 r = g.cell_center({i, j}) - centre;
-      d(i, j) = {-omega * r.y, omega * r.x};
-    }
+  BasicDriftField<D> d(g);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const Vec<D> r = g.cell_center(g.cell_of_index(k)) - centre;
+    Vec<D> psi{};  // z stays 0: the rotation is about the vertical axis
+    psi.x = -omega * r.y;
+    psi.y = omega * r.x;
+    d.storage()[k] = psi;
   }
   return d;
 }
 
-double default_correlation_length(const GridGeometry& g) {
+template <int D>
+double default_correlation_length(const Geometry<D>& g) {
   return 0.1 * std::min(g.nx, g.ny) * g.resolution;
 }
 
-std::vector<double> gaussian_smooth(std::span<const double> values, int nx, int ny,
+template <int D>
+std::vector<double> gaussian_smooth(std::span<const double> values, const Geometry<D>& g,
                                     double sigma_cells) {
   std::vector<double> out(values.begin(), values.end());
-  if (!(sigma_cells > 0.0) || nx <= 0 || ny <= 0) return out;
+  bool empty = false;
+  for (int axis = 0; axis < D; ++axis) empty = empty || g.extent(axis) <= 0;
+  if (!(sigma_cells > 0.0) || empty) return out;
   const std::vector<double> w = gaussian_kernel(sigma_cells);
   const int radius = static_cast<int>(w.size() / 2);
   std::vector<double> tmp(out.size());
-  auto at = [nx](int i, int j) { return static_cast<std::size_t>(j) * nx + i; };
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
+  // One 1D convolution per axis (separable), mirrored at both ends of every line.
+  for (int axis = 0; axis < D; ++axis) {
+    const int n = g.extent(axis);
+    const std::size_t stride = g.stride(axis);
+    for (std::size_t c = 0; c < out.size(); ++c) {
+      const int at = g.cell_of_index(c)[axis];
+      const std::size_t line = c - static_cast<std::size_t>(at) * stride;
       double s = 0.0;
       for (int t = -radius; t <= radius; ++t) {
-        s += w[static_cast<std::size_t>(t + radius)] * out[at(mirror(i + t, nx), j)];
+        s += w[static_cast<std::size_t>(t + radius)] *
+             out[line + static_cast<std::size_t>(mirror(at + t, n)) * stride];
       }
-      tmp[at(i, j)] = s;
+      tmp[c] = s;
     }
-  }
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      double s = 0.0;
-      for (int t = -radius; t <= radius; ++t) {
-        s += w[static_cast<std::size_t>(t + radius)] * tmp[at(i, mirror(j + t, ny))];
-      }
-      out[at(i, j)] = s;
-    }
+    out.swap(tmp);
   }
   return out;
 }
 
-DriftField random_drift(const GridGeometry& g, std::uint64_t seed, double correlation_m) {
+std::vector<double> gaussian_smooth(std::span<const double> values, int nx, int ny,
+                                    double sigma_cells) {
+  GridGeometry g;
+  g.nx = nx;
+  g.ny = ny;
+  return gaussian_smooth(values, g, sigma_cells);
+}
+
+template <int D>
+BasicDriftField<D> random_drift(const Geometry<D>& g, std::uint64_t seed, double correlation_m) {
   const double length = correlation_m > 0.0 ? correlation_m : default_correlation_length(g);
   NormalSource normal(seed);
-  std::vector<double> u(g.cell_count());
-  std::vector<double> v(g.cell_count());
-  for (std::size_t k = 0; k < u.size(); ++k) {
-    u[k] = normal.next();
-    v[k] = normal.next();
+  // One array per component; the draws go cell by cell, x then y (then z): a map's field is the
+  // one it always was.
+  std::array<std::vector<double>, D> component;
+  for (std::vector<double>& c : component) c.resize(g.cell_count());
+  for (std::size_t k = 0; k < g.cell_count(); ++k) {
+    for (std::vector<double>& c : component) c[k] = normal.next();
   }
   // White noise convolved with a Gaussian of deviation sigma has correlation exp(-r^2/(4 sigma^2)).
   const double sigma_cells = 0.5 * length / g.resolution;
-  u = gaussian_smooth(u, g.nx, g.ny, sigma_cells);
-  v = gaussian_smooth(v, g.nx, g.ny, sigma_cells);
-  DriftField d(g);
-  double largest = 0.0;
-  for (std::size_t k = 0; k < u.size(); ++k) largest = std::max(largest, std::hypot(u[k], v[k]));
+  for (std::vector<double>& c : component) c = gaussian_smooth(c, g, sigma_cells);
+  BasicDriftField<D> d(g);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    for (int axis = 0; axis < D; ++axis) d.storage()[k][axis] = component[axis][k];
+  }
+  const double largest = max_speed(d);
   const double scale = largest > 0.0 ? 1.0 / largest : 0.0;
-  for (std::size_t k = 0; k < u.size(); ++k) d.storage()[k] = {scale * u[k], scale * v[k]};
+  for (Vec<D>& v : d.storage()) v = scale * v;
   return d;
 }
+
+#define GHPF_INSTANTIATE_DRIFT_FIELD(D)                                                        \
+  template void validate_drift<D>(const BasicDriftField<D>&, std::string_view);                \
+  template double max_speed<D>(const BasicDriftField<D>&);                                     \
+  template Vec<D> drift_at<D>(const BasicDriftField<D>&, const Vec<D>&);                       \
+  template BasicDriftField<D> uniform_drift<D>(const Geometry<D>&, const Vec<D>&);             \
+  template BasicDriftField<D> vortex_drift<D>(const Geometry<D>&, Rotation, double);           \
+  template double default_correlation_length<D>(const Geometry<D>&);                           \
+  template std::vector<double> gaussian_smooth<D>(std::span<const double>, const Geometry<D>&, \
+                                                  double);                                     \
+  template BasicDriftField<D> random_drift<D>(const Geometry<D>&, std::uint64_t, double);
+GHPF_INSTANTIATE_DRIFT_FIELD(2)
+GHPF_INSTANTIATE_DRIFT_FIELD(3)
+#undef GHPF_INSTANTIATE_DRIFT_FIELD
 
 }  // namespace ghpf

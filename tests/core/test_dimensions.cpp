@@ -19,21 +19,17 @@
 #include "ghpf/potential/potential.hpp"
 #include "ghpf/potential/setting_potential.hpp"
 
+#include "dimensions.hpp"
 #include "guarantees.hpp"
 
 namespace ghpf {
 namespace {
 
+using testing::BothDimensions;
+using testing::corner;
+using testing::cube;
 using testing::expect_reaches_goal_from_everywhere;
-
-template <int D>
-Geometry<D> cube(int n, double resolution = 1.0) {
-  Geometry<D> g{};
-  g.nx = g.ny = n;
-  if constexpr (D == 3) g.nz = n;
-  g.resolution = resolution;
-  return g;
-}
+using testing::point;
 
 // A random obstacle grid: P = 0 with probability `fraction`, graded P in [0.2, 1] elsewhere,
 // with the two corner cells kept free.
@@ -46,24 +42,8 @@ Fitness<D> obstacle_grid(int n, std::uint32_t seed, double fraction) {
   return p;
 }
 
-template <int D>
-Index<D> corner(int value) {
-  Index<D> c{};
-  for (int axis = 0; axis < D; ++axis) c[axis] = value;
-  return c;
-}
-
-template <int D>
-Vec<D> point(double value) {
-  Vec<D> p{};
-  for (int axis = 0; axis < D; ++axis) p[axis] = value;
-  return p;
-}
-
 template <class T>
 class Dimensions : public ::testing::Test {};
-using BothDimensions =
-    ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(Dimensions, BothDimensions);
 
 TYPED_TEST(Dimensions, ReachesGoalFromEveryAdmissibleCellOfRandomGrids) {

@@ -5,52 +5,77 @@
 #include <cstdint>
 #include <span>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "ghpf/grid/grid.hpp"
 
 namespace ghpf {
 
-/// Psi(x): the drift (current, wind) per cell in m/s, x east, y north, at the cell centres.
-using DriftField = Field<Vec2>;
+/// Psi(x): the drift (current, wind) per cell in m/s, x east, y north (z up in a volume), at the
+/// cell centres: one template for maps and volumes, as Field itself.
+template <int D>
+using BasicDriftField = Field<Vec<D>, D>;
+using DriftField = BasicDriftField<2>;
+using VolumeDriftField = BasicDriftField<3>;
 
-/// Throws Error(kInvalidMap) naming the first cell whose drift is NaN or infinite.
-void validate_drift(const DriftField& drift, std::string_view source = "drift");
+/// Throws Error(kInvalidMap) naming the first cell (voxel) whose drift is NaN or infinite.
+template <int D>
+void validate_drift(const BasicDriftField<D>& drift, std::string_view source = "drift");
 
 /// Largest |Psi| over the field, m/s (0 for an empty field).
-double max_speed(const DriftField& drift);
+template <int D>
+double max_speed(const BasicDriftField<D>& drift);
 
-/// Psi at a world point (metres): bilinear between cell centres, the edge values held constant
-/// in the outer half cells. Outside the map: the nearest edge value.
-Vec2 drift_at(const DriftField& drift, Vec2 point);
+/// Psi at a world point (metres): bilinear (trilinear in a volume) between cell centres, the edge
+/// values held constant in the outer half cells. Outside the grid: the nearest edge value.
+template <int D>
+Vec<D> drift_at(const BasicDriftField<D>& drift, const std::type_identity_t<Vec<D>>& point);
 
 // ---- generators (docs/drift.md) ---------------------------------------------------------------
 
-/// The same velocity everywhere (`uniform:U,V`).
-DriftField uniform_drift(const GridGeometry& geometry, Vec2 velocity);
+/// The same velocity everywhere (`uniform:U,V`, `uniform:U,V,W` in a volume).
+template <int D>
+BasicDriftField<D> uniform_drift(const Geometry<D>& geometry,
+                                 const std::type_identity_t<Vec<D>>& velocity);
 
 enum class Rotation { kCounterClockwise, kClockwise };
 
 /// Solid-body rotation about the map centre c (`vortex:ccw[:S]`, `vortex:cw[:S]`, Fig. 20):
 /// Psi(x) = (S / R) * (-(y - c_y), x - c_x) for ccw (the negative for cw), R half the shorter map
-/// side, so |Psi| = S m/s on the inscribed circle, 0 at the centre.
-DriftField vortex_drift(const GridGeometry& geometry, Rotation rotation, double strength = 1.0);
+/// side, so |Psi| = S m/s on the inscribed circle, 0 at the centre. In a volume: the same
+/// rotation about the vertical axis through the volume's centre (ccw seen from above), z
+/// component 0, R half the shorter horizontal side: every layer turns like the map.
+template <int D>
+BasicDriftField<D> vortex_drift(const Geometry<D>& geometry, Rotation rotation,
+                                double strength = 1.0);
 
 /// Smoothed noise (`random:SEED[:L]`, Fig. 21, 24): independent standard normal components per
-/// cell (mt19937_64 seeded with `seed`, Box-Muller), convolved with a Gaussian of standard
-/// deviation L / 2 (so the correlation between points r apart is exp(-r^2 / L^2)), then scaled
-/// so that the largest |Psi| is 1 m/s. `correlation_m` <= 0 takes default_correlation_length.
-DriftField random_drift(const GridGeometry& geometry, std::uint64_t seed, double correlation_m);
+/// cell (mt19937_64 seeded with `seed`, Box-Muller; drawn cell by cell, x then y (then z)),
+/// convolved with a Gaussian of standard deviation L / 2 along every axis (so the correlation
+/// between points r apart is exp(-r^2 / L^2)), then scaled so that the largest |Psi| is 1 m/s.
+/// `correlation_m` <= 0 takes default_correlation_length.
+template <int D>
+BasicDriftField<D> random_drift(const Geometry<D>& geometry, std::uint64_t seed,
+                                double correlation_m);
 
-/// A tenth of the shorter map side, metres: a few eddies across the map, as in Fig. 21.
-double default_correlation_length(const GridGeometry& geometry);
+/// A tenth of the shorter map side, metres: a few eddies across the map, as in Fig. 21. In a
+/// volume, of the shorter horizontal side (as the vortex's R): the eddies of a layer.
+template <int D>
+double default_correlation_length(const Geometry<D>& geometry);
 
 /// Separable Gaussian convolution of an nx x ny row-major array, standard deviation
 /// `sigma_cells`, kernel truncated at 3 sigma and normalised, mirrored at the edges.
 std::vector<double> gaussian_smooth(std::span<const double> values, int nx, int ny,
                                     double sigma_cells);
+/// The same along every axis of a grid's C-order array (x first, then y, then z).
+template <int D>
+std::vector<double> gaussian_smooth(std::span<const double> values, const Geometry<D>& geometry,
+                                    double sigma_cells);
 
 // ---- resampling a gridded source onto the map ---------------------------------------------------
+// Maps only: the gridded sources (NetCDF, CSV, a coarse .npy) are horizontal fields of (east,
+// north); a volume takes its drift on its own voxels (io::load_drift, docs/drift.md "In 3D").
 
 /// A vector field sampled on a rectilinear (tensor-product) set of points, e.g. a NetCDF or CSV
 /// grid. Axes strictly increasing; `x_period` > 0 means x wraps with that period (longitude).

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "ghpf/grid/grid.hpp"
@@ -11,20 +12,30 @@
 
 namespace ghpf {
 
-/// One path segment against the drift at its midpoint (Psi by drift_at).
-struct DriftSample {
-  double s = 0.0;            ///< arc length at the segment midpoint, metres
-  Vec2 position{};           ///< the midpoint, metres
-  double heading = 0.0;      ///< atan2 of the segment, radians
-  double drift_angle = 0.0;  ///< atan2 of Psi, radians; NaN where |Psi| = 0
-  double difference = 0.0;   ///< heading - drift angle wrapped to (-pi, pi]; NaN where |Psi| = 0
+/// One path segment against the drift at its midpoint (Psi by drift_at), on a map or in a volume.
+template <int D>
+struct BasicDriftSample {
+  double s = 0.0;     ///< arc length at the segment midpoint, metres
+  Vec<D> position{};  ///< the midpoint, metres
+  /// atan2 of the segment, radians (in a volume: of its horizontal part, the compass heading).
+  double heading = 0.0;
+  /// atan2 of Psi, radians (in a volume: of its horizontal part); NaN where |Psi| = 0.
+  double drift_angle = 0.0;
+  /// Theta of eq. (14): on a map heading - drift angle wrapped to (-pi, pi]; in a volume the
+  /// angle between the segment and Psi in [0, pi] (a sign needs a plane). NaN where |Psi| = 0.
+  double difference = 0.0;
   double drift_speed = 0.0;  ///< |Psi|, m/s
-  Vec2 drift{};              ///< Psi, m/s
+  Vec<D> drift{};            ///< Psi, m/s
   double length = 0.0;       ///< of the segment, metres
+  Vec<D> direction{};        ///< the segment's unit direction
 };
+using DriftSample = BasicDriftSample<2>;
+using VolumeDriftSample = BasicDriftSample<3>;
 
 /// The differential of Fig. 22/25 along the path, one sample per segment of positive length.
-std::vector<DriftSample> drift_profile(const DriftField& drift, std::span<const Vec2> path);
+template <int D>
+std::vector<BasicDriftSample<D>> drift_profile(const BasicDriftField<D>& drift,
+                                               std::span<const std::type_identity_t<Vec<D>>> path);
 
 struct DriftPathMetrics {
   /// Length fraction of the path with |heading - drift angle| < pi/2: the energy-harvesting zone
@@ -38,7 +49,9 @@ struct DriftPathMetrics {
   double length = 0.0;               ///< metres
 };
 
+/// The same measures in a volume, with Theta the angle in space (BasicDriftSample::difference).
 DriftPathMetrics evaluate_drift(std::span<const DriftSample> profile);
+DriftPathMetrics evaluate_drift(std::span<const VolumeDriftSample> profile);
 
 /// A vehicle that moves at a constant own speed through the medium (water, air) and steers so
 /// that its ground track follows the path (docs/drift.md). Power is drag * speed^3.
@@ -58,10 +71,13 @@ struct TraverseCost {
 };
 
 /// Ground speed along unit direction t in current c for own speed s: the positive root of
-/// |g t - c| = s, g = t.c + sqrt(s^2 - |c x t|^2); NaN where no heading holds the track.
-double ground_speed(Vec2 t, Vec2 c, double s);
+/// |g t - c| = s, g = t.c + sqrt(s^2 - |c x t|^2); NaN where no heading holds the track. The
+/// same in 3D (|c x t|^2 = |c|^2 - (t.c)^2 for a unit t).
+template <int D>
+double ground_speed(const Vec<D>& t, const std::type_identity_t<Vec<D>>& c, double s);
 
 /// Time and energy over the profile's segments, each at the current of its midpoint.
 TraverseCost traverse(std::span<const DriftSample> profile, const VehicleModel& vehicle);
+TraverseCost traverse(std::span<const VolumeDriftSample> profile, const VehicleModel& vehicle);
 
 }  // namespace ghpf

@@ -49,21 +49,34 @@ void check_options(const DriftOptions& o) {
   }
 }
 
-void check_grid(const FitnessMap& p, const DriftField& drift) {
-  const GridGeometry& a = p.geometry();
-  const GridGeometry& b = drift.geometry();
-  if (a.nx != b.nx || a.ny != b.ny || drift.size() != p.size()) {
-    throw Error(ErrorCode::kUsage, "drift: the drift grid " + std::to_string(b.nx) + " x " +
-                                       std::to_string(b.ny) + " does not match the map grid " +
-                                       std::to_string(a.nx) + " x " + std::to_string(a.ny));
+template <int D>
+std::string extents_text(const Geometry<D>& g) {
+  std::string text;
+  for (int axis = 0; axis < D; ++axis) {
+    text += (axis > 0 ? " x " : "") + std::to_string(g.extent(axis));
+  }
+  return text;
+}
+
+template <int D>
+void check_grid(const Fitness<D>& p, const BasicDriftField<D>& drift) {
+  const Geometry<D>& a = p.geometry();
+  const Geometry<D>& b = drift.geometry();
+  bool same = drift.size() == p.size();
+  for (int axis = 0; axis < D; ++axis) same = same && a.extent(axis) == b.extent(axis);
+  if (!same) {
+    throw Error(ErrorCode::kUsage, "drift: the drift grid " + extents_text(b) +
+                                       " does not match the " + kGridWord<D> + " grid " +
+                                       extents_text(a));
   }
   validate_drift(drift);
 }
 
 // P_map * utility, the floor of the inner solves applied as solve_potential would: obstacles
 // (P_map = 0) stay at 0, the set O of eq. (17).
-FitnessMap effective_fitness(const FitnessMap& p, const Field<double>& utility, double floor) {
-  FitnessMap out(p.geometry());
+template <int D>
+Fitness<D> effective_fitness(const Fitness<D>& p, const Field<double, D>& utility, double floor) {
+  Fitness<D> out(p.geometry());
   for (std::size_t c = 0; c < p.size(); ++c) {
     out.storage()[c] = std::max(p.storage()[c] * utility.storage()[c], floor);
   }
@@ -79,8 +92,9 @@ double relative_residual(const AssembledSystem& sys, std::span<const double> x,
 }
 
 // The iterate as a Potential, for PolicyField: V = 1 off the admissible set, as solve_potential.
+template <int D>
 void store_iterate(const std::vector<double>& x, const std::vector<std::uint8_t>& unknown,
-                   Potential& target) {
+                   BasicPotential<D>& target) {
   for (std::size_t c = 0; c < x.size(); ++c) {
     if (unknown[c]) target.v.storage()[c] = x[c];
   }
@@ -100,7 +114,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-double drift_utility(Vec2 u, Vec2 psi, double u_eps, double psi_eps, double min_utility) {
+template <int D>
+double drift_utility(const Vec<D>& u, const std::type_identity_t<Vec<D>>& psi, double u_eps,
+                     double psi_eps, double min_utility) {
   const double denominator =
       std::sqrt(dot(u, u) + u_eps * u_eps) * std::sqrt(dot(psi, psi) + psi_eps * psi_eps);
   // Both zero (no eps): no direction at all, the neutral cos Theta = 0.
@@ -109,9 +125,10 @@ double drift_utility(Vec2 u, Vec2 psi, double u_eps, double psi_eps, double min_
   return min_utility + (1.0 - min_utility) * 0.5 * (1.0 + cos_theta);
 }
 
-Field<double> drift_utility_field(const Potential& potential, const DriftField& drift,
-                                  double min_utility) {
-  const Field<Vec2> u = PolicyField(potential).at_cell_centres();
+template <int D>
+Field<double, D> drift_utility_field(const BasicPotential<D>& potential,
+                                     const BasicDriftField<D>& drift, double min_utility) {
+  const Field<Vec<D>, D> u = Policy<D>(potential).at_cell_centres();
   const auto& state = potential.state.storage();
   double sum = 0.0;
   std::size_t count = 0;
@@ -122,7 +139,7 @@ Field<double> drift_utility_field(const Potential& potential, const DriftField& 
   }
   const double u_eps = count > 0 ? kRelativeEps * sum / static_cast<double>(count) : 0.0;
   const double psi_eps = kRelativeEps * max_speed(drift);
-  Field<double> utility(potential.v.geometry(), 0.0);
+  Field<double, D> utility(potential.v.geometry(), 0.0);
   for (std::size_t c = 0; c < u.size(); ++c) {
     if (!is_admissible(state[c])) continue;
     utility.storage()[c] =
@@ -131,28 +148,34 @@ Field<double> drift_utility_field(const Potential& potential, const DriftField& 
   return utility;
 }
 
-DriftPotential solve_drift_potential(const FitnessMap& p, CellIndex start, CellIndex goal,
-                                     const DriftField& drift, const DriftOptions& options,
-                                     const SolveControl& control, const DriftProgress& on_iterate) {
+template <int D>
+BasicDriftPotential<D> solve_drift_potential(
+    const Fitness<D>& p, std::type_identity_t<Index<D>> start, std::type_identity_t<Index<D>> goal,
+    const BasicDriftField<D>& drift, const DriftOptions& options, const SolveControl& control,
+    const DriftProgress& on_iterate) {
   check_options(options);
   check_grid(p, drift);
-  DriftPotential out;
+  BasicDriftPotential<D> out;
   out.blind = solve_potential(p, start, goal, options.potential, control);
   DriftReport& report = out.report;
   report.linear_solves = 1;
   report.linear_iterations = out.blind.report.iterations;
 
   // The connectivity, hence the unknowns, never changes: utility > 0 wherever P_map > 0.
-  Potential current = out.blind;
+  BasicPotential<D> current = out.blind;
   std::unique_ptr<LinearSolver> solver = make_solver(options.potential.solver);
   SolverParams inner = options.potential.solver_params;
   std::vector<double> x = current.v.storage();
   std::vector<double> y;
   std::vector<double> scratch(x.size());
   double omega = options.damping;
-  // The mask of unknowns is fixed by the connectivity, which never changes (see above).
-  const std::vector<std::uint8_t> unknown =
-      assemble_system(current.faces, current.state).system.unknown;
+  // The mask of unknowns (the active cells, as assemble_system marks them) is fixed by the
+  // connectivity, which never changes (see above). Read off the roles: a volume's blind field
+  // keeps no faces to assemble from.
+  std::vector<std::uint8_t> unknown(x.size());
+  for (std::size_t c = 0; c < x.size(); ++c) {
+    unknown[c] = current.state.storage()[c] == CellState::kActive;
+  }
   detail::AndersonMixing mixing(static_cast<std::size_t>(options.anderson_depth), unknown);
   double previous_residual = std::numeric_limits<double>::infinity();
 
@@ -214,20 +237,25 @@ DriftPotential solve_drift_potential(const FitnessMap& p, CellIndex start, CellI
   return out;
 }
 
-DriftPlanResult plan_with_drift(const FitnessMap& p, Vec2 start, Vec2 goal, const DriftField& drift,
-                                const DriftOptions& options, const TraceOptions& trace,
-                                const SolveControl& control, const DriftProgress& on_iterate) {
+template <int D>
+BasicDriftPlanResult<D> plan_with_drift(const Fitness<D>& p,
+                                        const std::type_identity_t<Vec<D>>& start,
+                                        const std::type_identity_t<Vec<D>>& goal,
+                                        const BasicDriftField<D>& drift,
+                                        const DriftOptions& options, const TraceOptions& trace,
+                                        const SolveControl& control,
+                                        const DriftProgress& on_iterate) {
   const auto t0 = std::chrono::steady_clock::now();
-  const CellIndex start_cell = locate(p.geometry(), start, "start");
-  const CellIndex goal_cell = locate(p.geometry(), goal, "goal");
-  DriftPotential solved =
+  const Index<D> start_cell = locate(p.geometry(), start, "start");
+  const Index<D> goal_cell = locate(p.geometry(), goal, "goal");
+  BasicDriftPotential<D> solved =
       solve_drift_potential(p, start_cell, goal_cell, drift, options, control, on_iterate);
   const double solve_seconds = seconds_since(t0);
-  DriftPlanResult r;
-  auto trace_one = [&](Potential&& potential, PlanResult& into) {
+  BasicDriftPlanResult<D> r;
+  auto trace_one = [&](BasicPotential<D>&& potential, BasicPlanResult<D>& into) {
     const auto t1 = std::chrono::steady_clock::now();
     into.potential = std::move(potential);
-    const PolicyField policy(into.potential);
+    const Policy<D> policy(into.potential);
     into.path = trace_path(into.potential, policy, start, goal, trace);
     into.metrics = evaluate_path(p, into.path.points);
     into.times.trace = seconds_since(t1);
@@ -243,5 +271,20 @@ DriftPlanResult plan_with_drift(const FitnessMap& p, Vec2 start, Vec2 goal, cons
   r.report = std::move(solved.report);
   return r;
 }
+
+// The two dimensions ghpf plans in; one list, so that 2D and 3D cannot drift apart.
+#define GHPF_INSTANTIATE_DRIFT_PLANNER(D)                                                    \
+  template double drift_utility<D>(const Vec<D>&, const Vec<D>&, double, double, double);    \
+  template Field<double, D> drift_utility_field<D>(const BasicPotential<D>&,                 \
+                                                   const BasicDriftField<D>&, double);       \
+  template BasicDriftPotential<D> solve_drift_potential<D>(                                  \
+      const Fitness<D>&, Index<D>, Index<D>, const BasicDriftField<D>&, const DriftOptions&, \
+      const SolveControl&, const DriftProgress&);                                            \
+  template BasicDriftPlanResult<D> plan_with_drift<D>(                                       \
+      const Fitness<D>&, const Vec<D>&, const Vec<D>&, const BasicDriftField<D>&,            \
+      const DriftOptions&, const TraceOptions&, const SolveControl&, const DriftProgress&);
+GHPF_INSTANTIATE_DRIFT_PLANNER(2)
+GHPF_INSTANTIATE_DRIFT_PLANNER(3)
+#undef GHPF_INSTANTIATE_DRIFT_PLANNER
 
 }  // namespace ghpf

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// The drift-sensitive GHPF, eq. (15)-(17): P depends on the angle between -grad V and Psi.
+// The drift-sensitive GHPF, eq. (15)-(17): P depends on the angle between -grad V and Psi, on
+// a map or in a volume.
 #pragma once
 
 #include <functional>
+#include <type_traits>
 #include <vector>
 
 #include "ghpf/grid/grid.hpp"
@@ -51,24 +53,32 @@ struct DriftReport {
   std::vector<DriftIterate> history;
 };
 
-struct DriftPotential {
-  Potential potential;    ///< the drift-aware V; faces are those of the last P
-  Potential blind;        ///< the plain GHPF on the same map (the start of the iteration)
-  Field<double> utility;  ///< the drift utility (eq. 15, floored) of the returned V, [0, 1]
+/// The drift solve on a map (DriftPotential) or a volume (VolumeDriftPotential).
+template <int D>
+struct BasicDriftPotential {
+  BasicPotential<D> potential;  ///< the drift-aware V; faces are those of the last P (volumes too)
+  BasicPotential<D> blind;      ///< the plain GHPF on the same grid (the start of the iteration)
+  Field<double, D> utility;     ///< the drift utility (eq. 15, floored) of the returned V, [0, 1]
   DriftReport report;
 };
+using DriftPotential = BasicDriftPotential<2>;
+using VolumeDriftPotential = BasicDriftPotential<3>;
 
 /// Eq. (15) with K = 1 and its degenerate cases made explicit: cos Theta between u = -grad V and
 /// Psi, computed as u.Psi / (sqrt(|u|^2 + u_eps^2) sqrt(|Psi|^2 + psi_eps^2)), so that
 /// cos Theta -> 0 (the neutral value of a cross current) where |u| << u_eps (flat V) or
-/// |Psi| << psi_eps (no drift); then mapped onto [min_utility, 1].
-double drift_utility(Vec2 u, Vec2 psi, double u_eps, double psi_eps, double min_utility);
+/// |Psi| << psi_eps (no drift); then mapped onto [min_utility, 1]. Theta is the angle between
+/// the two vectors in the plane or in space alike.
+template <int D>
+double drift_utility(const Vec<D>& u, const std::type_identity_t<Vec<D>>& psi, double u_eps,
+                     double psi_eps, double min_utility);
 
 /// The utility of every admissible cell for the field `potential` (u at the cell centres);
 /// u_eps = 1e-3 x mean |u| over the admissible cells, psi_eps = 1e-3 x max |Psi|. Forbidden and
 /// excluded cells get 0.
-Field<double> drift_utility_field(const Potential& potential, const DriftField& drift,
-                                  double min_utility);
+template <int D>
+Field<double, D> drift_utility_field(const BasicPotential<D>& potential,
+                                     const BasicDriftField<D>& drift, double min_utility);
 
 /// Called after each outer iteration; the library never prints.
 using DriftProgress = std::function<void(const DriftIterate&)>;
@@ -79,22 +89,30 @@ using DriftProgress = std::function<void(const DriftIterate&)>;
 /// anderson_depth steps. When the residual grows the history is dropped and omega halves; while
 /// it falls omega grows back (x1.5, up to 1). Throws what solve_potential throws, Error(kUsage) for
 /// bad options or a drift on another grid, and Error(kNotConverged) after max_outer iterations.
-DriftPotential solve_drift_potential(const FitnessMap& p, CellIndex start, CellIndex goal,
-                                     const DriftField& drift, const DriftOptions& options = {},
-                                     const SolveControl& control = {},
-                                     const DriftProgress& on_iterate = {});
+/// The same equation and iteration on a volume (7-point operator, 3D gradient and drift).
+template <int D>
+BasicDriftPotential<D> solve_drift_potential(
+    const Fitness<D>& p, std::type_identity_t<Index<D>> start, std::type_identity_t<Index<D>> goal,
+    const BasicDriftField<D>& drift, const DriftOptions& options = {},
+    const SolveControl& control = {}, const DriftProgress& on_iterate = {});
 
-struct DriftPlanResult {
-  PlanResult aware;  ///< plan on the drift-aware field
-  PlanResult blind;  ///< plan on the plain GHPF, for comparison
-  Field<double> utility;
+template <int D>
+struct BasicDriftPlanResult {
+  BasicPlanResult<D> aware;  ///< plan on the drift-aware field
+  BasicPlanResult<D> blind;  ///< plan on the plain GHPF, for comparison
+  Field<double, D> utility;
   DriftReport report;
 };
+using DriftPlanResult = BasicDriftPlanResult<2>;
+using VolumeDriftPlanResult = BasicDriftPlanResult<3>;
 
-/// plan() with drift: solve eq. (17), trace eq. (7) on it and on the drift-blind field.
-DriftPlanResult plan_with_drift(const FitnessMap& p, Vec2 start, Vec2 goal, const DriftField& drift,
-                                const DriftOptions& options = {}, const TraceOptions& trace = {},
-                                const SolveControl& control = {},
-                                const DriftProgress& on_iterate = {});
+/// plan() with drift: solve eq. (17), trace eq. (7) on it and on the drift-blind field. Start and
+/// goal in world metres; a map or a volume.
+template <int D>
+BasicDriftPlanResult<D> plan_with_drift(
+    const Fitness<D>& p, const std::type_identity_t<Vec<D>>& start,
+    const std::type_identity_t<Vec<D>>& goal, const BasicDriftField<D>& drift,
+    const DriftOptions& options = {}, const TraceOptions& trace = {},
+    const SolveControl& control = {}, const DriftProgress& on_iterate = {});
 
 }  // namespace ghpf

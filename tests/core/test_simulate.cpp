@@ -1,44 +1,59 @@
 // SPDX-License-Identifier: Apache-2.0
-// The policy agent against path replay under kicks and drift (section II, property 4; Fig. 9).
+// The policy agent against path replay under kicks and drift (section II, property 4; Fig. 9),
+// on maps and in volumes.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
+#include "dimensions.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "ghpf/plan/simulate.hpp"
 #include "problems.hpp"
+#include "volumes.hpp"
 
 namespace ghpf {
 namespace {
 
+using testing::at;
+using testing::BothDimensions;
+
+template <class T>
+class SimulateDims : public ::testing::Test {};
+TYPED_TEST_SUITE(SimulateDims, BothDimensions);
+
+template <int D>
 struct Problem {
-  FitnessMap p;
-  Vec2 start, goal;
-  PlanResult plan;
+  Fitness<D> p;
+  Vec<D> start, goal;
+  BasicPlanResult<D> plan;
 };
 
-Problem make_problem(FitnessMap p, Vec2 start, Vec2 goal, double floor = 0.0) {
+template <int D>
+Problem<D> make_problem(Fitness<D> p, const Vec<D>& start, const Vec<D>& goal, double floor = 0.0) {
   PlanOptions o;
   o.potential.floor = floor;
-  PlanResult r = plan(p, start, goal, o);
+  BasicPlanResult<D> r = plan(p, start, goal, o);
   return {std::move(p), start, goal, std::move(r)};
 }
 
 // replays[0] tracks the GHPF path, replays[1] replays its motion open-loop.
-SimulationResult run(const Problem& pr, const SimulateOptions& o) {
-  const std::vector<ReplayPath> replays{{"track", pr.plan.path.points, ReplayMode::kTrack},
-                                        {"open-loop", pr.plan.path.points, ReplayMode::kOpenLoop}};
+template <int D>
+BasicSimulationResult<D> run(const Problem<D>& pr, const BasicSimulateOptions<D>& o) {
+  const std::vector<BasicReplayPath<D>> replays{
+      {"track", pr.plan.path.points, ReplayMode::kTrack},
+      {"open-loop", pr.plan.path.points, ReplayMode::kOpenLoop}};
   return simulate(pr.p, pr.plan.potential, pr.start, pr.goal, pr.plan.path.points, replays, o);
 }
 
 // Distance from x to a polyline.
-double distance_to(const std::vector<Vec2>& line, Vec2 x) {
+template <int D>
+double distance_to(const std::vector<Vec<D>>& line, const Vec<D>& x) {
   double best = norm(x - line.front());
   for (std::size_t k = 1; k < line.size(); ++k) {
-    const Vec2 a = line[k - 1];
-    const Vec2 d = line[k] - a;
+    const Vec<D> a = line[k - 1];
+    const Vec<D> d = line[k] - a;
     const double dd = dot(d, d);
     const double f = dd > 0.0 ? std::clamp(dot(x - a, d) / dd, 0.0, 1.0) : 0.0;
     best = std::min(best, norm(x - (a + f * d)));
@@ -46,31 +61,52 @@ double distance_to(const std::vector<Vec2>& line, Vec2 x) {
   return best;
 }
 
-// A wall across the map with one gap of `gap` cells, off the straight line from start to goal.
-FitnessMap narrow_passage(int gap) {
-  FitnessMap p = testing::uniform_map(60, 40, 1.0);
-  for (int j = 0; j < 40; ++j) {
-    if (j >= 26 && j < 26 + gap) continue;
-    p(30, j) = p(31, j) = 0.0;
+// An open map of nx x ny cells, or a volume of nx x ny x nz voxels.
+template <int D>
+Fitness<D> open_grid(int nx, int ny, int nz) {
+  if constexpr (D == 2) {
+    return testing::uniform_map(nx, ny);
+  } else {
+    return testing::uniform_volume(nx, ny, nz);
+  }
+}
+
+// A wall across the grid with one gap of `gap` cells, off the straight line from start to goal:
+// a slot in a map's wall, a gap x gap hole through a volume's (5 voxels tall).
+template <int D>
+Fitness<D> narrow_passage(int gap) {
+  Fitness<D> p = open_grid<D>(60, 40, 5);
+  for (std::size_t c = 0; c < p.size(); ++c) {
+    const Index<D> v = p.geometry().cell_of_index(c);
+    if (v.i != 30 && v.i != 31) continue;
+    bool in_gap = v.j >= 26 && v.j < 26 + gap;
+    if constexpr (D == 3) in_gap = in_gap && v.k >= 1 && v.k < 1 + gap;
+    if (!in_gap) p.storage()[c] = 0.0;
   }
   return p;
 }
 
-TEST(Simulate, NoDisturbanceFollowsTheTracedPath) {
-  const Problem pr = make_problem(narrow_passage(3), {10.5, 10.5}, {50.5, 12.5});
-  SimulateOptions o;
+template <int D>
+Problem<D> passage_problem(int gap = 3) {
+  return make_problem(narrow_passage<D>(gap), at<D>(10.5, 10.5, 2.5), at<D>(50.5, 12.5, 2.5));
+}
+
+TYPED_TEST(SimulateDims, NoDisturbanceFollowsTheTracedPath) {
+  constexpr int D = TypeParam::value;
+  const Problem<D> pr = passage_problem<D>();
+  BasicSimulateOptions<D> o;
   o.trials = 3;
   o.recorded_trials = 3;
-  const SimulationResult r = run(pr, o);
+  const BasicSimulationResult<D> r = run(pr, o);
   EXPECT_EQ(r.policy.success_rate, 1.0);
   EXPECT_EQ(r.replays.at(0).success_rate, 1.0);
   EXPECT_EQ(r.replays.at(1).success_rate, 1.0);
   // The look-ahead traces start from points of the previous one: the same streamline up to the
   // RK4 error of restarting it (0.05 cell here).
-  for (const TrialResult& t : r.policy.trials) {
+  for (const BasicTrialResult<D>& t : r.policy.trials) {
     EXPECT_EQ(t.kicks, 0);
     EXPECT_LE(t.max_deviation, 0.05);
-    for (const Vec2& x : t.trajectory) EXPECT_LE(distance_to(pr.plan.path.points, x), 0.05);
+    for (const Vec<D>& x : t.trajectory) EXPECT_LE(distance_to(pr.plan.path.points, x), 0.05);
     // Own motion at 1 m/s: time and distance agree with the path's length to a cell.
     EXPECT_NEAR(t.travelled, pr.plan.metrics.length, 1.0);
     EXPECT_NEAR(t.time, t.travelled, 0.25 + 1e-9);
@@ -81,43 +117,51 @@ TEST(Simulate, NoDisturbanceFollowsTheTracedPath) {
   EXPECT_LE(r.replays[1].max_deviation, 1e-9);
 }
 
-TEST(Simulate, DeterministicAndTrialsIndependentOfTheirCount) {
-  const Problem pr = make_problem(narrow_passage(3), {10.5, 10.5}, {50.5, 12.5});
-  SimulateOptions o;
+TYPED_TEST(SimulateDims, DeterministicAndTrialsIndependentOfTheirCount) {
+  constexpr int D = TypeParam::value;
+  const Problem<D> pr = passage_problem<D>();
+  BasicSimulateOptions<D> o;
   o.trials = 12;
   o.kick_size = 1.0;
   o.kick_rate = 0.1;
   o.seed = 42;
-  const SimulationResult a = run(pr, o);
-  const SimulationResult b = run(pr, o);
+  o.recorded_trials = 12;
+  const BasicSimulationResult<D> a = run(pr, o);
+  const BasicSimulationResult<D> b = run(pr, o);
   o.trials = 5;
-  const SimulationResult c = run(pr, o);
+  const BasicSimulationResult<D> c = run(pr, o);
   int kicked = 0;
   for (std::size_t k = 0; k < 12; ++k) {
     EXPECT_EQ(a.policy.trials[k].time, b.policy.trials[k].time);
     EXPECT_EQ(a.policy.trials[k].risk, b.policy.trials[k].risk);
     EXPECT_EQ(a.replays[0].trials[k].outcome, b.replays[0].trials[k].outcome);
+    // The same seed, the same bytes: every recorded position of every agent.
+    EXPECT_EQ(a.policy.trials[k].trajectory, b.policy.trials[k].trajectory);
+    EXPECT_EQ(a.replays[1].trials[k].trajectory, b.replays[1].trials[k].trajectory);
     if (k < 5) {
       EXPECT_EQ(a.policy.trials[k].time, c.policy.trials[k].time);
+      EXPECT_EQ(a.policy.trials[k].trajectory, c.policy.trials[k].trajectory);
     }
     kicked += a.policy.trials[k].kicks;
   }
   EXPECT_GT(kicked, 0);
 }
 
-TEST(Simulate, SameKicksForEveryAgent) {
+TYPED_TEST(SimulateDims, SameKicksForEveryAgent) {
   // Open map, kicks per second: both agents reach the goal; the k-th kick has the same time, so
   // in the time both are out the counts agree, and a longer trial has at least as many kicks.
-  const Problem pr = make_problem(testing::uniform_map(40, 40), {5.5, 5.5}, {34.5, 30.5});
-  SimulateOptions o;
+  constexpr int D = TypeParam::value;
+  const Problem<D> pr =
+      make_problem(open_grid<D>(40, 40, 12), at<D>(5.5, 5.5, 3.5), at<D>(34.5, 30.5, 8.5));
+  BasicSimulateOptions<D> o;
   o.trials = 20;
   o.kick_size = 0.5;
   o.kick_rate = 0.2;
   o.kick_rate_unit = KickRateUnit::kPerSecond;
-  const SimulationResult r = run(pr, o);
+  const BasicSimulationResult<D> r = run(pr, o);
   for (std::size_t k = 0; k < 20; ++k) {
-    const TrialResult& a = r.policy.trials[k];
-    const TrialResult& b = r.replays[0].trials[k];
+    const BasicTrialResult<D>& a = r.policy.trials[k];
+    const BasicTrialResult<D>& b = r.replays[0].trials[k];
     ASSERT_EQ(a.outcome, TrialOutcome::kReached);
     ASSERT_EQ(b.outcome, TrialOutcome::kReached);
     if (a.time < b.time) {
@@ -138,7 +182,8 @@ struct Paired {
   double first_only = 0.0;
   double second_only = 0.0;
 };
-Paired paired(const AgentSummary& a, const AgentSummary& b) {
+template <int D>
+Paired paired(const BasicAgentSummary<D>& a, const BasicAgentSummary<D>& b) {
   Paired out;
   for (std::size_t k = 0; k < a.trials.size(); ++k) {
     const bool x = a.trials[k].outcome == TrialOutcome::kReached;
@@ -149,16 +194,17 @@ Paired paired(const AgentSummary& a, const AgentSummary& b) {
   return out;
 }
 
-TEST(Simulate, PolicyBeatsOpenLoopReplayThroughANarrowPassage) {
-  const Problem pr = make_problem(narrow_passage(3), {10.5, 10.5}, {50.5, 12.5});
+TYPED_TEST(SimulateDims, PolicyBeatsOpenLoopReplayThroughANarrowPassage) {
+  constexpr int D = TypeParam::value;
+  const Problem<D> pr = passage_problem<D>();
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
-    SimulateOptions o;
+    BasicSimulateOptions<D> o;
     o.trials = 200;
     o.seed = seed;
     o.kick_size = 1.5;
     o.kick_rate = 0.15;
-    const SimulationResult r = run(pr, o);
-    const AgentSummary& open_loop = r.replays[1];
+    const BasicSimulationResult<D> r = run(pr, o);
+    const BasicAgentSummary<D>& open_loop = r.replays[1];
     const Paired d = paired(r.policy, open_loop);
     EXPECT_GT(d.first_only - d.second_only, 3.0 * std::sqrt(d.first_only + d.second_only)) << seed;
     EXPECT_GT(r.policy.success_rate, open_loop.success_rate) << seed;
@@ -188,7 +234,7 @@ TEST(Simulate, KicksIntoWallsFailReplayButThePolicyWithAFloorRecovers) {
   const int kCollision = static_cast<int>(TrialOutcome::kCollision);
   const int kStuck = static_cast<int>(TrialOutcome::kStuck);
   // Solid walls: a kick into P = 0 is a collision, for every agent.
-  const Problem plain = make_problem(corridor(), {2.5, 6.5}, {37.5, 6.5});
+  const Problem<2> plain = make_problem(corridor(), Vec2{2.5, 6.5}, Vec2{37.5, 6.5});
   const SimulationResult solid = run(plain, o);
   EXPECT_GT(solid.replays[0].outcome_counts[kCollision], 10);
   EXPECT_GT(solid.replays[1].outcome_counts[kCollision], 10);
@@ -198,7 +244,7 @@ TEST(Simulate, KicksIntoWallsFailReplayButThePolicyWithAFloorRecovers) {
   o.walls = WallRule::kSoft;
   const SimulationResult no_floor = run(plain, o);
   EXPECT_GT(no_floor.policy.outcome_counts[kStuck], 30);
-  const Problem floored = make_problem(corridor(), {2.5, 6.5}, {37.5, 6.5}, 1e-3);
+  const Problem<2> floored = make_problem(corridor(), Vec2{2.5, 6.5}, Vec2{37.5, 6.5}, 1e-3);
   const SimulationResult soft = run(floored, o);
   EXPECT_EQ(soft.policy.outcome_counts[kStuck], 0);
   const Paired gain = paired(soft.policy, no_floor.policy);
@@ -209,7 +255,8 @@ TEST(Simulate, KicksIntoWallsFailReplayButThePolicyWithAFloorRecovers) {
   EXPECT_GT(soft.policy.success_rate, soft.replays[1].success_rate);
 }
 
-ErrorCode error_of(const Problem& pr, SimulateOptions o) {
+template <int D>
+ErrorCode error_of(const Problem<D>& pr, const BasicSimulateOptions<D>& o) {
   try {
     run(pr, o);
   } catch (const Error& e) {
@@ -218,10 +265,12 @@ ErrorCode error_of(const Problem& pr, SimulateOptions o) {
   return ErrorCode::kInternal;
 }
 
-TEST(Simulate, BadInputsAreClearErrors) {
-  const Problem pr = make_problem(testing::uniform_map(10, 10), {1.5, 1.5}, {8.5, 8.5});
+TYPED_TEST(SimulateDims, BadInputsAreClearErrors) {
+  constexpr int D = TypeParam::value;
+  const Problem<D> pr =
+      make_problem(open_grid<D>(10, 10, 10), testing::point<D>(1.5), testing::point<D>(8.5));
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  SimulateOptions o;
+  BasicSimulateOptions<D> o;
   o.trials = 0;
   EXPECT_EQ(error_of(pr, o), ErrorCode::kUsage);
   o = {};
@@ -237,11 +286,13 @@ TEST(Simulate, BadInputsAreClearErrors) {
   o.dt = 5.0;  // 5 m per step on a 1 m grid
   EXPECT_EQ(error_of(pr, o), ErrorCode::kUsage);
   o = {};
-  const DriftField wrong(GridGeometry{3, 3, 1.0, {}}, Vec2{0.0, 0.0});
+  const BasicDriftField<D> wrong(testing::cube<D>(3), Vec<D>{});
   o.drift = &wrong;
   EXPECT_EQ(error_of(pr, o), ErrorCode::kUsage);
+  o = {};
+  EXPECT_EQ(error_of(pr, o), ErrorCode::kInternal);  // no error: the options above were all
   try {
-    const std::vector<ReplayPath> empty{{"nothing", {}}};
+    const std::vector<BasicReplayPath<D>> empty{{"nothing", {}}};
     simulate(pr.p, pr.plan.potential, pr.start, pr.goal, pr.plan.path.points, empty, {});
     FAIL() << "an empty replay path was accepted";
   } catch (const Error& e) {
@@ -250,20 +301,52 @@ TEST(Simulate, BadInputsAreClearErrors) {
   }
 }
 
-TEST(Simulate, ATailwindShortensTheTime) {
+TYPED_TEST(SimulateDims, ATailwindShortensTheTime) {
   // Drift 0.5 m/s along the straight path at 1 m/s own speed: time = length / 1.5 for every
   // agent (the policy agent stays on the axis by symmetry), to a step and the goal radius.
-  const Problem pr = make_problem(testing::uniform_map(40, 20), {3.5, 10.5}, {36.5, 10.5});
-  const DriftField wind = uniform_drift(pr.p.geometry(), Vec2{0.5, 0.0});
-  SimulateOptions o;
+  constexpr int D = TypeParam::value;
+  const Problem<D> pr =
+      make_problem(open_grid<D>(40, 20, 13), at<D>(3.5, 10.5, 6.5), at<D>(36.5, 10.5, 6.5));
+  const BasicDriftField<D> wind = uniform_drift(pr.p.geometry(), at<D>(0.5, 0.0, 0.0));
+  BasicSimulateOptions<D> o;
   o.trials = 2;
   o.drift = &wind;
-  const SimulationResult r = run(pr, o);
+  const BasicSimulationResult<D> r = run(pr, o);
   const double expected = (pr.plan.metrics.length - 1.0) / 1.5;  // stops one cell short
-  for (const AgentSummary* a : {&r.policy, &r.replays[0], &r.replays[1]}) {
+  for (const BasicAgentSummary<D>* a : {&r.policy, &r.replays[0], &r.replays[1]}) {
     EXPECT_EQ(a->success_rate, 1.0) << a->name;
     EXPECT_NEAR(a->mean_time, expected, 0.5) << a->name;
   }
+}
+
+TEST(Simulate, KicksInAVolumePointOverTheSphere) {
+  // A volume three voxels tall, the agents in its middle layer: kicks of 2 m leave it through
+  // the top or the bottom unless they point within about 40 degrees of the horizontal (|z| <
+  // 1.5 / 2 from the middle layer's centre), so with directions uniform over the sphere most
+  // kicked trials end outside (54 of 89 when written). On a map of the same floor plan, with
+  // the same seeds, the kicks stay in the plane, at least 15 m from every edge: only the odd
+  // agent kicked behind the start, onto a streamline that swings wide, is lost (3).
+  const Problem<3> pr = make_problem(testing::uniform_volume(41, 41, 3), Vec3{15.5, 20.5, 1.5},
+                                     Vec3{25.5, 20.5, 1.5});
+  VolumeSimulateOptions o;
+  o.trials = 100;
+  o.kick_size = 2.0;
+  o.kick_rate = 0.2;
+  const VolumeSimulationResult r = run(pr, o);
+  const int left = r.policy.outcome_counts[static_cast<int>(TrialOutcome::kLeftMap)];
+  int kicked = 0;
+  for (const VolumeTrialResult& t : r.policy.trials) kicked += t.kicks > 0;
+  // P(|z| > 0.75 for one kick) = 1 - 0.75 = 0.25 at least (more after drifting off centre).
+  EXPECT_GT(left, kicked / 5);
+  EXPECT_LT(left, kicked);
+  const Problem<2> flat =
+      make_problem(testing::uniform_map(41, 41), Vec2{15.5, 20.5}, Vec2{25.5, 20.5});
+  SimulateOptions o2;
+  o2.trials = 100;
+  o2.kick_size = 2.0;
+  o2.kick_rate = 0.2;
+  EXPECT_LT(run(flat, o2).policy.outcome_counts[static_cast<int>(TrialOutcome::kLeftMap)],
+            left / 5);
 }
 
 }  // namespace

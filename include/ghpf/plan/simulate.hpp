@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "ghpf/grid/grid.hpp"
@@ -27,12 +28,16 @@ enum class WallRule : std::uint8_t {
            ///< must then get out; driving into one from a P > 0 cell is still a collision
 };
 
-struct SimulateOptions {
+/// The options of simulate on a map (SimulateOptions) or in a volume (VolumeSimulateOptions).
+template <int D>
+struct BasicSimulateOptions {
   int trials = 100;
   std::uint64_t seed = 1;  ///< trial k draws its disturbances from (seed, k) only
   double speed = 1.0;      ///< the agent's own speed, m/s
   double dt = 0.0;         ///< control step, s; 0 = a quarter cell at `speed`
-  double kick_size = 0.0;  ///< metres: each kick moves the agent this far, direction uniform
+  /// metres: each kick moves the agent this far, direction uniform (on the circle; on the sphere
+  /// in a volume)
+  double kick_size = 0.0;
   double kick_rate = 0.0;  ///< mean kicks per unit of kick_rate_unit (a Poisson process)
   KickRateUnit kick_rate_unit = KickRateUnit::kPerMetre;
   WallRule walls = WallRule::kSolid;
@@ -40,22 +45,26 @@ struct SimulateOptions {
   double goal_radius = 0.0;  ///< metres; 0 = one cell
   double lookahead = 0.0;    ///< metres, of the path trackers; 0 = two cells
   int recorded_trials = 0;   ///< trajectories kept for the first this many trials (pictures)
-  /// m/s at cell centres on the map's grid, added to every agent's own velocity; not owned.
-  const DriftField* drift = nullptr;
+  /// m/s at cell centres on the map's (volume's) grid, added to every agent's own velocity; not
+  /// owned.
+  const BasicDriftField<D>* drift = nullptr;
 };
+using SimulateOptions = BasicSimulateOptions<2>;
+using VolumeSimulateOptions = BasicSimulateOptions<3>;
 
 /// How a trial ended.
 enum class TrialOutcome : std::uint8_t {
   kReached,    ///< within goal_radius of the goal
   kCollision,  ///< in, or moved through, a P = 0 cell (see WallRule)
-  kLeftMap,    ///< outside the map
+  kLeftMap,    ///< outside the map (the volume)
   kStuck,      ///< no command: the policy is 0 where the agent is (forbidden or excluded cell),
                ///< or an open-loop replay has run out of planned motion short of the goal
   kTimeOut,    ///< time_limit passed
 };
 const char* trial_outcome_name(TrialOutcome outcome) noexcept;  ///< "reached", "collision", ...
 
-struct TrialResult {
+template <int D>
+struct BasicTrialResult {
   TrialOutcome outcome = TrialOutcome::kTimeOut;
   double time = 0.0;            ///< s, at the end of the trial
   double travelled = 0.0;       ///< m moved under the agent's own command
@@ -63,14 +72,17 @@ struct TrialResult {
   double max_deviation = 0.0;   ///< m
   double risk = 0.0;  ///< integral of 1/P (user's map) along the motion, not across kicks; m
   int kicks = 0;
-  std::vector<Vec2> trajectory;  ///< only for the first recorded_trials trials
+  std::vector<Vec<D>> trajectory;  ///< only for the first recorded_trials trials
 };
+using TrialResult = BasicTrialResult<2>;
+using VolumeTrialResult = BasicTrialResult<3>;
 
 /// One agent over all trials.
-struct AgentSummary {
-  std::string name;           ///< "policy", or the replayed path's name
-  std::vector<Vec2> nominal;  ///< the path deviations are measured from
-  std::vector<TrialResult> trials;
+template <int D>
+struct BasicAgentSummary {
+  std::string name;             ///< "policy", or the replayed path's name
+  std::vector<Vec<D>> nominal;  ///< the path deviations are measured from
+  std::vector<BasicTrialResult<D>> trials;
   int successes = 0;
   double success_rate = 0.0;
   double mean_time = 0.0;       ///< s, over successful trials (0 if none)
@@ -79,6 +91,8 @@ struct AgentSummary {
   double mean_risk = 0.0;       ///< m, over successful trials (inf if one crossed P = 0)
   int outcome_counts[5] = {0, 0, 0, 0, 0};  ///< indexed by TrialOutcome
 };
+using AgentSummary = BasicAgentSummary<2>;
+using VolumeAgentSummary = BasicAgentSummary<3>;
 
 /// How an agent replays a fixed path; neither ever replans.
 enum class ReplayMode : std::uint8_t {
@@ -88,20 +102,26 @@ enum class ReplayMode : std::uint8_t {
 };
 
 /// A fixed path to replay, world metres from the start to the goal.
-struct ReplayPath {
+template <int D>
+struct BasicReplayPath {
   std::string name;  ///< e.g. "ghpf-track", "astar-open-loop"
-  std::vector<Vec2> points;
+  std::vector<Vec<D>> points;
   ReplayMode mode = ReplayMode::kTrack;
 };
+using ReplayPath = BasicReplayPath<2>;
+using VolumeReplayPath = BasicReplayPath<3>;
 
-struct SimulationResult {
-  AgentSummary policy;
-  std::vector<AgentSummary> replays;  ///< in the order given
-  double dt = 0.0;                    ///< s, as used
-  double time_limit = 0.0;            ///< s, as used
-  double goal_radius = 0.0;           ///< m, as used
-  double lookahead = 0.0;             ///< m, as used
+template <int D>
+struct BasicSimulationResult {
+  BasicAgentSummary<D> policy;
+  std::vector<BasicAgentSummary<D>> replays;  ///< in the order given
+  double dt = 0.0;                            ///< s, as used
+  double time_limit = 0.0;                    ///< s, as used
+  double goal_radius = 0.0;                   ///< m, as used
+  double lookahead = 0.0;                     ///< m, as used
 };
+using SimulationResult = BasicSimulationResult<2>;
+using VolumeSimulationResult = BasicSimulationResult<3>;
 
 /// Runs options.trials trials of each agent from `start` to `goal` (world metres). The policy
 /// agent moves, each control step, speed * dt along the policy's streamline from where it is
@@ -115,8 +135,17 @@ struct SimulationResult {
 /// control.stop is polled between trials (Error kCancelled); control.progress is not used.
 /// Errors: kUsage for options out of range (named), kInvalidProblem for a start that is not
 /// admissible in `potential` or a replay path that is empty.
-SimulationResult simulate(const FitnessMap& p, const Potential& potential, Vec2 start, Vec2 goal,
-                          std::span<const Vec2> ghpf_path, std::span<const ReplayPath> replays,
-                          const SimulateOptions& options, const SolveControl& control = {});
+/// In a volume everything reads the same with voxels for cells: the policy agent follows the 3D
+/// streamline, the kicks point uniformly over the sphere (the same marks as on a map, a second
+/// draw per kick for its height), collisions and leaving are judged voxel by voxel, the drift
+/// is trilinear.
+template <int D>
+BasicSimulationResult<D> simulate(const Fitness<D>& p, const BasicPotential<D>& potential,
+                                  const std::type_identity_t<Vec<D>>& start,
+                                  const std::type_identity_t<Vec<D>>& goal,
+                                  std::span<const std::type_identity_t<Vec<D>>> ghpf_path,
+                                  std::span<const std::type_identity_t<BasicReplayPath<D>>> replays,
+                                  const std::type_identity_t<BasicSimulateOptions<D>>& options,
+                                  const SolveControl& control = {});
 
 }  // namespace ghpf

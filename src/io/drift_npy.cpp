@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// Drift from .npy: one (ny, nx, 2) array or two (ny, nx) arrays, row 0 south (docs/drift.md).
+// Drift from .npy: one (ny, nx, 2) array or two (ny, nx) arrays, row 0 south; a volume's one
+// (nz, ny, nx, 3) array on its own voxels (docs/drift.md).
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include "drift_sources.hpp"
@@ -73,6 +76,45 @@ DriftSource read_drift_npy(const fs::path& first, const fs::path* v_file, const 
   out.grid.values.resize(nx * ny);
   for (std::size_t k = 0; k < nx * ny; ++k) out.grid.values[k] = {a.data[k], b.data[k]};
   place(out, first, a.shape, nx, ny, map);
+  return out;
+}
+
+VolumeDriftField read_volume_drift_npy(const fs::path& file, const VolumeGeometry& volume) {
+  const NpyArray a = read_npy(file);
+  if (a.shape.size() != 4 || a.shape[3] != 3) {
+    fail(ErrorCode::kFormat, file,
+         "a volume's drift .npy must have shape (nz, ny, nx, 3) ([u_east, v_north, w_up] per "
+         "voxel), got " +
+             shape_text(a.shape));
+  }
+  // No resampling in 3D: the drift lives on the volume's voxels (the gridded sources of a map
+  // are horizontal fields, resample_drift).
+  const std::vector<std::size_t> want = {std::size_t(volume.nz), std::size_t(volume.ny),
+                                         std::size_t(volume.nx), 3};
+  if (a.shape != want) {
+    fail(ErrorCode::kInvalidProblem, file,
+         "drift of shape " + shape_text(a.shape) + " on a volume of " + shape_text(want) +
+             " (nz, ny, nx, 3): a volume's drift must be on its own voxels");
+  }
+  if (const std::optional<VolumePlacement> placed = read_volume_sidecar(file, a.shape)) {
+    const double tol = 1e-9 * volume.resolution;
+    bool same = std::fabs(placed->resolution - volume.resolution) <= tol;
+    for (int axis = 0; axis < 3; ++axis) {
+      same = same && std::fabs(placed->origin[axis] - volume.origin[axis]) <= tol;
+    }
+    if (!same) {
+      std::ostringstream msg;
+      msg << "its sidecar places the drift at origin (" << placed->origin.x << ", "
+          << placed->origin.y << ", " << placed->origin.z << ") m, " << placed->resolution
+          << " m voxels; the volume lies at (" << volume.origin.x << ", " << volume.origin.y << ", "
+          << volume.origin.z << ") m, " << volume.resolution << " m voxels";
+      fail(ErrorCode::kInvalidProblem, file, msg.str());
+    }
+  }
+  VolumeDriftField out(volume);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    out.storage()[k] = {a.data[3 * k], a.data[3 * k + 1], a.data[3 * k + 2]};
+  }
   return out;
 }
 

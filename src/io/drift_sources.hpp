@@ -33,6 +33,12 @@ inline double longitude_period(const std::vector<double>& lons) {
 DriftSource read_drift_npy(const std::filesystem::path& u_or_both,
                            const std::filesystem::path* v_file, const GridGeometry& map);
 
+/// A volume's drift: one `.npy` of shape (nz, ny, nx, 3) on the volume's own voxels (its sidecar,
+/// if any, must agree). Error(kFormat) for another rank or last axis, kInvalidProblem for a
+/// shape or placement other than the volume's.
+VolumeDriftField read_volume_drift_npy(const std::filesystem::path& path,
+                                       const VolumeGeometry& volume);
+
 /// CSV with a header naming x,y (metres) or lon,lat (degrees) and u,v (m/s) columns, one row per
 /// point of a full rectilinear grid, any order.
 DriftSource read_drift_csv(const std::filesystem::path& path);

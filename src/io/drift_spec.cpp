@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `--drift SPEC`: a generator or a file, onto the map's grid; and writing the drift used.
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,14 +36,26 @@ std::string fmt(double v) {
   return s.str();
 }
 
-LoadedDrift uniform(std::string_view spec, std::string_view args, const GridGeometry& map) {
+// One velocity component per axis: U, V on a map, U, V, W in a volume.
+template <int D>
+BasicLoadedDrift<D> uniform(std::string_view spec, std::string_view args, const Geometry<D>& map) {
   const auto parts = detail::split_on(args, ',');
-  if (parts.size() != 2) bad_spec(spec, "expected uniform:U,V (m/s east, north)");
-  const Vec2 v{number(spec, parts[0], "U"), number(spec, parts[1], "V")};
-  return {uniform_drift(map, v), "uniform", "uniform (" + fmt(v.x) + ", " + fmt(v.y) + ") m/s"};
+  if (parts.size() != std::size_t{D}) {
+    bad_spec(spec, D == 2 ? "expected uniform:U,V (m/s east, north)"
+                          : "expected uniform:U,V,W in a volume (m/s east, north, up)");
+  }
+  constexpr const char* kNames[] = {"U", "V", "W"};
+  Vec<D> v{};
+  std::string text;
+  for (int axis = 0; axis < D; ++axis) {
+    v[axis] = number(spec, parts[static_cast<std::size_t>(axis)], kNames[axis]);
+    text += (axis > 0 ? ", " : "") + fmt(v[axis]);
+  }
+  return {uniform_drift(map, v), "uniform", "uniform (" + text + ") m/s"};
 }
 
-LoadedDrift vortex(std::string_view spec, std::string_view args, const GridGeometry& map) {
+template <int D>
+BasicLoadedDrift<D> vortex(std::string_view spec, std::string_view args, const Geometry<D>& map) {
   const auto parts = detail::split_on(args, ':');
   if (parts.empty() || parts.size() > 2 || (parts[0] != "ccw" && parts[0] != "cw")) {
     bad_spec(spec, "expected vortex:ccw[:STRENGTH] or vortex:cw[:STRENGTH]");
@@ -54,7 +67,8 @@ LoadedDrift vortex(std::string_view spec, std::string_view args, const GridGeome
           "vortex " + std::string(parts[0]) + " " + fmt(strength) + " m/s"};
 }
 
-LoadedDrift random(std::string_view spec, std::string_view args, const GridGeometry& map) {
+template <int D>
+BasicLoadedDrift<D> random(std::string_view spec, std::string_view args, const Geometry<D>& map) {
   const auto parts = detail::split_on(args, ':');
   if (parts.empty() || parts.size() > 2) bad_spec(spec, "expected random:SEED[:CORRELATION_M]");
   const auto seed = detail::parse_int(detail::trim(parts[0]));
@@ -111,19 +125,51 @@ LoadedDrift from_file(std::string_view spec, const GridGeometry& map,
   return {std::move(field), kind, text};
 }
 
-}  // namespace
-
-LoadedDrift load_drift(std::string_view spec, const GridGeometry& map,
-                       const DriftLoadOptions& options) {
+// A generator's drift, or nullopt when the spec names none (a file).
+template <int D>
+std::optional<BasicLoadedDrift<D>> generated(std::string_view spec, const Geometry<D>& grid) {
   const auto colon = spec.find(':');
   const std::string_view head = spec.substr(0, colon);
   if (colon != std::string_view::npos) {
     const std::string_view args = spec.substr(colon + 1);
-    if (head == "uniform") return uniform(spec, args, map);
-    if (head == "vortex") return vortex(spec, args, map);
-    if (head == "random") return random(spec, args, map);
+    if (head == "uniform") return uniform(spec, args, grid);
+    if (head == "vortex") return vortex(spec, args, grid);
+    if (head == "random") return random(spec, args, grid);
   }
+  return std::nullopt;
+}
+
+LoadedVolumeDrift volume_file(std::string_view spec, const VolumeGeometry& volume,
+                              const DriftLoadOptions& options) {
+  const std::string text(spec);
+  if (!options.u_variable.empty() || !options.v_variable.empty() || options.time_index != 0 ||
+      options.region) {
+    bad_spec(spec,
+             "--drift-vars, --drift-time and --drift-region place a map's NetCDF or CSV "
+             "drift; a volume's drift is a (nz, ny, nx, 3) .npy on its voxels");
+  }
+  if (text.find(',') != std::string::npos || lower_extension(text) != ".npy") {
+    bad_spec(spec,
+             "a volume's drift is a generator (uniform:U,V,W, vortex:, random:) or one "
+             "(nz, ny, nx, 3) .npy file; U.npy,V.npy, .csv and NetCDF are 2D sources");
+  }
+  VolumeDriftField field = detail::read_volume_drift_npy(text, volume);
+  validate_drift(field, text);
+  return {std::move(field), "npy", text};
+}
+
+}  // namespace
+
+LoadedDrift load_drift(std::string_view spec, const GridGeometry& map,
+                       const DriftLoadOptions& options) {
+  if (std::optional<LoadedDrift> drift = generated(spec, map)) return std::move(*drift);
   return from_file(spec, map, options);
+}
+
+LoadedVolumeDrift load_drift(std::string_view spec, const VolumeGeometry& volume,
+                             const DriftLoadOptions& options) {
+  if (std::optional<LoadedVolumeDrift> drift = generated(spec, volume)) return std::move(*drift);
+  return volume_file(spec, volume, options);
 }
 
 void write_drift_npy(const fs::path& path, const DriftField& drift) {
@@ -138,6 +184,21 @@ void write_drift_npy(const fs::path& path, const DriftField& drift) {
                                           static_cast<std::size_t>(g.nx), 2};
   write_npy(path, data, shape);
   write_grid_sidecar(path, g, shape, "drift Psi at cell centres, [u_east, v_north]", "m/s");
+}
+
+void write_drift_npy(const fs::path& path, const VolumeDriftField& drift) {
+  const VolumeGeometry& g = drift.geometry();
+  std::vector<double> data;
+  data.reserve(3 * drift.size());
+  for (const Vec3& v : drift.values()) {
+    data.insert(data.end(), {v.x, v.y, v.z});
+  }
+  const std::vector<std::size_t> shape = {static_cast<std::size_t>(g.nz),
+                                          static_cast<std::size_t>(g.ny),
+                                          static_cast<std::size_t>(g.nx), 3};
+  write_npy(path, data, shape);
+  write_volume_sidecar(path, g, shape, "drift Psi at voxel centres, [u_east, v_north, w_up]",
+                       "m/s");
 }
 
 namespace detail {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <netcdf.h>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -55,6 +56,69 @@ TEST(DriftNpy, SameShapeIsCellForCellAndRoundTrips) {
   EXPECT_EQ(load_drift((dir / "d.npy").string(), kMap).field.storage(), d.storage());
   std::filesystem::remove(dir / "d.npy.json");  // without: same shape = the map's cells
   EXPECT_EQ(load_drift((dir / "d.npy").string(), kMap).field.storage(), d.storage());
+}
+
+// A volume of 4 x 3 x 2 voxels of 2 m, placed off the origin.
+VolumeGeometry volume() {
+  VolumeGeometry g{};
+  g.nx = 4;
+  g.ny = 3;
+  g.nz = 2;
+  g.resolution = 2.0;
+  g.origin = {10.0, 20.0, -4.0};
+  return g;
+}
+
+TEST(DriftSpec, VolumeGeneratorsMatchTheCore) {
+  const VolumeGeometry g = volume();
+  const LoadedVolumeDrift u = load_drift("uniform:1.5,-2,0.25", g);
+  EXPECT_EQ(u.kind, "uniform");
+  EXPECT_EQ(u.description, "uniform (1.5, -2, 0.25) m/s");
+  EXPECT_EQ(u.field.size(), g.cell_count());
+  for (const Vec3& v : u.field.values()) EXPECT_EQ(v, (Vec3{1.5, -2.0, 0.25}));
+  EXPECT_EQ(load_drift("vortex:cw:3", g).field.storage(),
+            vortex_drift(g, Rotation::kClockwise, 3.0).storage());
+  EXPECT_EQ(load_drift("random:5:10", g).field.storage(), random_drift(g, 5, 10.0).storage());
+  // A volume's uniform drift has three components; the map's sources are 2D.
+  for (const char* spec : {"uniform:1,2", "uniform:1,2,3,4", "u.npy,v.npy", "d.csv", "d.nc"}) {
+    expect_error([&] { load_drift(spec, g); }, ErrorCode::kUsage, {"--drift"});
+  }
+  DriftLoadOptions region;
+  region.region = std::array<double, 4>{0.0, 0.0, 1.0, 1.0};
+  expect_error([&] { load_drift("d.npy", g, region); }, ErrorCode::kUsage, {"--drift-region"});
+}
+
+TEST(DriftNpy, AVolumeDriftRoundTripsOnItsVoxels) {
+  TempDir dir;
+  const VolumeGeometry g = volume();
+  VolumeDriftField d(g);
+  for (std::size_t c = 0; c < d.size(); ++c) {
+    const double x = static_cast<double>(c);
+    d.storage()[c] = {0.1 * x, -x, 0.5 + x};
+  }
+  write_drift_npy(dir / "d.npy", d);  // (nz, ny, nx, 3) and its sidecar
+  EXPECT_EQ(read_npy(dir / "d.npy").shape, (std::vector<std::size_t>{2, 3, 4, 3}));
+  const LoadedVolumeDrift back = load_drift((dir / "d.npy").string(), g);
+  EXPECT_EQ(back.kind, "npy");
+  EXPECT_EQ(back.field.storage(), d.storage());
+  // Placed elsewhere by its sidecar, or of another shape: not this volume's drift.
+  VolumeGeometry moved = g;
+  moved.origin.z = 0.0;
+  expect_error([&] { load_drift((dir / "d.npy").string(), moved); }, ErrorCode::kInvalidProblem,
+               {"d.npy", "sidecar"});
+  VolumeGeometry taller = g;
+  taller.nz = 3;
+  expect_error([&] { load_drift((dir / "d.npy").string(), taller); }, ErrorCode::kInvalidProblem,
+               {"d.npy", "(3, 3, 4, 3)"});
+  // A map's drift array is not a volume's.
+  write_drift_npy(dir / "map.npy", DriftField(kMap));
+  expect_error([&] { load_drift((dir / "map.npy").string(), g); }, ErrorCode::kFormat,
+               {"map.npy", "(nz, ny, nx, 3)"});
+  // NaN drift is named like a map's.
+  d.storage()[5].z = std::nan("");
+  write_drift_npy(dir / "nan.npy", d);
+  expect_error([&] { load_drift((dir / "nan.npy").string(), g); }, ErrorCode::kInvalidMap,
+               {"voxel (1, 1, 0)"});
 }
 
 TEST(DriftNpy, TwoArraysAndACoarseFieldStretchedOverTheMap) {

@@ -27,11 +27,14 @@ struct DriftLoadOptions {
   std::optional<std::array<double, 4>> region;
 };
 
-struct LoadedDrift {
-  DriftField field;         ///< on the map's grid, m/s
-  std::string kind;         ///< "uniform", "vortex", "random", "npy", "csv", "netcdf"
-  std::string description;  ///< one line for reports, e.g. "vortex ccw 1 m/s"
+template <int D>
+struct BasicLoadedDrift {
+  BasicDriftField<D> field;  ///< on the map's (volume's) grid, m/s
+  std::string kind;          ///< "uniform", "vortex", "random", "npy", "csv", "netcdf"
+  std::string description;   ///< one line for reports, e.g. "vortex ccw 1 m/s"
 };
+using LoadedDrift = BasicLoadedDrift<2>;
+using LoadedVolumeDrift = BasicLoadedDrift<3>;
 
 /// SPEC is a generator (`uniform:U,V`, `vortex:ccw[:S]`, `vortex:cw[:S]`,
 /// `random:SEED[:CORRELATION_M]`) or a file: `D.npy` (ny, nx, 2), `U.npy,V.npy` (two (ny, nx)),
@@ -41,7 +44,20 @@ struct LoadedDrift {
 LoadedDrift load_drift(std::string_view spec, const GridGeometry& map,
                        const DriftLoadOptions& options = {});
 
+/// The drift of a volume: the generators `uniform:U,V,W` (m/s east, north, up), `vortex:ccw[:S]`,
+/// `vortex:cw[:S]` (about the vertical axis, docs/drift.md), `random:SEED[:CORRELATION_M]`, or a
+/// file `D.npy` of shape (nz, ny, nx, 3), [u_east, v_north, w_up] per voxel, on the volume's own
+/// voxels (a ghpf.grid/1 sidecar, if any, must place it there: no resampling in 3D). The
+/// gridded sources of a map (U.npy,V.npy, .csv, NetCDF) hold horizontal fields and the options
+/// that place them (variables, time, region) do not apply: Error(kUsage), as is a generator of
+/// the wrong arity. Otherwise the errors of the map's load_drift.
+LoadedVolumeDrift load_drift(std::string_view spec, const VolumeGeometry& volume,
+                             const DriftLoadOptions& options = {});
+
 /// Writes the drift as float64 (ny, nx, 2), last axis [u_east, v_north] m/s, and its sidecar.
 void write_drift_npy(const std::filesystem::path& path, const DriftField& drift);
+/// Writes a volume's drift as float64 (nz, ny, nx, 3), [u_east, v_north, w_up] m/s, and its
+/// sidecar (origin [x, y, z]): load_drift reads it back onto the same volume.
+void write_drift_npy(const std::filesystem::path& path, const VolumeDriftField& drift);
 
 }  // namespace ghpf::io

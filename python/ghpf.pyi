@@ -177,6 +177,37 @@ class AgentSummary:
     @property
     def outcomes(self) -> dict[str, int]: ...
 
+class VolumeTrialResult:
+    """One trial of one agent in a volume (ghpf.simulate on a 3D P): TrialResult's fields."""
+    @property
+    def outcome(self) -> str: ...
+    time: float  # s
+    travelled: float  # m
+    mean_deviation: float  # m
+    max_deviation: float  # m
+    risk: float  # m
+    kicks: int
+    @property
+    def trajectory(self) -> npt.NDArray[np.float64]:
+        """Read-only (N, 3) view, (x, y, z) metres; empty beyond recorded_trials."""
+
+class VolumeAgentSummary:
+    """One agent over all trials in a volume: AgentSummary's fields."""
+    name: str
+    @property
+    def nominal(self) -> npt.NDArray[np.float64]:
+        """Read-only (N, 3) view, (x, y, z) metres: the path deviations are measured from."""
+    @property
+    def trials(self) -> list[VolumeTrialResult]: ...
+    successes: int
+    success_rate: float
+    mean_time: float  # s
+    mean_deviation: float  # m
+    max_deviation: float  # m
+    mean_risk: float  # m
+    @property
+    def outcomes(self) -> dict[str, int]: ...
+
 class SimulationResult:
     """ghpf.simulate's answer."""
     @property
@@ -200,13 +231,36 @@ class SimulationResult:
     def lookahead(self) -> float:
         """m, as used."""
 
+class VolumeSimulationResult:
+    """ghpf.simulate's answer on a volume: as SimulationResult, voxels for cells."""
+    @property
+    def policy(self) -> VolumeAgentSummary: ...
+    @property
+    def replays(self) -> list[VolumeAgentSummary]: ...
+    @property
+    def success_rate(self) -> dict[str, float]: ...
+    @property
+    def plan(self) -> VolumePlanResult: ...
+    @property
+    def dt(self) -> float:
+        """s, as used."""
+    @property
+    def time_limit(self) -> float:
+        """s, as used."""
+    @property
+    def goal_radius(self) -> float:
+        """m, as used."""
+    @property
+    def lookahead(self) -> float:
+        """m, as used."""
+
 def simulate(
-    p: FitnessLike,
-    start: Point,
-    goal: Point,
+    p: Union[FitnessLike, VolumeLike],
+    start: Union[Point, Point3],
+    goal: Union[Point, Point3],
     *,
     resolution: Optional[float] = None,
-    origin: Optional[Tuple[float, float]] = None,
+    origin: Union[None, Tuple[float, float], Tuple[float, float, float]] = None,
     gamma: float = 1.0,
     floor: float = 0.0,
     solver: str = "mg",
@@ -226,13 +280,16 @@ def simulate(
     lookahead: float = 0.0,  # m; 0 = two cells
     replay: str = "both",  # "track", "open-loop", "none"
     astar: bool = False,
-    drift: Optional[npt.ArrayLike] = None,  # (ny, nx, 2) m/s
+    drift: Optional[npt.ArrayLike] = None,  # (ny, nx, 2) m/s; (nz, ny, nx, 3) in a volume
     recorded_trials: int = 0,
     progress: Progress = None,
     objective: str = "harmonic",  # or 'risk': the policy agent follows the risk field
     epsilon: float = 0.0,
-) -> SimulationResult:
-    """As `ghpf simulate`: the policy agent against replayed fixed paths, same seeded kicks."""
+) -> Union[SimulationResult, VolumeSimulationResult]:
+    """As `ghpf simulate`: the policy agent against replayed fixed paths, same seeded kicks.
+
+    A 3D P (ghpf.Volume or (nz, ny, nx) array) simulates in the volume: (x, y, z) points, kicks
+    uniform over the sphere, a VolumeSimulationResult; astar=True is a UsageError there."""
 
 def load_map(
     path: Union[str, PathLike],
@@ -361,33 +418,36 @@ def policy(potential: Potential, points: Optional[npt.ArrayLike] = None) -> npt.
 # ---- drift (section IV, eq. 13-17) -----------------------------------------------------------
 
 def uniform_drift(
-    p: FitnessLike,
-    velocity: Tuple[float, float],
+    p: Union[FitnessLike, VolumeLike],
+    velocity: Union[Tuple[float, float], Tuple[float, float, float]],
     *,
     resolution: Optional[float] = None,
-    origin: Optional[Tuple[float, float]] = None,
+    origin: Union[None, Tuple[float, float], Tuple[float, float, float]] = None,
 ) -> npt.NDArray[np.float64]:
-    """(ny, nx, 2) drift, m/s (east, north), the same everywhere on p's grid."""
+    """(ny, nx, 2) drift, m/s (east, north), the same everywhere on p's grid; for a volume
+    velocity (east, north, up) and (nz, ny, nx, 3)."""
 
 def vortex_drift(
-    p: FitnessLike,
+    p: Union[FitnessLike, VolumeLike],
     rotation: str = "ccw",
     strength: float = 1.0,
     *,
     resolution: Optional[float] = None,
-    origin: Optional[Tuple[float, float]] = None,
+    origin: Union[None, Tuple[float, float], Tuple[float, float, float]] = None,
 ) -> npt.NDArray[np.float64]:
-    """Solid-body rotation about the map centre; |Psi| = strength m/s on the inscribed circle."""
+    """Solid-body rotation about the map centre; |Psi| = strength m/s on the inscribed circle.
+    For a volume about the vertical axis through its centre, up component 0."""
 
 def random_drift(
-    p: FitnessLike,
+    p: Union[FitnessLike, VolumeLike],
     seed: int,
     correlation: float = 0.0,
     *,
     resolution: Optional[float] = None,
-    origin: Optional[Tuple[float, float]] = None,
+    origin: Union[None, Tuple[float, float], Tuple[float, float, float]] = None,
 ) -> npt.NDArray[np.float64]:
-    """Smoothed noise, largest |Psi| 1 m/s; correlation length in metres (<= 0: default)."""
+    """Smoothed noise, largest |Psi| 1 m/s; correlation length in metres (<= 0: default).
+    (nz, ny, nx, 3) for a volume."""
 
 class DriftReport:
     """The outer (Picard) iteration of eq. (17)."""
@@ -410,14 +470,24 @@ class DriftPlanResult:
     def utility(self) -> npt.NDArray[np.float64]: ...  # (ny, nx) in [0, 1], read-only view
     report: DriftReport
 
+class VolumeDriftPlanResult:
+    """plan_drift's answer on a volume."""
+    @property
+    def aware(self) -> VolumePlanResult: ...  # on the drift-aware field
+    @property
+    def blind(self) -> VolumePlanResult: ...  # on the plain GHPF
+    @property
+    def utility(self) -> npt.NDArray[np.float64]: ...  # (nz, ny, nx) in [0, 1], read-only view
+    report: DriftReport
+
 def plan_drift(
-    p: FitnessLike,
-    start: Point,
-    goal: Point,
+    p: Union[FitnessLike, VolumeLike],
+    start: Union[Point, Point3],
+    goal: Union[Point, Point3],
     drift: npt.ArrayLike,
     *,
     resolution: Optional[float] = None,
-    origin: Optional[Tuple[float, float]] = None,
+    origin: Union[None, Tuple[float, float], Tuple[float, float, float]] = None,
     floor: float = 0.0,
     solver: str = "mg",
     tol: float = 1e-10,
@@ -435,8 +505,9 @@ def plan_drift(
     min_step_cells: float = 0.015625,
     stall_cells: float = 6.0,
     goal_radius_cells: float = 1.0,
-) -> DriftPlanResult:
-    """The drift-sensitive GHPF (eq. 17); drift (ny, nx, 2) m/s on p's grid."""
+) -> Union[DriftPlanResult, VolumeDriftPlanResult]:
+    """The drift-sensitive GHPF (eq. 17); drift (ny, nx, 2) m/s on p's grid, or for a 3D P
+    (nz, ny, nx, 3) m/s and (x, y, z) points: a VolumeDriftPlanResult."""
 
 # ---- volumes (3D, z up; arrays [layer k, row j, column i]) ------------------------------------
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // ghpf.simulate: the policy agent against replayed fixed paths under the same seeded kicks and
-// drift, as `ghpf simulate` (docs/simulate.md). Plan and trials run with the GIL released.
+// drift, as `ghpf simulate` (docs/simulate.md), on a map or, for a 3D P, in a volume. Plan and
+// trials run with the GIL released.
 #include <pybind11/stl.h>
 
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include "ghpf/error.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "ghpf/plan/simulate.hpp"
+#include "grid_arrays.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"
 #include "solve_guard.hpp"
@@ -24,14 +26,14 @@
 namespace ghpf::python {
 namespace {
 
-using Pair = std::pair<double, double>;
 constexpr int kOutcomes = 5;
 
 /// What ghpf.simulate returns: the plan whose potential and path the agents used, and the
 /// trials. One object, so the arrays over either stay valid while any view is alive.
+template <int D>
 struct Simulation {
-  PlanResult plan;
-  SimulationResult result;
+  BasicPlanResult<D> plan;
+  BasicSimulationResult<D> result;
 };
 
 KickRateUnit kick_unit_from(const std::string& name) {
@@ -54,17 +56,21 @@ void check_replay(const std::string& replay) {
 }
 
 // The replay agents `ghpf simulate --replay R [--astar]` runs, in its order.
-std::vector<ReplayPath> replay_paths(const std::string& replay, bool with_astar,
-                                     const FitnessMap& p, const std::vector<Vec2>& ghpf_path,
-                                     Vec2 start, Vec2 goal) {
-  std::vector<std::pair<std::string, std::vector<Vec2>>> paths{{"ghpf", ghpf_path}};
-  if (with_astar) {
-    const GridGeometry& g = p.geometry();
-    const baselines::GridPath cells =
-        baselines::astar(p, locate(g, start, "start"), locate(g, goal, "goal"));
-    paths.emplace_back("astar", baselines::world_path(g, cells.cells, start, goal));
+template <int D>
+std::vector<BasicReplayPath<D>> replay_paths(const std::string& replay, bool with_astar,
+                                             const Fitness<D>& p,
+                                             const std::vector<Vec<D>>& ghpf_path,
+                                             const Vec<D>& start, const Vec<D>& goal) {
+  std::vector<std::pair<std::string, std::vector<Vec<D>>>> paths{{"ghpf", ghpf_path}};
+  if constexpr (D == 2) {
+    if (with_astar) {
+      const GridGeometry& g = p.geometry();
+      const baselines::GridPath cells =
+          baselines::astar(p, locate(g, start, "start"), locate(g, goal, "goal"));
+      paths.emplace_back("astar", baselines::world_path(g, cells.cells, start, goal));
+    }
   }
-  std::vector<ReplayPath> out;
+  std::vector<BasicReplayPath<D>> out;
   if (replay == "none") return out;
   for (const auto& [name, points] : paths) {
     if (replay != "open-loop") out.push_back({name + "-track", points, ReplayMode::kTrack});
@@ -73,8 +79,8 @@ std::vector<ReplayPath> replay_paths(const std::string& replay, bool with_astar,
   return out;
 }
 
-Simulation simulate_py(const py::handle& p, const py::handle& start, const py::handle& goal,
-                       std::optional<double> resolution, std::optional<Pair> origin, double gamma,
+py::object simulate_py(const py::handle& p, const py::handle& start, const py::handle& goal,
+                       std::optional<double> resolution, const py::object& origin, double gamma,
                        double floor, const std::string& solver, double tol, double abs_tol,
                        int max_iter, int trials, std::uint64_t seed, double speed, double dt,
                        double kick_size, double kick_rate, const std::string& kick_per,
@@ -82,47 +88,53 @@ Simulation simulate_py(const py::handle& p, const py::handle& start, const py::h
                        double lookahead, const std::string& replay, bool with_astar,
                        const py::handle& drift_array, int recorded_trials, py::object progress,
                        const std::string& objective, double epsilon) {
-  const FitnessArg map(p, resolution, origin);
-  const FitnessMap& fitness = map.map();
   PlanOptions plan_options;
   plan_options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
   set_objective(plan_options.potential, objective, epsilon);  // as `ghpf simulate --objective`
-  SimulateOptions o;
-  o.trials = trials;  // simulate checks the numbers, naming them
-  o.seed = seed;
-  o.speed = speed;
-  o.dt = dt;
-  o.kick_size = kick_size;
-  o.kick_rate = kick_rate;
-  o.kick_rate_unit = kick_unit_from(kick_per);
-  o.walls = walls_from(walls);
-  check_replay(replay);  // before the plan, as every name here
-  o.time_limit = time_limit;
-  o.goal_radius = goal_radius;
-  o.lookahead = lookahead;
-  o.recorded_trials = recorded_trials;
-  std::optional<DriftField> drift;
-  if (!drift_array.is_none()) {
-    drift = drift_from_array(drift_array, fitness.geometry());
-    o.drift = &*drift;
-  }
-  const Vec2 from = point_from(start, "start");
-  const Vec2 to = point_from(goal, "goal");
-  SolveGuard guard(std::move(progress));
-  return guarded(guard, [&](const SolveControl& control) {
-    Simulation s{plan(fitness, from, to, plan_options, control), {}};
-    if (!s.plan.path.reached_goal()) {  // as `ghpf simulate`: trace_path reaches the goal
-      throw Error(ErrorCode::kInternal, "the traced path stopped before the goal");
+  return on_fitness(p, resolution, origin, [&](const auto& fitness) -> py::object {
+    constexpr int D = std::decay_t<decltype(fitness)>::dim;
+    BasicSimulateOptions<D> o;
+    o.trials = trials;  // simulate checks the numbers, naming them
+    o.seed = seed;
+    o.speed = speed;
+    o.dt = dt;
+    o.kick_size = kick_size;
+    o.kick_rate = kick_rate;
+    o.kick_rate_unit = kick_unit_from(kick_per);
+    o.walls = walls_from(walls);
+    check_replay(replay);  // before the plan, as every name here
+    if (D == 3 && with_astar) {
+      throw Error(ErrorCode::kUsage,
+                  "astar: the A* replay plans on a map's cells; a volume has no A* baseline");
     }
-    const std::vector<ReplayPath> replays =
-        replay_paths(replay, with_astar, fitness, s.plan.path.points, from, to);
-    s.result =
-        simulate(fitness, s.plan.potential, from, to, s.plan.path.points, replays, o, control);
-    return s;
+    o.time_limit = time_limit;
+    o.goal_radius = goal_radius;
+    o.lookahead = lookahead;
+    o.recorded_trials = recorded_trials;
+    std::optional<BasicDriftField<D>> drift;
+    if (!drift_array.is_none()) {
+      drift = drift_from_array(drift_array, fitness.geometry());
+      o.drift = &*drift;
+    }
+    const Vec<D> from = point_of<D>(start, "start");
+    const Vec<D> to = point_of<D>(goal, "goal");
+    SolveGuard guard(std::move(progress));
+    return py::cast(guarded(guard, [&](const SolveControl& control) {
+      Simulation<D> s{plan(fitness, from, to, plan_options, control), {}};
+      if (!s.plan.path.reached_goal()) {  // as `ghpf simulate`: trace_path reaches the goal
+        throw Error(ErrorCode::kInternal, "the traced path stopped before the goal");
+      }
+      const std::vector<BasicReplayPath<D>> replays =
+          replay_paths(replay, with_astar, fitness, s.plan.path.points, from, to);
+      s.result =
+          simulate(fitness, s.plan.potential, from, to, s.plan.path.points, replays, o, control);
+      return s;
+    }));
   });
 }
 
-py::dict outcome_dict(const AgentSummary& a) {
+template <int D>
+py::dict outcome_dict(const BasicAgentSummary<D>& a) {
   py::dict d;
   for (int k = 0; k < kOutcomes; ++k) {
     d[trial_outcome_name(static_cast<TrialOutcome>(k))] = a.outcome_counts[k];
@@ -139,80 +151,87 @@ py::list list_of(std::vector<T>& items, py::handle self) {
   return out;
 }
 
-void bind_types(py::module_& m) {
-  py::class_<TrialResult>(m, "TrialResult", "One trial of one agent.")
+// The result types on a map (TrialResult, AgentSummary, SimulationResult) or a volume (the same
+// names with a Volume prefix); `prefix` is "" or "Volume".
+template <int D>
+void bind_types(py::module_& m, const std::string& prefix) {
+  using Trial = BasicTrialResult<D>;
+  using Agent = BasicAgentSummary<D>;
+  using Result = Simulation<D>;
+  const char* points = D == 2 ? "(N, 2) float64 (x, y)" : "(N, 3) float64 (x, y, z)";
+  py::class_<Trial>(m, (prefix + "TrialResult").c_str(), "One trial of one agent.")
       .def_property_readonly(
-          "outcome",
-          [](const TrialResult& t) { return std::string(trial_outcome_name(t.outcome)); },
+          "outcome", [](const Trial& t) { return std::string(trial_outcome_name(t.outcome)); },
           "'reached', 'collision', 'left_map', 'stuck' or 'time_out'")
-      .def_readonly("time", &TrialResult::time, "s, at the end of the trial")
-      .def_readonly("travelled", &TrialResult::travelled, "m moved under the agent's own command")
-      .def_readonly("mean_deviation", &TrialResult::mean_deviation,
+      .def_readonly("time", &Trial::time, "s, at the end of the trial")
+      .def_readonly("travelled", &Trial::travelled, "m moved under the agent's own command")
+      .def_readonly("mean_deviation", &Trial::mean_deviation,
                     "m, mean over control steps of the distance to the nominal path")
-      .def_readonly("max_deviation", &TrialResult::max_deviation, "m")
-      .def_readonly("risk", &TrialResult::risk,
+      .def_readonly("max_deviation", &Trial::max_deviation, "m")
+      .def_readonly("risk", &Trial::risk,
                     "m, integral of 1/P along the agent's own motion (eq. 5), not across kicks")
-      .def_readonly("kicks", &TrialResult::kicks)
+      .def_readonly("kicks", &Trial::kicks)
       .def_property_readonly(
           "trajectory",
-          [](py::object self) { return points_view(self.cast<TrialResult&>().trajectory, self); },
-          "read-only (N, 2) float64 (x, y) metres; empty unless the trial is one of the first "
-          "recorded_trials");
-  py::class_<AgentSummary>(m, "AgentSummary", "One agent over all trials.")
-      .def_readonly("name", &AgentSummary::name,
+          [](py::object self) { return points_view_of(self.cast<Trial&>().trajectory, self); },
+          (std::string("read-only ") + points +
+           " metres; empty unless the trial is one of the first recorded_trials")
+              .c_str());
+  py::class_<Agent>(m, (prefix + "AgentSummary").c_str(), "One agent over all trials.")
+      .def_readonly("name", &Agent::name,
                     "'policy', or the replay's: 'ghpf-track', 'astar-open-loop', ...")
       .def_property_readonly(
           "nominal",
-          [](py::object self) { return points_view(self.cast<AgentSummary&>().nominal, self); },
-          "read-only (N, 2) float64 (x, y) metres: the path deviations are measured from")
+          [](py::object self) { return points_view_of(self.cast<Agent&>().nominal, self); },
+          (std::string("read-only ") + points + " metres: the path deviations are measured from")
+              .c_str())
       .def_property_readonly(
-          "trials",
-          [](py::object self) { return list_of(self.cast<AgentSummary&>().trials, self); },
+          "trials", [](py::object self) { return list_of(self.cast<Agent&>().trials, self); },
           "list of TrialResult, trial k at index k")
-      .def_readonly("successes", &AgentSummary::successes)
-      .def_readonly("success_rate", &AgentSummary::success_rate, "successes / trials")
-      .def_readonly("mean_time", &AgentSummary::mean_time, "s, over successful trials (0 if none)")
-      .def_readonly("mean_deviation", &AgentSummary::mean_deviation,
+      .def_readonly("successes", &Agent::successes)
+      .def_readonly("success_rate", &Agent::success_rate, "successes / trials")
+      .def_readonly("mean_time", &Agent::mean_time, "s, over successful trials (0 if none)")
+      .def_readonly("mean_deviation", &Agent::mean_deviation,
                     "m, mean over all trials of the per-trial mean")
-      .def_readonly("max_deviation", &AgentSummary::max_deviation, "m, over all trials")
-      .def_readonly("mean_risk", &AgentSummary::mean_risk,
+      .def_readonly("max_deviation", &Agent::max_deviation, "m, over all trials")
+      .def_readonly("mean_risk", &Agent::mean_risk,
                     "m, over successful trials (inf if one crossed P = 0)")
-      .def_property_readonly("outcomes", &outcome_dict,
+      .def_property_readonly("outcomes", &outcome_dict<D>,
                              "trials per outcome: {'reached': n, 'collision': n, ...}");
-  py::class_<Simulation>(m, "SimulationResult", "ghpf.simulate's answer.")
+  py::class_<Result>(m, (prefix + "SimulationResult").c_str(), "ghpf.simulate's answer.")
       .def_property_readonly(
-          "policy", [](Simulation& s) -> AgentSummary& { return s.result.policy; },
+          "policy", [](Result& s) -> Agent& { return s.result.policy; },
           py::return_value_policy::reference_internal, "the agent that follows u = -grad V")
       .def_property_readonly(
           "replays",
-          [](py::object self) { return list_of(self.cast<Simulation&>().result.replays, self); },
+          [](py::object self) { return list_of(self.cast<Result&>().result.replays, self); },
           "list of AgentSummary, the fixed-path agents in `ghpf simulate`'s order")
       .def_property_readonly(
           "success_rate",
-          [](const Simulation& s) {
+          [](const Result& s) {
             py::dict d;
             d[py::str(s.result.policy.name)] = s.result.policy.success_rate;
-            for (const AgentSummary& a : s.result.replays) d[py::str(a.name)] = a.success_rate;
+            for (const Agent& a : s.result.replays) d[py::str(a.name)] = a.success_rate;
             return d;
           },
           "{agent name: success rate}, as `ghpf simulate --json`")
       .def_property_readonly(
-          "plan", [](Simulation& s) -> PlanResult& { return s.plan; },
+          "plan", [](Result& s) -> BasicPlanResult<D>& { return s.plan; },
           py::return_value_policy::reference_internal,
           "the GHPF plan: its potential drives the policy agent, its path is 'ghpf-*'")
       .def_property_readonly(
-          "dt", [](const Simulation& s) { return s.result.dt; }, "s, as used")
+          "dt", [](const Result& s) { return s.result.dt; }, "s, as used")
       .def_property_readonly(
-          "time_limit", [](const Simulation& s) { return s.result.time_limit; }, "s, as used")
+          "time_limit", [](const Result& s) { return s.result.time_limit; }, "s, as used")
       .def_property_readonly(
-          "goal_radius", [](const Simulation& s) { return s.result.goal_radius; }, "m, as used")
+          "goal_radius", [](const Result& s) { return s.result.goal_radius; }, "m, as used")
       .def_property_readonly(
-          "lookahead", [](const Simulation& s) { return s.result.lookahead; }, "m, as used")
-      .def("__repr__", [](const Simulation& s) {
+          "lookahead", [](const Result& s) { return s.result.lookahead; }, "m, as used")
+      .def("__repr__", [](const Result& s) {
         std::ostringstream o;
-        o << "<ghpf.SimulationResult " << s.result.policy.trials.size() << " trials, policy "
-          << s.result.policy.success_rate;
-        for (const AgentSummary& a : s.result.replays) o << ", " << a.name << ' ' << a.success_rate;
+        o << "<ghpf." << (D == 2 ? "" : "Volume") << "SimulationResult "
+          << s.result.policy.trials.size() << " trials, policy " << s.result.policy.success_rate;
+        for (const Agent& a : s.result.replays) o << ", " << a.name << ' ' << a.success_rate;
         o << '>';
         return o.str();
       });
@@ -221,7 +240,8 @@ void bind_types(py::module_& m) {
 }  // namespace
 
 void bind_simulate(py::module_& m) {
-  bind_types(m);
+  bind_types<2>(m, "");
+  bind_types<3>(m, "Volume");
   const PotentialOptions pd;
   const SimulateOptions sd;
   m.def("simulate", &simulate_py, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
@@ -258,6 +278,9 @@ replay: 'track' (pure pursuit back to the path), 'open-loop' (the planned motion
 drift: None or an (ny, nx, 2) array of (east, north) m/s on p's grid, added to every agent's
   velocity (a disturbance; the plan does not see it).
 recorded_trials: keep TrialResult.trajectory for the first this many trials.
+A volume (a ghpf.Volume or a 3D array, origin (x, y, z)): start and goal (x, y, z), drift
+  (nz, ny, nx, 3) of (east, north, up) m/s, kicks uniform over the sphere, voxels for cells;
+  a VolumeSimulationResult (trajectories (N, 3)). astar=True is a UsageError there (no 3D A*).
 The GIL is released; Ctrl-C stops the plan or between trials (KeyboardInterrupt).
 Raises UsageError (bad option, named), InvalidMapError, InvalidProblemError, NoPathError.)");
 }

@@ -87,3 +87,35 @@ def test_bad_keywords_are_usage_errors(kw, match):
 def test_start_in_a_wall_is_an_invalid_problem():
     with pytest.raises(ghpf.InvalidProblemError):
         ghpf.simulate(wall_with_gap(), (20.5, 3.5), GOAL, trials=1)
+
+
+# ---- in a volume ---------------------------------------------------------------------------------
+
+def test_volume_simulate_same_seed_same_bytes_and_kicks_leave_a_thin_volume():
+    p = np.ones((3, 20, 30))  # three layers: kicks of 2 m up or down leave it
+    start, goal = (5.5, 10.5, 1.5), (24.5, 10.5, 1.5)
+    kw = dict(trials=20, kick_size=2.0, kick_rate=0.2, recorded_trials=20, seed=5,
+              drift=ghpf.uniform_drift(p, (0.1, 0.0, 0.0)))
+    a = ghpf.simulate(p, start, goal, **kw)
+    b = ghpf.simulate(p, start, goal, **kw)
+    assert type(a).__name__ == "VolumeSimulationResult"
+    assert [x.name for x in a.replays] == ["ghpf-track", "ghpf-open-loop"]
+    def figures(r):
+        return [(t.outcome, t.time, t.kicks, t.trajectory.tobytes())
+                for agent in [r.policy, *r.replays] for t in agent.trials]
+    assert figures(a) == figures(b)
+    assert a.policy.trials[0].trajectory.shape[1] == 3
+    assert a.plan.path.shape[1] == 3
+    assert a.policy.outcomes["left_map"] > 0  # through the top or the bottom
+    heights = np.concatenate([t.trajectory[:, 2] for t in a.policy.trials])
+    assert heights.min() < 1.0 or heights.max() > 2.0  # kicks are not horizontal
+
+
+def test_volume_simulate_without_disturbance_reaches_the_goal_and_refuses_astar():
+    p = np.ones((4, 12, 24))
+    r = ghpf.simulate(ghpf.Volume(p), (2.5, 6.5, 2.5), (21.5, 6.5, 2.5), trials=2)
+    assert r.success_rate == {"policy": 1.0, "ghpf-track": 1.0, "ghpf-open-loop": 1.0}
+    with pytest.raises(ghpf.UsageError, match="astar"):
+        ghpf.simulate(p, (2.5, 6.5, 2.5), (21.5, 6.5, 2.5), trials=1, astar=True)
+    with pytest.raises(ghpf.UsageError, match=r"\(nz, ny, nx, 3\)"):
+        ghpf.simulate(p, (2.5, 6.5, 2.5), (21.5, 6.5, 2.5), trials=1, drift=np.zeros((4, 12, 24, 2)))

@@ -54,12 +54,14 @@ std::string csv_number(double v) {
   return buf;
 }
 
-void append_profile(std::string& csv, const char* which, const std::vector<DriftSample>& p) {
-  for (const DriftSample& s : p) {
-    csv += std::string(which) + "," + csv_number(s.s) + "," + csv_number(s.position.x) + "," +
-           csv_number(s.position.y) + "," + csv_number(s.heading) + "," +
-           csv_number(s.drift_angle) + "," + csv_number(s.difference) + "," +
-           csv_number(s.drift_speed) + "\n";
+template <int D>
+void append_profile(std::string& csv, const char* which,
+                    const std::vector<BasicDriftSample<D>>& p) {
+  for (const BasicDriftSample<D>& s : p) {
+    csv += std::string(which) + "," + csv_number(s.s);
+    for (int axis = 0; axis < D; ++axis) csv += "," + csv_number(s.position[axis]);
+    csv += "," + csv_number(s.heading) + "," + csv_number(s.drift_angle) + "," +
+           csv_number(s.difference) + "," + csv_number(s.drift_speed) + "\n";
   }
 }
 
@@ -165,6 +167,7 @@ std::vector<NamedFile> drift_input_files(const DriftArgs& a) {
   return files;
 }
 
+template <int D>
 io::DriftLoadOptions check_drift_request(const DriftArgs& a) {
   io::DriftLoadOptions load;
   if (!a.given()) return load;
@@ -192,14 +195,21 @@ io::DriftLoadOptions check_drift_request(const DriftArgs& a) {
     load.region = std::array<double, 4>{r[0], r[1], r[2], r[3]};
   }
   // A generator's syntax can be checked now, on a tiny grid, before the map is read.
-  if (is_generator(a.spec)) io::load_drift(a.spec, GridGeometry{2, 2, 1.0, {}}, load);
+  if (is_generator(a.spec)) {
+    Geometry<D> tiny;
+    tiny.nx = tiny.ny = 2;
+    if constexpr (D == 3) tiny.nz = 2;
+    io::load_drift(a.spec, tiny, load);
+  }
   return load;
 }
 
-PlanResult plan_with_drift_args(const DriftArgs& a, const io::DriftLoadOptions& load,
-                                const FitnessMap& p, Vec2 start, Vec2 goal,
-                                const PlanOptions& options, const SolveControl& control,
-                                ProgressReporter& progress, DriftOutcome& out) {
+template <int D>
+BasicPlanResult<D> plan_with_drift_args(const DriftArgs& a, const io::DriftLoadOptions& load,
+                                        const Fitness<D>& p, const Vec<D>& start,
+                                        const Vec<D>& goal, const PlanOptions& options,
+                                        const SolveControl& control, ProgressReporter& progress,
+                                        BasicDriftOutcome<D>& out) {
   out.drift = io::load_drift(a.spec, p.geometry(), load);
   DriftOptions drift_options;
   drift_options.potential = options.potential;
@@ -210,14 +220,14 @@ PlanResult plan_with_drift_args(const DriftArgs& a, const io::DriftLoadOptions& 
   const DriftProgress on_iterate = [&progress](const DriftIterate& step) {
     progress.drift_iteration(step.iteration, step.residual, step.change);
   };
-  DriftPlanResult r = plan_with_drift(p, start, goal, out.drift.field, drift_options, options.trace,
-                                      control, on_iterate);
+  BasicDriftPlanResult<D> r = plan_with_drift(p, start, goal, out.drift.field, drift_options,
+                                              options.trace, control, on_iterate);
   out.blind = std::move(r.blind);
   out.report = std::move(r.report);
   out.utility = std::move(r.utility);
   out.vehicle = {a.vehicle_speed, a.vehicle_drag};
-  out.aware_profile = drift_profile(out.drift.field, r.aware.path.points);
-  out.blind_profile = drift_profile(out.drift.field, out.blind.path.points);
+  out.aware_profile = drift_profile<D>(out.drift.field, r.aware.path.points);
+  out.blind_profile = drift_profile<D>(out.drift.field, out.blind.path.points);
   out.aware_metrics = evaluate_drift(out.aware_profile);
   out.blind_metrics = evaluate_drift(out.blind_profile);
   out.aware_cost = traverse(out.aware_profile, out.vehicle);
@@ -231,7 +241,8 @@ PlanResult plan_with_drift_args(const DriftArgs& a, const io::DriftLoadOptions& 
   return std::move(r.aware);
 }
 
-void write_drift_outputs(const DriftArgs& a, const DriftOutcome& d,
+template <int D>
+void write_drift_outputs(const DriftArgs& a, const BasicDriftOutcome<D>& d,
                          std::vector<std::pair<std::string, std::string>>& written) {
   if (!a.out_file.empty()) {
     io::write_drift_npy(a.out_file, d.drift.field);
@@ -239,7 +250,10 @@ void write_drift_outputs(const DriftArgs& a, const DriftOutcome& d,
     written.emplace_back("drift_sidecar", io::sidecar_path(a.out_file).string());
   }
   if (!a.profile_file.empty()) {
-    std::string csv = "path,s_m,x_m,y_m,heading_rad,drift_rad,difference_rad,drift_speed_mps\n";
+    // In a volume heading and drift angle are of the horizontal parts, the difference is the
+    // angle in space (docs/drift.md, "In 3D").
+    std::string csv = D == 2 ? "path,s_m,x_m,y_m," : "path,s_m,x_m,y_m,z_m,";
+    csv += "heading_rad,drift_rad,difference_rad,drift_speed_mps\n";
     append_profile(csv, "aware", d.aware_profile);
     append_profile(csv, "blind", d.blind_profile);
     io::write_file_atomically(a.profile_file, csv);
@@ -247,7 +261,8 @@ void write_drift_outputs(const DriftArgs& a, const DriftOutcome& d,
   }
 }
 
-Json drift_json(const DriftOutcome& d) {
+template <int D>
+Json drift_json(const BasicDriftOutcome<D>& d) {
   Json history = Json::array();
   for (const DriftIterate& s : d.report.history) {
     history.push_back({{"iteration", s.iteration},
@@ -272,7 +287,8 @@ Json drift_json(const DriftOutcome& d) {
           {"blind", path_json(d.blind_metrics, d.blind_cost, d.blind.metrics)}};
 }
 
-std::string drift_summary(const DriftOutcome& d) {
+template <int D>
+std::string drift_summary(const BasicDriftOutcome<D>& d) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 ", drift: %d outer iterations, residual %.1e, harvesting %.2f (blind %.2f), "
@@ -284,5 +300,24 @@ std::string drift_summary(const DriftOutcome& d) {
                 d.aware_cost.time_s, d.blind_cost.time_s, d.vehicle.speed);
   return buf;
 }
+
+template io::DriftLoadOptions check_drift_request<2>(const DriftArgs&);
+template io::DriftLoadOptions check_drift_request<3>(const DriftArgs&);
+template BasicPlanResult<2> plan_with_drift_args<2>(const DriftArgs&, const io::DriftLoadOptions&,
+                                                    const Fitness<2>&, const Vec<2>&, const Vec<2>&,
+                                                    const PlanOptions&, const SolveControl&,
+                                                    ProgressReporter&, BasicDriftOutcome<2>&);
+template BasicPlanResult<3> plan_with_drift_args<3>(const DriftArgs&, const io::DriftLoadOptions&,
+                                                    const Fitness<3>&, const Vec<3>&, const Vec<3>&,
+                                                    const PlanOptions&, const SolveControl&,
+                                                    ProgressReporter&, BasicDriftOutcome<3>&);
+template void write_drift_outputs<2>(const DriftArgs&, const BasicDriftOutcome<2>&,
+                                     std::vector<std::pair<std::string, std::string>>&);
+template void write_drift_outputs<3>(const DriftArgs&, const BasicDriftOutcome<3>&,
+                                     std::vector<std::pair<std::string, std::string>>&);
+template Json drift_json<2>(const BasicDriftOutcome<2>&);
+template Json drift_json<3>(const BasicDriftOutcome<3>&);
+template std::string drift_summary<2>(const BasicDriftOutcome<2>&);
+template std::string drift_summary<3>(const BasicDriftOutcome<3>&);
 
 }  // namespace ghpf::cli

@@ -48,36 +48,46 @@ std::vector<NamedFile> drift_output_files(const DriftArgs& a);
 std::vector<NamedFile> drift_input_files(const DriftArgs& a);
 
 /// Usage checks before any work: output extensions and folders, --drift-vars, --drift-region,
-/// and a generator's syntax. Returns the load options.
+/// and a generator's syntax for a map (D = 2: uniform:U,V) or a volume (D = 3: uniform:U,V,W).
+/// Returns the load options.
+template <int D>
 io::DriftLoadOptions check_drift_request(const DriftArgs& a);
 
-/// Everything the drift run adds to a plan.
-struct DriftOutcome {
-  io::LoadedDrift drift;
-  PlanResult blind;
+/// Everything the drift run adds to a plan, on a map or in a volume.
+template <int D>
+struct BasicDriftOutcome {
+  io::BasicLoadedDrift<D> drift;
+  BasicPlanResult<D> blind;
   DriftReport report;
-  Field<double> utility;
+  Field<double, D> utility;
   double min_utility = 0.0;
-  std::vector<DriftSample> aware_profile, blind_profile;
+  std::vector<BasicDriftSample<D>> aware_profile, blind_profile;
   DriftPathMetrics aware_metrics, blind_metrics;
   TraverseCost aware_cost, blind_cost;
   VehicleModel vehicle;
 };
+using DriftOutcome = BasicDriftOutcome<2>;
 
-/// Loads the drift onto the map and plans with it; returns the drift-aware plan and fills `out`.
-PlanResult plan_with_drift_args(const DriftArgs& a, const io::DriftLoadOptions& load,
-                                const FitnessMap& p, Vec2 start, Vec2 goal,
-                                const PlanOptions& options, const SolveControl& control,
-                                ProgressReporter& progress, DriftOutcome& out);
+/// Loads the drift onto the map (volume) and plans with it, eq. (17); returns the drift-aware
+/// plan and fills `out`.
+template <int D>
+BasicPlanResult<D> plan_with_drift_args(const DriftArgs& a, const io::DriftLoadOptions& load,
+                                        const Fitness<D>& p, const Vec<D>& start,
+                                        const Vec<D>& goal, const PlanOptions& options,
+                                        const SolveControl& control, ProgressReporter& progress,
+                                        BasicDriftOutcome<D>& out);
 
 /// Writes --drift-out and --drift-profile; appends (kind, file) to `written`.
-void write_drift_outputs(const DriftArgs& a, const DriftOutcome& d,
+template <int D>
+void write_drift_outputs(const DriftArgs& a, const BasicDriftOutcome<D>& d,
                          std::vector<std::pair<std::string, std::string>>& written);
 
 /// The `drift` object of the --json summary (docs/cli.md).
-nlohmann::ordered_json drift_json(const DriftOutcome& d);
+template <int D>
+nlohmann::ordered_json drift_json(const BasicDriftOutcome<D>& d);
 
 /// ", drift: 7 outer iterations, residual 5.1e-07, harvesting 0.98 (blind 0.41), ..."
-std::string drift_summary(const DriftOutcome& d);
+template <int D>
+std::string drift_summary(const BasicDriftOutcome<D>& d);
 
 }  // namespace ghpf::cli

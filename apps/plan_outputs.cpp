@@ -209,7 +209,7 @@ struct Products {
 
 template <int D>
 Products<D> make_products(const PlanArgs& a, const LoadedGrid<D>& map, const PlanOutcome<D>& r,
-                          const BasicEndpoint<D>& goal, const DriftOutcome* drift) {
+                          const BasicEndpoint<D>& goal, const BasicDriftOutcome<D>* drift) {
   Products<D> out;
   render::PictureOptions options;
   options.max_side_px = a.png_size;
@@ -240,6 +240,7 @@ Products<D> make_products(const PlanArgs& a, const LoadedGrid<D>& map, const Pla
     scene.fitness = &map.fitness;
     scene.potential = &r.potential;
     for (const BasicTracedPath<D>& path : r.paths) scene.paths.push_back(path.points);
+    if (drift != nullptr) scene.paths.push_back(drift->blind.path.points);
     for (const PlanStart<D>& s : r.starts) scene.starts.push_back(s.point);
     scene.goal = goal.point;
     out.picture = render::draw_volume_plan(scene, options);
@@ -268,7 +269,7 @@ std::string potential_meaning(const PlanArgs& a) {
 
 template <int D>
 Written write_plan_outputs(const PlanArgs& a, const LoadedGrid<D>& map, const PlanOutcome<D>& r,
-                           const BasicEndpoint<D>& goal, const DriftOutcome* drift) {
+                           const BasicEndpoint<D>& goal, const BasicDriftOutcome<D>* drift) {
   // Everything computed before the first file is written: a failure leaves nothing half done.
   const Products<D> products = make_products(a, map, r, goal, drift);
   Written written;
@@ -316,8 +317,8 @@ template void check_plan_outputs<3>(const PlanArgs&);
 template std::string potential_meaning<2>(const PlanArgs&);
 template std::string potential_meaning<3>(const PlanArgs&);
 template Written write_plan_outputs<2>(const PlanArgs&, const LoadedGrid<2>&, const PlanOutcome<2>&,
-                                       const BasicEndpoint<2>&, const DriftOutcome*);
+                                       const BasicEndpoint<2>&, const BasicDriftOutcome<2>*);
 template Written write_plan_outputs<3>(const PlanArgs&, const LoadedGrid<3>&, const PlanOutcome<3>&,
-                                       const BasicEndpoint<3>&, const DriftOutcome*);
+                                       const BasicEndpoint<3>&, const BasicDriftOutcome<3>*);
 
 }  // namespace ghpf::cli

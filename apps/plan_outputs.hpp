@@ -12,7 +12,8 @@
 
 namespace ghpf::cli {
 
-struct DriftOutcome;
+template <int D>
+struct BasicDriftOutcome;
 
 /// (kind, file) of every file written, in the order written.
 using Written = std::vector<std::pair<std::string, std::string>>;
@@ -32,6 +33,6 @@ std::string potential_meaning(const PlanArgs& args);
 template <int D>
 Written write_plan_outputs(const PlanArgs& args, const LoadedGrid<D>& map,
                            const PlanOutcome<D>& outcome, const BasicEndpoint<D>& goal,
-                           const DriftOutcome* drift);
+                           const BasicDriftOutcome<D>* drift);
 
 }  // namespace ghpf::cli

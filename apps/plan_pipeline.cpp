@@ -65,9 +65,8 @@ Request check_request(const PlanArgs& a) {
     if (a.no_arrows) {
       throw Error(ErrorCode::kUsage, "--no-arrows: pictures of volumes have no arrows");
     }
-    if (a.drift.given()) {
-      throw Error(ErrorCode::kUsage,
-                  "--drift: drift-aware planning is for 2D maps; '" + a.map + "' is a volume");
+    if (a.drift.policy_arrows) {
+      throw Error(ErrorCode::kUsage, "--policy-arrows: pictures of volumes have no arrows");
     }
     check_volume_problem_args(a, many);
   } else {
@@ -79,7 +78,7 @@ Request check_request(const PlanArgs& a) {
   const std::optional<HpfSetting> setting = parse_hpf_setting(a.setting);
   if (!setting) throw Error(ErrorCode::kUsage, "--setting: unknown '" + a.setting + "'");
   options.potential.setting = *setting;
-  const io::DriftLoadOptions drift_load = check_drift_request(a.drift);
+  const io::DriftLoadOptions drift_load = check_drift_request<D>(a.drift);
   check_plan_outputs<D>(a);
   return {options, drift_load};
 }
@@ -135,7 +134,8 @@ void take(BasicMultiPlanResult<D>&& r, PlanOutcome<D>& out) {
 template <int D>
 PlanOutcome<D> solve(const PlanArgs& a, const Request& request,
                      const BasicLoadedProblem<D>& problem, std::vector<PlanStart<D>> starts,
-                     const SolveControl& control, ProgressReporter& progress, DriftOutcome& drift) {
+                     const SolveControl& control, ProgressReporter& progress,
+                     BasicDriftOutcome<D>& drift) {
   const PlanOptions& options = request.options;
   PlanOutcome<D> out;
   out.many_starts = wants_many_starts(a);
@@ -149,14 +149,10 @@ PlanOutcome<D> solve(const PlanArgs& a, const Request& request,
       names.push_back(s.name);
     }
     take(plan_starts<D>(p, points, goal, options, control, names), out);
-  } else if constexpr (D == 2) {
-    if (a.drift.given()) {
-      take(plan_with_drift_args(a.drift, request.drift_load, p, problem.start.point, goal, options,
-                                control, progress, drift),
-           out);
-    } else {
-      take(plan(p, problem.start.point, goal, options, control), out);
-    }
+  } else if (a.drift.given()) {
+    take(plan_with_drift_args(a.drift, request.drift_load, p, problem.start.point, goal, options,
+                              control, progress, drift),
+         out);
   } else {
     take(plan(p, problem.start.point, goal, options, control), out);
   }
@@ -198,10 +194,10 @@ int run_plan(const PlanArgs& a, std::stop_token stop) {
   SolveControl control;
   control.progress = [&progress](int it, double residual) { progress.iteration(it, residual); };
   control.stop = std::move(stop);
-  DriftOutcome drift;
+  BasicDriftOutcome<D> drift;
   const PlanOutcome<D> outcome =
       solve(a, request, problem, std::move(starts), control, progress, drift);
-  const DriftOutcome* drift_run = a.drift.given() ? &drift : nullptr;
+  const BasicDriftOutcome<D>* drift_run = a.drift.given() ? &drift : nullptr;
 
   progress.stage("write");
   PlanReport<D> report;

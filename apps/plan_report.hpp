@@ -11,7 +11,8 @@
 
 namespace ghpf::cli {
 
-struct DriftOutcome;
+template <int D>
+struct BasicDriftOutcome;
 
 /// Everything the report needs, gathered after the outputs are written.
 template <int D>
@@ -19,9 +20,9 @@ struct PlanReport {
   const PlanArgs* args = nullptr;
   const BasicLoadedProblem<D>* problem = nullptr;
   const PlanOutcome<D>* outcome = nullptr;
-  Written outputs;                      ///< (kind, file) actually written
-  double total_seconds = 0.0;           ///< the whole command: load, plan, render and write
-  const DriftOutcome* drift = nullptr;  ///< with --drift: what the drift run adds
+  Written outputs;                              ///< (kind, file) actually written
+  double total_seconds = 0.0;                   ///< the whole command: load, plan, render and write
+  const BasicDriftOutcome<D>* drift = nullptr;  ///< with --drift: what the drift run adds
 };
 
 /// `ghpf: path 123.4 m, risk 140.2 m, min P 0.62, 57 iterations (mg), residual 8.1e-11, ...`,

@@ -13,8 +13,10 @@
 #include "ghpf/error.hpp"
 #include "ghpf/io/drift_io.hpp"
 #include "ghpf/io/image.hpp"
+#include "ghpf/io/volume_loader.hpp"
 #include "ghpf/plan/simulate.hpp"
 #include "ghpf/render/plan_picture.hpp"
+#include "ghpf/render/volume_picture.hpp"
 #include "report_format.hpp"
 
 namespace ghpf::cli {
@@ -32,8 +34,9 @@ void check_outputs(const SimulateArgs& a) {
   check_no_overwrite(inputs, {{"--png", a.png_file}});
 }
 
-SimulateOptions simulate_options(const SimulateArgs& a) {
-  SimulateOptions o;
+template <int D>
+BasicSimulateOptions<D> simulate_options(const SimulateArgs& a) {
+  BasicSimulateOptions<D> o;
   o.trials = a.trials;
   o.seed = a.seed;
   o.speed = a.speed;
@@ -53,31 +56,59 @@ SimulateOptions simulate_options(const SimulateArgs& a) {
 // first three replay agents), so an agent keeps its colour from trial to trial (draw_plan cycles
 // four colours after the red first path). The slots of missing agents hold the goal point alone,
 // a dot the goal marker covers.
-render::RgbImage picture(const SimulateArgs& a, const FitnessMap& p, const Potential& potential,
-                         const SimulationResult& r, Vec2 start, Vec2 goal) {
-  render::PlanScene scene;
-  scene.fitness = &p;
-  scene.potential = &potential;
-  scene.paths.push_back(r.policy.nominal);
+template <int D>
+std::vector<std::vector<Vec<D>>> shown_paths(const SimulateArgs& a,
+                                             const BasicSimulationResult<D>& r,
+                                             const Vec<D>& goal) {
+  std::vector<std::vector<Vec<D>>> paths{r.policy.nominal};
   const int shown = std::min<int>(a.png_trials, static_cast<int>(r.policy.trials.size()));
   for (int k = 0; k < shown; ++k) {
-    scene.paths.push_back(r.policy.trials[static_cast<std::size_t>(k)].trajectory);
+    paths.push_back(r.policy.trials[static_cast<std::size_t>(k)].trajectory);
     for (std::size_t m = 0; m < 3; ++m) {
-      scene.paths.push_back(m < r.replays.size()
-                                ? r.replays[m].trials[static_cast<std::size_t>(k)].trajectory
-                                : std::vector<Vec2>{goal});
+      paths.push_back(m < r.replays.size()
+                          ? r.replays[m].trials[static_cast<std::size_t>(k)].trajectory
+                          : std::vector<Vec<D>>{goal});
     }
   }
-  scene.starts.push_back(start);
-  scene.goals.push_back(goal);
+  return paths;
+}
+
+template <int D>
+render::RgbImage picture(const SimulateArgs& a, const Fitness<D>& p,
+                         const BasicPotential<D>& potential, const BasicSimulationResult<D>& r,
+                         const Vec<D>& start, const Vec<D>& goal) {
   render::PictureOptions options;
   options.max_side_px = a.png_size;
   options.contour_count = 8;
   options.arrows = false;
-  return render::draw_plan(scene, options);
+  if constexpr (D == 2) {
+    render::PlanScene scene;
+    scene.fitness = &p;
+    scene.potential = &potential;
+    scene.paths = shown_paths(a, r, goal);
+    scene.starts.push_back(start);
+    scene.goals.push_back(goal);
+    return render::draw_plan(scene, options);
+  } else {
+    render::VolumeScene scene;
+    scene.fitness = &p;
+    scene.potential = &potential;
+    scene.paths = shown_paths(a, r, goal);
+    scene.starts.push_back(start);
+    scene.goal = goal;
+    return render::draw_volume_plan(scene, options);
+  }
 }
 
-Json agent_json(const AgentSummary& s) {
+template <int D>
+Json point_array(const Vec<D>& p) {
+  Json j = Json::array();
+  for (int axis = 0; axis < D; ++axis) j.push_back(p[axis]);
+  return j;
+}
+
+template <int D>
+Json agent_json(const BasicAgentSummary<D>& s) {
   Json outcomes = Json::object();
   for (int k = 0; k < kOutcomes; ++k) {
     outcomes[trial_outcome_name(static_cast<TrialOutcome>(k))] = s.outcome_counts[k];
@@ -92,7 +123,8 @@ Json agent_json(const AgentSummary& s) {
           {"outcomes", std::move(outcomes)}};
 }
 
-std::string agent_line(const AgentSummary& s) {
+template <int D>
+std::string agent_line(const BasicAgentSummary<D>& s) {
   std::string out =
       format("%-18s %7.3f %9s %9.3f %9.3f %10s", s.name.c_str(), s.success_rate,
              s.successes > 0 ? format("%.2f", s.mean_time).c_str() : "-", s.mean_deviation,
@@ -107,7 +139,7 @@ SimulateCommand::SimulateCommand(CLI::App& app) {
   command_ = app.add_subcommand(
       "simulate", "Follow the policy under random kicks and drift, against replaying a fixed path");
   command_->footer("Agents, failures and figures: docs/simulate.md; exit codes: docs/cli.md");
-  add_map_options(*command_, args_);
+  add_map_options(*command_, args_, /*volumes=*/true);
   add_problem_options(*command_, args_);
   add_solver_options(*command_, args_);
   SimulateArgs& a = args_;
@@ -197,62 +229,79 @@ SimulateCommand::SimulateCommand(CLI::App& app) {
   command_->add_flag("--json", a.json, "Print the figures as one JSON object");
 }
 
-int SimulateCommand::run(std::stop_token stop) const {
-  const SimulateArgs& a = args_;
-  check_problem_args(a, "simulate");
+namespace {
+
+template <int D>
+int run_simulate(const SimulateArgs& a, std::stop_token stop) {
+  if constexpr (D == 2) {
+    check_problem_args(a, "simulate");
+  } else {
+    if (a.astar) {
+      throw Error(ErrorCode::kUsage, "--astar: A* is a map baseline; '" + a.map + "' is a volume");
+    }
+    check_volume_problem_args(a);
+  }
   check_outputs(a);
-  const io::DriftLoadOptions drift_load = check_drift_request(a.drift);
-  const LoadedProblem problem = load_problem(a);
-  const FitnessMap& p = problem.map.fitness;
+  const io::DriftLoadOptions drift_load = check_drift_request<D>(a.drift);
+  const BasicLoadedProblem<D> problem = [&] {
+    if constexpr (D == 2) {
+      return load_problem(a);
+    } else {
+      return load_volume_problem(a);
+    }
+  }();
+  const Fitness<D>& p = problem.map.fitness;
   SolveControl control;
   control.stop = std::move(stop);
-  const PlanResult plan_result =
+  const BasicPlanResult<D> plan_result =
       plan(p, problem.start.point, problem.goal.point, plan_options(a), control);
   if (!plan_result.path.reached_goal()) {
     throw Error(ErrorCode::kInternal, "the traced path stopped before the goal");
   }
 
-  std::optional<io::LoadedDrift> drift;
-  SimulateOptions options = simulate_options(a);
+  std::optional<io::BasicLoadedDrift<D>> drift;
+  BasicSimulateOptions<D> options = simulate_options<D>(a);
   if (a.drift.given()) {
     drift = io::load_drift(a.drift.spec, p.geometry(), drift_load);
     options.drift = &drift->field;
   }
-  std::vector<std::pair<std::string, std::vector<Vec2>>> paths{{"ghpf", plan_result.path.points}};
-  if (a.astar) {
-    const baselines::GridPath cells = baselines::astar(p, problem.start.cell, problem.goal.cell);
-    paths.emplace_back("astar", baselines::world_path(p.geometry(), cells.cells,
-                                                      problem.start.point, problem.goal.point));
+  std::vector<std::pair<std::string, std::vector<Vec<D>>>> paths{{"ghpf", plan_result.path.points}};
+  if constexpr (D == 2) {
+    if (a.astar) {
+      const baselines::GridPath cells = baselines::astar(p, problem.start.cell, problem.goal.cell);
+      paths.emplace_back("astar", baselines::world_path(p.geometry(), cells.cells,
+                                                        problem.start.point, problem.goal.point));
+    }
   }
-  std::vector<ReplayPath> replays;
+  std::vector<BasicReplayPath<D>> replays;
   for (const auto& [name, points] : paths) {
     if (a.replay != "open-loop") replays.push_back({name + "-track", points, ReplayMode::kTrack});
     if (a.replay != "track") {
       replays.push_back({name + "-open-loop", points, ReplayMode::kOpenLoop});
     }
   }
-  const SimulationResult r =
-      simulate(p, plan_result.potential, problem.start.point, problem.goal.point,
-               plan_result.path.points, replays, options, control);
+  const BasicSimulationResult<D> r =
+      simulate<D>(p, plan_result.potential, problem.start.point, problem.goal.point,
+                  plan_result.path.points, replays, options, control);
 
   if (!a.png_file.empty()) {
     io::write_png(a.png_file,
                   picture(a, p, plan_result.potential, r, problem.start.point, problem.goal.point));
   }
-  const GridGeometry& g = p.geometry();
+  const Geometry<D>& g = p.geometry();
   if (a.json) {
     Json agents = Json::array();
     Json rates = Json::object();
     agents.push_back(agent_json(r.policy));
     rates[r.policy.name] = r.policy.success_rate;
-    for (const AgentSummary& s : r.replays) {
+    for (const BasicAgentSummary<D>& s : r.replays) {
       agents.push_back(agent_json(s));
       rates[s.name] = s.success_rate;
     }
     Json doc = {{"schema", "ghpf.simulate/1"},
                 {"map", a.map},
-                {"start", {problem.start.point.x, problem.start.point.y}},
-                {"goal", {problem.goal.point.x, problem.goal.point.y}},
+                {"start", point_array<D>(problem.start.point)},
+                {"goal", point_array<D>(problem.goal.point)},
                 {"trials", a.trials},
                 {"seed", a.seed},
                 {"speed", a.speed},
@@ -272,17 +321,28 @@ int SimulateCommand::run(std::stop_token stop) const {
     std::cout << doc.dump() << '\n';
     return 0;
   }
+  const std::string size = D == 2 ? format("%d x %d cells", g.nx, g.ny)
+                                  : format("%d x %d x %d voxels", g.nx, g.ny, g.extent(2));
   std::cout << format(
-      "ghpf simulate: %s (%d x %d cells, %g m), %d trials, seed %llu, kicks %g m "
-      "at %g per %s, walls %s%s\n",
-      a.map.c_str(), g.nx, g.ny, g.resolution, a.trials, static_cast<unsigned long long>(a.seed),
+      "ghpf simulate: %s (%s, %g m), %d trials, seed %llu, kicks %g m at %g per %s, walls %s%s\n",
+      a.map.c_str(), size.c_str(), g.resolution, a.trials, static_cast<unsigned long long>(a.seed),
       a.kick_size, a.kick_rate, a.kick_per.c_str(), a.walls.c_str(),
       drift ? (", drift " + drift->description).c_str() : "");
   std::cout << format("%-18s %7s %9s %9s %9s %10s %9s %9s %9s %9s\n", "agent", "success", "time s",
                       "dev m", "dev max m", "risk m", "collision", "left_map", "stuck", "time_out");
   std::cout << agent_line(r.policy);
-  for (const AgentSummary& s : r.replays) std::cout << agent_line(s);
+  for (const BasicAgentSummary<D>& s : r.replays) std::cout << agent_line(s);
   return 0;
+}
+
+}  // namespace
+
+int SimulateCommand::run(std::stop_token stop) const {
+  // A volume (.3dmap, .vtk, a 3-D .npy): the same trials in three dimensions.
+  if (io::is_volume_map(args_.map, args_.map_format)) {
+    return run_simulate<3>(args_, std::move(stop));
+  }
+  return run_simulate<2>(args_, std::move(stop));
 }
 
 }  // namespace ghpf::cli

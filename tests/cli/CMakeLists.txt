@@ -493,8 +493,18 @@ ghpf_cli_test(usage_drift_region EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --dri
   --drift-region 1,2,3 STDERR "--drift-region")
 ghpf_cli_test(usage_drift_region_metres EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --drift
   ${gen}/drift_east.csv --drift-region 0,0,1,1 STDERR "applies to lon/lat sources")
-ghpf_cli_test(usage_drift_volume EXIT 2 ARGS plan --map ${box} ${box_ends} --drift vortex:ccw
-  STDERR "--drift: drift-aware planning is for 2D maps")
+# Drift in a volume (it was refused): eq. (17) on the 7-point operator, the blind path beside it,
+# the profile with z, the drift written on the volume's voxels.
+ghpf_cli_test(volume_drift EXIT 0 ARGS plan --map ${box} ${box_ends} --drift vortex:ccw:0.5
+  --drift-profile prof.csv --drift-out d.npy --path p.json --png pic.png --json
+  STDOUT "\"drift\":{\"source\":\"vortex ccw[^\"]*\",\"kind\":\"vortex\",.*\"converged\":true"
+  CREATES prof.csv d.npy d.npy.json p.json pic.png
+  FILE_REGEX prof.csv "^path,s_m,x_m,y_m,z_m,heading_rad,drift_rad,difference_rad,drift_speed_mps$"
+  FILE_REGEX d.npy.json "w_up")
+ghpf_cli_test(usage_drift_volume_two_components EXIT 2 ARGS plan --map ${box} ${box_ends}
+  --drift uniform:0.5,0.2 STDERR "expected uniform:U,V,W in a volume")
+ghpf_cli_test(usage_drift_volume_arrows EXIT 2 ARGS plan --map ${box} ${box_ends}
+  --drift uniform:0.5,0.2,0 --png p.png --policy-arrows STDERR "--policy-arrows: pictures of volumes")
 ghpf_cli_test(io_drift_missing EXIT 3 ARGS plan --map ${yaml} ${ok_ends} --drift no_such.npy
   STDERR "no_such.npy")
 ghpf_cli_test(format_drift_csv EXIT 4 ARGS plan --map ${yaml} ${ok_ends} --drift
@@ -560,6 +570,15 @@ ghpf_cli_test(usage_epsilon_harmonic EXIT 2 ARGS plan --map ${yaml} ${ok_ends} -
 
 ghpf_cli_test(simulate_table EXIT 0 ARGS simulate --map ${yaml} ${ok_ends} --trials 5
   --kick-size 0.1 --kick-rate 1 STDOUT "policy +[01]\\.[0-9]+")
+# simulate in a volume: kicks over the sphere, a 3D drift, the four-panel picture.
+ghpf_cli_test(simulate_volume EXIT 0 ARGS simulate --map ${box} ${box_ends} --trials 4
+  --kick-size 0.3 --kick-rate 0.5 --drift uniform:0.05,0,0.02 --json --png sim.png --png-trials 2
+  STDOUT "\"start\":.1.5,1.5,1.5.,\"goal\":.10.5,8.5,6.5.,.*\"drift\":\"uniform"
+  CREATES sim.png MAGIC sim.png 89504e47 JSON_KEYS success_rate.policy success_rate.ghpf-track)
+ghpf_cli_test(simulate_volume_table EXIT 0 ARGS simulate --map ${box} ${box_ends} --trials 2
+  STDOUT "^ghpf simulate: .*box.3dmap \\(12 x 10 x 8 voxels, 1 m\\), 2 trials")
+ghpf_cli_test(usage_simulate_volume_astar EXIT 2 ARGS simulate --map ${box} ${box_ends} --astar
+  STDERR "--astar: A\\* is a map baseline")
 ghpf_cli_test(simulate_json EXIT 0 ARGS simulate --map ${yaml} ${ok_ends} --trials 4
   --kick-size 0.1 --kick-rate 2 --kick-per second --astar --drift uniform:0.02,0 --json
   --png sim.png --png-trials 2

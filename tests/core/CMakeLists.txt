@@ -3,7 +3,6 @@ ghpf_add_test(core_tests
   test_grid.cpp
   test_validate.cpp
   test_solvers.cpp
-  test_solvers_3d.cpp
   test_mg_solver.cpp
   test_potential_analytic.cpp
   test_potential_properties.cpp
@@ -30,7 +29,7 @@ if(GHPF_HAVE_HYPRE)
   if(GHPF_SANITIZE)
     set(hypre_test_env ENV "ASAN_OPTIONS=detect_leaks=0")
   endif()
-  ghpf_add_test(hypre_solver_tests test_solvers.cpp test_solvers_3d.cpp LIBS ghpf::core
+  ghpf_add_test(hypre_solver_tests test_solvers.cpp LIBS ghpf::core
                 ${hypre_test_env})
   target_compile_definitions(hypre_solver_tests PRIVATE GHPF_TEST_HYPRE_SOLVERS=1)
 endif()

@@ -10,7 +10,6 @@
 #include "field_checks.hpp"
 #include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
-#include "volumes.hpp"
 
 namespace ghpf {
 namespace {

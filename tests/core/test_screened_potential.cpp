@@ -21,7 +21,6 @@
 #include "ghpf/potential/screened_potential.hpp"
 #include "ghpf/solver/stencil.hpp"
 #include "problems.hpp"
-#include "volumes.hpp"
 
 namespace ghpf {
 namespace {

@@ -11,7 +11,7 @@
 #include "ghpf/path/policy.hpp"
 #include "ghpf/path/tracer.hpp"
 #include "ghpf/plan/planner.hpp"
-#include "volumes.hpp"
+#include "problems.hpp"
 
 #include "guarantees.hpp"
 

@@ -5,11 +5,12 @@
 
 #include <cmath>
 
+#include "field_checks.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/potential/potential.hpp"
 #include "ghpf/solver/solver.hpp"
+#include "problems.hpp"
 #include "solvers_under_test.hpp"
-#include "volumes.hpp"
 
 namespace ghpf {
 namespace {

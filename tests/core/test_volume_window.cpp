@@ -8,7 +8,7 @@
 #include "ghpf/error.hpp"
 #include "ghpf/grid/window.hpp"
 #include "ghpf/metrics/metrics.hpp"
-#include "volumes.hpp"
+#include "problems.hpp"
 
 namespace ghpf {
 namespace {

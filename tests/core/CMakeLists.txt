@@ -60,8 +60,9 @@ ghpf_add_test(drift_tests
   test_drift_metrics.cpp
   LIBS ghpf::core)
 
-# Planning in volumes: the 7-point solve, the 3D policy, tracer and scores.
-ghpf_add_test(volume_tests test_volume_potential.cpp test_volume_path.cpp test_volume_window.cpp
+# Planning in volumes: the 7-point solve and the windows (the 3D path, policy and score tests
+# are in core_tests, beside their 2D forms).
+ghpf_add_test(volume_tests test_volume_potential.cpp test_volume_window.cpp
   LIBS ghpf::core)
 
 # The 3D path guarantees on a window of the MovingAI Warframe map in ../shared/data.

@@ -3,12 +3,52 @@
 // solvers), written once for both dimensions with the named 2D and 3D forms the tests call.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstdint>
 #include <random>
+#include <type_traits>
 
 #include "ghpf/grid/grid.hpp"
 
 namespace ghpf::testing {
+
+/// The dimensions a typed test runs in: TYPED_TEST_SUITE(Suite, testing::BothDimensions), then
+/// `constexpr int D = TypeParam::value;` in the body.
+using BothDimensions =
+    ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+
+/// A problem of eq. (10): P with V = 1 at `start` and 0 at `goal`, named for messages.
+template <int D>
+struct Case {
+  const char* name;
+  Fitness<D> p;
+  Index<D> start, goal;
+};
+
+/// The n^D grid (n x n, or n x n x n) with its origin at 0.
+template <int D>
+Geometry<D> cube(int n, double resolution = 1.0) {
+  Geometry<D> g{};
+  g.nx = g.ny = n;
+  if constexpr (D == 3) g.nz = n;
+  g.resolution = resolution;
+  return g;
+}
+
+/// The cell (value, value(, value)) and the point (value, value(, value)).
+template <int D>
+Index<D> corner(int value) {
+  Index<D> c{};
+  for (int axis = 0; axis < D; ++axis) c[axis] = value;
+  return c;
+}
+template <int D>
+Vec<D> point(double value) {
+  Vec<D> p{};
+  for (int axis = 0; axis < D; ++axis) p[axis] = value;
+  return p;
+}
 
 /// Random obstacle cells (P = `blocked`) with probability `fraction`; elsewhere graded P in
 /// [lo, 1] (lo + (1 - lo) U), or 1 when not graded (which draws no second number).

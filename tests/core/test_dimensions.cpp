@@ -20,50 +20,26 @@
 #include "ghpf/potential/setting_potential.hpp"
 
 #include "guarantees.hpp"
+#include "problems.hpp"
 
 namespace ghpf {
 namespace {
 
 using testing::expect_reaches_goal_from_everywhere;
 
-template <int D>
-Geometry<D> cube(int n, double resolution = 1.0) {
-  Geometry<D> g{};
-  g.nx = g.ny = n;
-  if constexpr (D == 3) g.nz = n;
-  g.resolution = resolution;
-  return g;
-}
+using testing::corner;
+using testing::cube;
+using testing::point;
 
-// A random obstacle grid: P = 0 with probability `fraction`, graded P in [0.2, 1] elsewhere,
-// with the two corner cells kept free.
+// A random obstacle grid: P = 0 with probability `fraction`, graded P in [0.2, 1] elsewhere.
 template <int D>
 Fitness<D> obstacle_grid(int n, std::uint32_t seed, double fraction) {
-  Fitness<D> p(cube<D>(n), 1.0);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (double& v : p.storage()) v = u(rng) < fraction ? 0.0 : 0.2 + 0.8 * u(rng);
-  return p;
-}
-
-template <int D>
-Index<D> corner(int value) {
-  Index<D> c{};
-  for (int axis = 0; axis < D; ++axis) c[axis] = value;
-  return c;
-}
-
-template <int D>
-Vec<D> point(double value) {
-  Vec<D> p{};
-  for (int axis = 0; axis < D; ++axis) p[axis] = value;
-  return p;
+  return testing::obstacle_grid(cube<D>(n), seed, fraction, 0.0, true, 0.2);
 }
 
 template <class T>
 class Dimensions : public ::testing::Test {};
-using BothDimensions =
-    ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+using testing::BothDimensions;
 TYPED_TEST_SUITE(Dimensions, BothDimensions);
 
 TYPED_TEST(Dimensions, ReachesGoalFromEveryAdmissibleCellOfRandomGrids) {

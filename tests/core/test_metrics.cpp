@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The evaluator against hand-computed paths.
+// The evaluator against hand-computed paths, on maps and in volumes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -93,6 +93,27 @@ TEST(PathDistance, HausdorffOfPolylines) {
   const std::vector<Vec3> a{{0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}};
   const std::vector<Vec3> b{{0.0, 0.0, 1.0}, {4.0, 0.0, 1.0}};
   EXPECT_DOUBLE_EQ(hausdorff_distance<3>(a, b), 1.0);
+}
+
+TEST(VolumeMetrics, RiskIsExactAcrossVoxels) {
+  FitnessVolume p = testing::uniform_volume(4, 1, 1, 1.0, 2.0);
+  p(1, 0, 0) = 0.5;
+  p(2, 0, 0) = 0.25;
+  const std::vector<Vec3> path = {{1.0, 1.0, 1.0}, {7.0, 1.0, 1.0}};
+  const PathMetrics m = evaluate_path(p, path);
+  EXPECT_NEAR(m.length, 6.0, 1e-12);
+  EXPECT_NEAR(m.risk, 1.0 + 2.0 / 0.5 + 2.0 / 0.25 + 1.0, 1e-12);
+  EXPECT_EQ(m.min_fitness, 0.25);
+  // A right-angle turn in 3D: pi/2 of turning, curvature = angle / mean segment length.
+  const std::vector<Vec3> bend = {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}};
+  const PathMetrics b = evaluate_path(testing::uniform_volume(2, 2, 2), bend);
+  EXPECT_NEAR(b.total_turning, M_PI / 2, 1e-12);
+  EXPECT_NEAR(b.max_curvature, M_PI / 2, 1e-12);
+  // Through a P = 0 voxel: infinite risk; outside the volume counts as P = 0.
+  p(3, 0, 0) = 0.0;
+  EXPECT_TRUE(std::isinf(evaluate_path(p, path).risk));
+  const std::vector<Vec3> out = {{1.0, 1.0, 1.0}, {1.0, 1.0, 3.0}};
+  EXPECT_EQ(evaluate_path(p, out).min_fitness, 0.0);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The policy u = -grad V (eq. 11): its values, and no component into a wall (Prop. 1).
+// The policy u = -grad V (eq. 11): its values, and no component into a wall (Prop. 1), on maps
+// and in volumes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,6 +43,38 @@ TEST(Policy, NoComponentIntoWallsAndZeroInsideThem) {
   }
   // Away from the wall the flow heads east, towards the goal.
   EXPECT_GT(policy.at_grid({3.5, 1.5}).x, 0.0);
+}
+
+TEST(VolumePolicy, NoComponentIntoWallsAndCentresAreFaceMeans) {
+  FitnessVolume p = testing::obstacle_volume(8, 7, 6, 4, 0.2);
+  p(0, 0, 0) = p(7, 6, 5) = 1.0;
+  const VolumePotential pot = solve_potential(p, {0, 0, 0}, {7, 6, 5});
+  const VolumePolicy policy(pot);
+  const VolumeGeometry& g = p.geometry();
+  for (std::size_t n = 0; n < p.size(); ++n) {
+    const VoxelIndex c = g.cell_of_index(n);
+    if (!is_admissible(pot.state[c])) {
+      EXPECT_EQ(norm(policy.at_cell_centre(c)), 0.0);
+      continue;
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      VoxelIndex d = c;
+      d[axis] += 1;
+      const bool closed = !g.contains(d) || !is_admissible(pot.state[d]);
+      // On the face itself, sampled at several tangential spots: zero normal component at a
+      // wall or the boundary.
+      for (const double tb : {0.1, 0.5, 0.9}) {
+        Vec3 q{c.i + tb, c.j + tb, c.k + tb};
+        q[axis] = c[axis] + 1.0 - 1e-12;
+        if (closed) {
+          EXPECT_NEAR(policy.at_grid(q)[axis], 0.0, 1e-11);
+        }
+      }
+      if (!closed) {
+        EXPECT_EQ(policy.face(axis, c), -(pot.v[d] - pot.v[c]));
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -23,27 +23,17 @@
 namespace ghpf {
 namespace {
 
-/// A problem of eq. (10): P with V = 1 at `start` and 0 at `goal`.
-template <int D>
-struct Case {
-  const char* name;
-  Fitness<D> p;
-  Index<D> start, goal;
-};
+using testing::Case;
 
 /// An n^D problem: P = `blocked` with probability `fraction`, else lo + (1 - lo) U; start and
 /// goal near opposite corners (set to P = 1).
 template <int D>
 Case<D> random_cube(const char* name, int n, std::uint32_t seed, double fraction,
                     double blocked = 0.0, double lo = 0.05) {
-  Geometry<D> g{};
-  g.nx = g.ny = n;
-  if constexpr (D == 3) g.nz = n;
-  Case<D> c{name, testing::obstacle_grid(g, seed, fraction, blocked, true, lo), {}, {}};
-  for (int axis = 0; axis < D; ++axis) {
-    c.start[axis] = 1;
-    c.goal[axis] = n - 2;
-  }
+  Case<D> c{
+      name, testing::obstacle_grid(testing::cube<D>(n), seed, fraction, blocked, true, lo), {}, {}};
+  c.start = testing::corner<D>(1);
+  c.goal = testing::corner<D>(n - 2);
   c.p[c.start] = c.p[c.goal] = 1.0;
   return c;
 }
@@ -104,14 +94,6 @@ struct Problems<3> {
   static Case<3> operator_case() { return random_cube<3>("operator", 10, 10, 0.2); }
   static Case<3> flux_case() { return random_cube<3>("flux", 9, 11, 0.25); }
 };
-
-/// The index with every component `value`.
-template <int D>
-Index<D> diagonal(int value) {
-  Index<D> c{};
-  for (int axis = 0; axis < D; ++axis) c[axis] = value;
-  return c;
-}
 
 /// The cell roles of c (classify_cells) and the system solve_potential assembles from them,
 /// with P itself as the conductivity.
@@ -261,12 +243,13 @@ TEST_P(EverySolver, DisconnectedRegionsAreLeftOutWithoutNaN) {
       }
       if (inside) p[c] = border ? 0.0 : 0.7;
     }
-    const BasicPotential<D> pot = solve_potential(p, diagonal<D>(1), diagonal<D>(8), options());
+    const BasicPotential<D> pot =
+        solve_potential(p, testing::corner<D>(1), testing::corner<D>(8), options());
     // The far side of the wall and the pocket.
     const std::size_t far = D == 2 ? 9u * 10u : 9u * 10u * 10u;
     EXPECT_EQ(pot.excluded_cells, far + 1u);
     for (double v : pot.v.storage()) EXPECT_TRUE(std::isfinite(v));
-    Index<D> beyond = diagonal<D>(5), pocket = diagonal<D>(3);
+    Index<D> beyond = testing::corner<D>(5), pocket = testing::corner<D>(3);
     beyond.i = 15;
     pocket.i = 4;
     EXPECT_EQ(pot.state[beyond], CellState::kExcluded);
@@ -284,7 +267,7 @@ TEST_P(EverySolver, CellsLeftOutAreUntouchedAndFinite) {
     for (std::size_t n = 0; n < q.p.size(); ++n) {
       if (g.cell_of_index(n).i == 6) q.p.storage()[n] = 0.0;  // a wall splits the box
     }
-    Index<D> sink = diagonal<D>(10);
+    Index<D> sink = testing::corner<D>(10);
     sink.i = 4;
     Assembled<D> a = assemble(q.p, q.start, sink);
     std::vector<double> x(q.p.size(), 0.25);
@@ -296,7 +279,7 @@ TEST_P(EverySolver, CellsLeftOutAreUntouchedAndFinite) {
         EXPECT_EQ(x[c], 0.25);
       }
     }
-    Index<D> far = diagonal<D>(5);
+    Index<D> far = testing::corner<D>(5);
     far.i = 9;
     EXPECT_EQ(a.s.system.unknown[g.index(far)], 0);  // the far side is not part of the system
     // The field: x on the unknowns, the Dirichlet values at the source and the sink.
@@ -333,8 +316,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(EverySolver);
 
 template <class T>
 class Operator : public ::testing::Test {};
-using BothDimensions =
-    ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+using testing::BothDimensions;
 TYPED_TEST_SUITE(Operator, BothDimensions);
 
 TYPED_TEST(Operator, SymmetricAndPositiveDefinite) {

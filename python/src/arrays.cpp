@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "ghpf/error.hpp"
 #include "ghpf/grid/validate.hpp"
@@ -14,9 +15,10 @@
 namespace ghpf::python {
 namespace {
 
-// Points and vectors are handed to NumPy as pairs of doubles in place.
+// Points and vectors are handed to NumPy as pairs (triples) of doubles in place.
 static_assert(std::is_standard_layout_v<Vec2> && sizeof(Vec2) == 2 * sizeof(double) &&
               offsetof(Vec2, y) == sizeof(double));
+static_assert(std::is_standard_layout_v<Vec3> && sizeof(Vec3) == 3 * sizeof(double));
 
 void make_read_only(py::array& a) {
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
@@ -28,14 +30,20 @@ py::ssize_t ssize(int n) {
 
 }  // namespace
 
-template <class T>
-py::array field_view(Field<T>& field, py::handle owner, bool writable) {
+template <class T, int D>
+py::array field_view(Field<T, D>& field, py::handle owner, bool writable) {
   using Element = std::conditional_t<std::is_enum_v<T>, std::uint8_t, T>;
   static_assert(sizeof(Element) == sizeof(T));
-  const py::ssize_t nx = ssize(field.nx());
-  const py::ssize_t ny = ssize(field.ny());
-  const auto s = static_cast<py::ssize_t>(sizeof(T));
-  py::array a(py::dtype::of<Element>(), {ny, nx}, {nx * s, s},
+  const Geometry<D>& g = field.geometry();
+  // C order: the last axis (x) varies fastest, so the shape is the extents reversed.
+  std::vector<py::ssize_t> shape(D), strides(D);
+  py::ssize_t stride = static_cast<py::ssize_t>(sizeof(T));
+  for (int axis = 0; axis < D; ++axis) {
+    shape[D - 1 - axis] = ssize(g.extent(axis));
+    strides[D - 1 - axis] = stride;
+    stride *= ssize(g.extent(axis));
+  }
+  py::array a(py::dtype::of<Element>(), shape, strides,
               reinterpret_cast<const Element*>(field.storage().data()), owner);
   if (!writable) make_read_only(a);
   return a;
@@ -44,6 +52,8 @@ py::array field_view(Field<T>& field, py::handle owner, bool writable) {
 template py::array field_view(Field<double>&, py::handle, bool);
 template py::array field_view(Field<CellState>&, py::handle, bool);
 template py::array field_view(Field<int>&, py::handle, bool);
+template py::array field_view(VolumeField<double>&, py::handle, bool);
+template py::array field_view(VolumeField<CellState>&, py::handle, bool);
 
 template <class T>
 py::array take_field(Field<T>&& field) {
@@ -68,14 +78,18 @@ py::array cells_view(const std::vector<CellIndex>& cells, py::handle owner) {
   return a;
 }
 
-py::array points_view(const std::vector<Vec2>& points, py::handle owner) {
+template <int D>
+py::array points_view(const std::vector<Vec<D>>& points, py::handle owner) {
   const auto n = static_cast<py::ssize_t>(points.size());
   const auto d = static_cast<py::ssize_t>(sizeof(double));
-  py::array a(py::dtype::of<double>(), {n, py::ssize_t{2}}, {2 * d, d},
+  py::array a(py::dtype::of<double>(), {n, py::ssize_t{D}}, {D * d, d},
               points.empty() ? nullptr : &points.front().x, owner);
   make_read_only(a);
   return a;
 }
+
+template py::array points_view(const std::vector<Vec2>&, py::handle);
+template py::array points_view(const std::vector<Vec3>&, py::handle);
 
 py::array vec2_field_view(Field<Vec2>& field, py::handle owner, bool writable) {
   const py::ssize_t nx = ssize(field.nx());
@@ -106,31 +120,47 @@ std::vector<Vec2> points_from(const py::handle& array, const char* what) {
   return points;
 }
 
-Vec2 point_from(const py::handle& object, const char* what) {
+template <int D>
+Vec<D> point_from(const py::handle& object, const char* what) {
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(object);
-  if (!a || a.size() != 2 || a.ndim() != 1) {
-    throw Error(ErrorCode::kUsage, std::string(what) + " must be a point (x, y) in metres");
+  if (!a || a.size() != D || a.ndim() != 1) {
+    throw Error(ErrorCode::kUsage, std::string(what) + " must be a point " +
+                                       (D == 2 ? "(x, y)" : "(x, y, z)") + " in metres");
   }
-  return {a.at(0), a.at(1)};
+  Vec<D> p;
+  for (int axis = 0; axis < D; ++axis) p[axis] = a.at(axis);
+  return p;
 }
 
-Field<double> field_from_array(const py::handle& array, double resolution, Vec2 origin,
-                               const char* what) {
+template Vec2 point_from<2>(const py::handle&, const char*);
+template Vec3 point_from<3>(const py::handle&, const char*);
+
+template <int D>
+Field<double, D> field_from_array(const py::handle& array, double resolution, Vec<D> origin,
+                                  const char* what) {
   py::module_ numpy = py::module_::import("numpy");
   py::array source = numpy.attr("asarray")(array);
-  if (source.ndim() != 2 || source.shape(0) == 0 || source.shape(1) == 0) {
-    throw Error(ErrorCode::kFormat, std::string(what) +
-                                        " must be a non-empty 2D array indexed [row j, column i], "
-                                        "got shape " +
+  if (source.ndim() != D || source.size() == 0) {
+    throw Error(ErrorCode::kFormat, std::string(what) + " must be a non-empty " +
+                                        (D == 2 ? "2D array indexed [row j, column i]"
+                                                : "3D array indexed [layer k, row j, column i]") +
+                                        ", got shape " +
                                         py::str(source.attr("shape")).cast<std::string>());
   }
-  GridGeometry g;
-  check_grid_size(source.shape(1), source.shape(0), what);
-  g.ny = static_cast<int>(source.shape(0));
-  g.nx = static_cast<int>(source.shape(1));
+  // The array's axes are the grid's in reverse: [j, i] or [k, j, i].
+  auto extent = [&](int axis) { return source.shape(D - 1 - axis); };
+  if constexpr (D == 2) {
+    check_grid_size(extent(0), extent(1), what);
+  } else {
+    check_volume_size(extent(0), extent(1), extent(2), what);
+  }
+  Geometry<D> g;
+  g.nx = static_cast<int>(extent(0));
+  g.ny = static_cast<int>(extent(1));
+  if constexpr (D == 3) g.nz = static_cast<int>(extent(2));
   g.resolution = resolution;
   g.origin = origin;
-  Field<double> f(g);
+  Field<double, D> f(g);
   // numpy.copyto converts the dtype and walks any strides in the one copy we make; the view
   // into f is dropped before f is returned.
   const py::capsule unowned(&f, [](void*) {});
@@ -138,10 +168,17 @@ Field<double> field_from_array(const py::handle& array, double resolution, Vec2 
   return f;
 }
 
-FitnessMap fitness_from_array(const py::handle& array, double resolution, Vec2 origin) {
-  FitnessMap p = field_from_array(array, resolution, origin, "P");
+template Field<double, 2> field_from_array<2>(const py::handle&, double, Vec2, const char*);
+template Field<double, 3> field_from_array<3>(const py::handle&, double, Vec3, const char*);
+
+template <int D>
+Fitness<D> fitness_from_array(const py::handle& array, double resolution, Vec<D> origin) {
+  Fitness<D> p = field_from_array(array, resolution, origin, "P");
   validate_fitness(p, "P");
   return p;
 }
+
+template FitnessMap fitness_from_array<2>(const py::handle&, double, Vec2);
+template FitnessVolume fitness_from_array<3>(const py::handle&, double, Vec3);
 
 }  // namespace ghpf::python

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// NumPy arrays over ghpf's own storage (no copies) and the one copy from a NumPy P into a map.
+// NumPy arrays over ghpf's own storage (no copies) and the one copy from a NumPy P into a map or
+// a volume. Grids are indexed [row j, column i] in 2D, [layer k, row j, column i] in 3D.
 #pragma once
 
 #include <pybind11/numpy.h>
@@ -14,13 +15,14 @@ namespace ghpf::python {
 
 namespace py = pybind11;
 
-/// An (ny, nx) array over a field's values; `owner` (the Python object holding the field) is
-/// kept alive by the array. Read-only unless `writable`.
-template <class T>
-py::array field_view(Field<T>& field, py::handle owner, bool writable);
+/// An (ny, nx) (or (nz, ny, nx)) array over a field's values; `owner` (the Python object
+/// holding the field) is kept alive by the array. Read-only unless `writable`.
+template <class T, int D>
+py::array field_view(Field<T, D>& field, py::handle owner, bool writable);
 
-/// A read-only (N, 2) float64 array over world points; `owner` holds them.
-py::array points_view(const std::vector<Vec2>& points, py::handle owner);
+/// A read-only (N, 2) (or (N, 3)) float64 array over world points; `owner` holds them.
+template <int D>
+py::array points_view(const std::vector<Vec<D>>& points, py::handle owner);
 
 /// An (ny, nx, 2) float64 array over a vector field ([..., 0] = x component); `owner` holds it.
 py::array vec2_field_view(Field<Vec2>& field, py::handle owner, bool writable);
@@ -38,17 +40,21 @@ py::array cells_view(const std::vector<CellIndex>& cells, py::handle owner);
 /// Points from an (N, 2) array-like of world metres (a copy: paths are small).
 std::vector<Vec2> points_from(const py::handle& array, const char* what);
 
-/// A world point from a 2-sequence (x, y) in metres.
-Vec2 point_from(const py::handle& object, const char* what);
+/// A world point from a 2-sequence (x, y) (or a 3-sequence (x, y, z)) in metres.
+template <int D = 2>
+Vec<D> point_from(const py::handle& object, const char* what);
 
-/// P from a 2D array-like, indexed [j, i] with row 0 the south edge: copied once into ghpf's
-/// storage, converting any numeric dtype and layout on the way (numpy.copyto). Checked for
-/// values in [0, 1] (Error kInvalidMap) like a loaded map.
-FitnessMap fitness_from_array(const py::handle& array, double resolution, Vec2 origin);
+/// P from a 2D array-like indexed [j, i] with row 0 the south edge (or a 3D one indexed
+/// [k, j, i], layer 0 the bottom): copied once into ghpf's storage, converting any numeric dtype
+/// and layout on the way (numpy.copyto). Checked for values in [0, 1] (Error kInvalidMap) like a
+/// loaded map.
+template <int D = 2>
+Fitness<D> fitness_from_array(const py::handle& array, double resolution, Vec<D> origin);
 
 /// The same copy without the [0, 1] check: a map-tool layer (NaN = unknown) or an elevation
 /// grid. `what` names the array in the FormatError for a wrong shape.
-Field<double> field_from_array(const py::handle& array, double resolution, Vec2 origin,
-                               const char* what);
+template <int D = 2>
+Field<double, D> field_from_array(const py::handle& array, double resolution, Vec<D> origin,
+                                  const char* what);
 
 }  // namespace ghpf::python

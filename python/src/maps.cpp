@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// ghpf.Map (P with its placement), map files through ghpf::io, MovingAI scenarios, path files.
+// ghpf.Map (P with its placement), map files through ghpf::io, MovingAI scenarios, path files;
+// the members ghpf.Map and ghpf.Volume share, written once over the dimension.
 #include "maps.hpp"
 
 #include <pybind11/stl.h>
@@ -62,40 +63,44 @@ LoadedMap load(const fs::path& path, const std::string& format, double unknown,
   return map;
 }
 
-LoadedMap from_array(const py::handle& p, double resolution, Pair origin) {
-  return {fitness_from_array(p, resolution, {origin.first, origin.second}), "array"};
+template <int D>
+Loaded<D> from_array(const py::handle& p, double resolution, Coordinates<D> origin) {
+  return {fitness_from_array<D>(p, resolution, vec_of<D>(origin)), "array"};
 }
 
 Pair pair(Vec2 v) {
   return {v.x, v.y};
 }
 
+// The origin and shape as each class has always returned them: (x, y) and (ny, nx) as typed
+// pairs, (x, y, z) and (nz, ny, nx) as tuples.
+template <int D>
+auto origin_value(const Vec<D>& o) {
+  if constexpr (D == 2) {
+    return pair(o);
+  } else {
+    return py::make_tuple(o.x, o.y, o.z);
+  }
+}
+template <int D>
+auto shape_value(const Geometry<D>& g) {
+  if constexpr (D == 2) {
+    return std::pair(g.ny, g.nx);
+  } else {
+    return py::make_tuple(g.nz, g.ny, g.nx);
+  }
+}
+
 void bind_map_class(py::module_& m) {
-  py::class_<LoadedMap>(m, "Map",
-                        "A fitness map: P in [0, 1] per cell and where the grid lies in the world.")
-      .def(py::init(&from_array), py::arg("p"), py::arg("resolution") = 1.0,
-           py::arg("origin") = Pair{0.0, 0.0},
-           "Copies the 2D array p (indexed [row j, column i], row 0 the SOUTH edge) once into "
-           "the map. resolution: metres per cell side; origin: (x, y) of the lower-left corner "
-           "of cell (0, 0), metres. Raises InvalidMapError for values outside [0, 1].")
-      .def_property_readonly(
-          "p",
-          [](py::object self) { return field_view(self.cast<LoadedMap&>().fitness, self, true); },
+  bind_grid_class<2>(
+      m, {"Map", "A fitness map: P in [0, 1] per cell and where the grid lies in the world.",
+          "Copies the 2D array p (indexed [row j, column i], row 0 the SOUTH edge) once into "
+          "the map. resolution: metres per cell side; origin: (x, y) of the lower-left corner "
+          "of cell (0, 0), metres. Raises InvalidMapError for values outside [0, 1].",
           "P as a writable (ny, nx) float64 array over the map's own storage (no copy); row 0 "
-          "is the south edge. Edits change the map.")
-      .def_property_readonly(
-          "kind", [](const LoadedMap& map) { return map.kind; },
-          "'nav2', 'image', 'movingai', 'npy' or 'array'")
-      .def_property_readonly(
-          "resolution", [](const LoadedMap& map) { return map.fitness.geometry().resolution; },
-          "metres per cell side")
-      .def_property_readonly(
-          "origin", [](const LoadedMap& map) { return pair(map.fitness.geometry().origin); },
-          "(x, y) of the lower-left corner of cell (0, 0), metres")
-      .def_property_readonly(
-          "shape",
-          [](const LoadedMap& map) { return std::pair(map.fitness.ny(), map.fitness.nx()); },
-          "(ny, nx): rows, columns")
+          "is the south edge. Edits change the map.",
+          "'nav2', 'image', 'movingai', 'npy' or 'array'", "metres per cell side",
+          "(x, y) of the lower-left corner of cell (0, 0), metres", "(ny, nx): rows, columns"})
       .def_property_readonly(
           "extent",
           [](const LoadedMap& map) {
@@ -157,20 +162,51 @@ void bind_scenarios(py::module_& m) {
 
 }  // namespace
 
-FitnessArg::FitnessArg(const py::handle& p, std::optional<double> resolution,
-                       std::optional<Pair> origin) {
-  if (py::isinstance<LoadedMap>(p)) {
+template <int D>
+BasicFitnessArg<D>::BasicFitnessArg(const py::handle& p, std::optional<double> resolution,
+                                    std::optional<Coordinates<D>> origin) {
+  if (py::isinstance<Loaded<D>>(p)) {
     if (resolution || origin) {
       throw Error(ErrorCode::kUsage, std::string(resolution ? "resolution" : "origin") +
-                                         " applies to P given as an array; a ghpf.Map places "
-                                         "itself");
+                                         " applies to P given as an array; a ghpf." +
+                                         (D == 2 ? "Map" : "Volume") + " places itself");
     }
-    map_ = &p.cast<const LoadedMap&>().fitness;
+    map_ = &p.cast<const Loaded<D>&>().fitness;
     return;
   }
-  const Pair o = origin.value_or(Pair{0.0, 0.0});
-  owned_ = fitness_from_array(p, resolution.value_or(1.0), {o.first, o.second});
+  owned_ = fitness_from_array<D>(p, resolution.value_or(1.0),
+                                 vec_of<D>(origin.value_or(Coordinates<D>{})));
 }
+
+template class BasicFitnessArg<2>;
+template class BasicFitnessArg<3>;
+
+template <int D>
+py::class_<Loaded<D>> bind_grid_class(py::module_& m, const GridClassDocs& docs) {
+  py::class_<Loaded<D>> c(m, docs.name, docs.doc);
+  c.def(py::init(&from_array<D>), py::arg("p"), py::arg("resolution") = 1.0,
+        py::arg("origin") = Coordinates<D>{}, docs.init)
+      .def_property_readonly(
+          "p",
+          [](py::object self) { return field_view(self.cast<Loaded<D>&>().fitness, self, true); },
+          docs.p)
+      .def_property_readonly(
+          "kind", [](const Loaded<D>& grid) { return grid.kind; }, docs.kind)
+      .def_property_readonly(
+          "resolution", [](const Loaded<D>& grid) { return grid.fitness.geometry().resolution; },
+          docs.resolution)
+      .def_property_readonly(
+          "origin",
+          [](const Loaded<D>& grid) { return origin_value<D>(grid.fitness.geometry().origin); },
+          docs.origin)
+      .def_property_readonly(
+          "shape", [](const Loaded<D>& grid) { return shape_value<D>(grid.fitness.geometry()); },
+          docs.shape);
+  return c;
+}
+
+template py::class_<LoadedMap> bind_grid_class<2>(py::module_&, const GridClassDocs&);
+template py::class_<io::LoadedVolume> bind_grid_class<3>(py::module_&, const GridClassDocs&);
 
 void bind_maps(py::module_& m) {
   bind_map_class(m);

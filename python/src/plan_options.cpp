@@ -72,14 +72,22 @@ TraceOptions trace_options(double step_cells, double min_step_cells, double stal
   return {step_cells, min_step_cells, stall_cells, goal_radius_cells};
 }
 
+PotentialOptions solve_options(const std::string& setting, double gamma, double floor,
+                               const std::string& solver, double tol, double abs_tol, int max_iter,
+                               const std::string& objective, double epsilon) {
+  PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
+  options.setting = setting_from(setting);
+  set_objective(options, objective, epsilon);
+  return options;
+}
+
 PlanOptions plan_options(const std::string& setting, double gamma, double floor,
                          const std::string& solver, double tol, double abs_tol, int max_iter,
                          double step_cells, double min_step_cells, double stall_cells,
                          double goal_radius_cells, const std::string& objective, double epsilon) {
   PlanOptions options;
-  options.potential = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
-  options.potential.setting = setting_from(setting);
-  set_objective(options.potential, objective, epsilon);
+  options.potential =
+      solve_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, objective, epsilon);
   options.trace = trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
   return options;
 }

@@ -31,8 +31,14 @@ HpfSetting setting_from(const std::string& name);
 TraceOptions trace_options(double step_cells, double min_step_cells, double stall_cells,
                            double goal_radius_cells);
 
+/// The keywords of solve and solve_volume as PotentialOptions, checked in that order: the
+/// solve's (potential_options), setting, objective and epsilon.
+PotentialOptions solve_options(const std::string& setting, double gamma, double floor,
+                               const std::string& solver, double tol, double abs_tol, int max_iter,
+                               const std::string& objective, double epsilon);
+
 /// The keywords of plan, plan_volume and the planner sessions as PlanOptions, checked in that
-/// order: the solve's (potential_options), setting, objective and epsilon, then the tracer's.
+/// order: the solve's (solve_options), then the tracer's.
 PlanOptions plan_options(const std::string& setting, double gamma, double floor,
                          const std::string& solver, double tol, double abs_tol, int max_iter,
                          double step_cells, double min_step_cells, double stall_cells,

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// ghpf.solve, plan, trace, policy. Solves run with the GIL released; Ctrl-C stops them.
+// ghpf.solve, plan, trace, policy. Solves run with the GIL released; Ctrl-C stops them. The
+// bodies of solve and plan are solve.hpp's, shared with solve_volume and plan_volume.
 #include <pybind11/stl.h>
 
 #include <cmath>
@@ -9,10 +10,9 @@
 #include "bindings.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/plan/planner.hpp"
-#include "ghpf/potential/setting_potential.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"
-#include "solve_guard.hpp"
+#include "solve.hpp"
 
 namespace ghpf::python {
 namespace {
@@ -25,26 +25,10 @@ Potential solve(const py::handle& p, const py::handle& start, const py::handle& 
                 double tol, double abs_tol, int max_iter, py::object progress,
                 const std::string& objective, double epsilon) {
   const FitnessArg map(p, resolution, origin);
-  PotentialOptions options = potential_options(floor, solver, tol, abs_tol, max_iter, gamma);
-  options.setting = setting_from(setting);
-  set_objective(options, objective, epsilon);
-  const GridGeometry& g = map.map().geometry();
-  const CellIndex goal_cell = locate(g, point_from(goal, "goal"), "goal");
-  SolveGuard guard(std::move(progress));
-  if (!needs_start(options.setting) || options.objective == Objective::kRisk) {
-    // Start-free (Fig. 7): no source; a start, if given, is only checked to lie on the map.
-    if (!start.is_none()) locate(g, point_from(start, "start"), "start");
-    return guarded(guard, [&](const SolveControl& control) {
-      return solve_goal_potential(map.map(), goal_cell, options, control);
-    });
-  }
-  if (start.is_none()) {
-    throw Error(ErrorCode::kUsage, "start: the neumann setting needs a start (its source)");
-  }
-  const CellIndex start_cell = locate(g, point_from(start, "start"), "start");
-  return guarded(guard, [&](const SolveControl& control) {
-    return solve_potential(map.map(), start_cell, goal_cell, options, control);
-  });
+  return solve_grid(
+      map.map(), start, goal,
+      solve_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, objective, epsilon),
+      std::move(progress));
 }
 
 PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handle& goal,
@@ -55,21 +39,10 @@ PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handl
                    double stall_cells, double goal_radius_cells, const std::string& objective,
                    double epsilon) {
   const FitnessArg map(p, resolution, origin);
-  const PlanOptions options =
-      plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
-                   min_step_cells, stall_cells, goal_radius_cells, objective, epsilon);
-  const Vec2 from = point_from(start, "start");
-  const Vec2 to = point_from(goal, "goal");
-  SolveGuard guard(std::move(progress));
-  PlanResult r = guarded(guard, [&](const SolveControl& control) {
-    return plan(map.map(), from, to, options, control);
-  });
-  // As `ghpf plan`: trace_path guarantees arrival from any admissible start.
-  if (!r.path.reached_goal()) {
-    throw Error(ErrorCode::kInternal, "the traced path stopped before the goal (" +
-                                          std::to_string(r.path.points.size()) + " points)");
-  }
-  return r;
+  return plan_grid(map.map(), start, goal,
+                   plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
+                                min_step_cells, stall_cells, goal_radius_cells, objective, epsilon),
+                   std::move(progress));
 }
 
 TracedPath trace_py(const Potential& potential, const py::handle& start, const py::handle& goal,

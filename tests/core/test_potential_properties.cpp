@@ -1,15 +1,19 @@
 // SPDX-License-Identifier: Apache-2.0
 // What the paper proves, checked on the discrete field: Prop. 1 (no current into P = 0),
-// Prop. 2 (no interior extrema, on random maps), the Dirichlet principle of eq. (35).
+// Prop. 2 (no interior extrema, on random maps and volumes, for every solver), the Dirichlet
+// principle of eq. (35) (both dimensions, every solver).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include "field_checks.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/potential/potential.hpp"
 #include "problems.hpp"
+#include "solvers_under_test.hpp"
 
 namespace ghpf {
 namespace {
@@ -23,27 +27,96 @@ ErrorCode error_of(const FitnessMap& p, CellIndex s, CellIndex g, PotentialOptio
   return ErrorCode::kInternal;
 }
 
-TEST(Properties, NoInteriorExtremumOnRandomMaps) {
-  for (std::uint32_t seed = 1; seed <= 12; ++seed) {
-    FitnessMap p = testing::obstacle_map(37, 29, seed, 0.05 * (seed % 6), 0.0, seed % 2 == 0);
-    p(0, 0) = 1.0;
-    p(36, 28) = 1.0;
-    try {
-      const Potential pot = solve_potential(p, {0, 0}, {36, 28});
-      EXPECT_LE(testing::max_principle_violation(pot), 1e-9) << seed;
-      // Extremes only on the boundary data: pockets reached only through the start (or goal)
-      // cell sit exactly at 1 (or 0), a plateau, never beyond.
-      for (int j = 0; j < 29; ++j) {
-        for (int i = 0; i < 37; ++i) {
-          if (pot.state(i, j) != CellState::kActive) continue;
-          EXPECT_GE(pot.v(i, j), -1e-9);
-          EXPECT_LE(pot.v(i, j), 1.0 + 1e-9);
-        }
-      }
-    } catch (const Error& e) {
-      EXPECT_EQ(e.code(), ErrorCode::kNoPath) << seed;  // dense obstacles may seal the goal off
+using testing::Case;
+using testing::in_dimension;
+using testing::SolverCase;
+
+/// The problems the solver-parameterised bodies run on, per dimension.
+template <int D>
+struct FieldProblems;
+
+template <>
+struct FieldProblems<2> {
+  /// Random maps, obstacle density 0 to 0.25, graded P on even seeds; start and goal at the
+  /// corners.
+  static std::vector<Case<2>> random() {
+    std::vector<Case<2>> out;
+    for (std::uint32_t seed = 1; seed <= 12; ++seed) {
+      FitnessMap p = testing::obstacle_map(37, 29, seed, 0.05 * (seed % 6), 0.0, seed % 2 == 0);
+      p(0, 0) = 1.0;
+      p(36, 28) = 1.0;
+      out.push_back({"map", p, {0, 0}, {36, 28}});
     }
+    return out;
   }
+  static Case<2> energy() {
+    return {"white_noise", testing::white_noise_map(25, 25, 3), {2, 2}, {22, 20}};
+  }
+};
+
+template <>
+struct FieldProblems<3> {
+  /// Random volumes, obstacle density 0.1 to 0.4, graded P.
+  static std::vector<Case<3>> random() {
+    std::vector<Case<3>> out;
+    for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+      FitnessVolume p = testing::obstacle_volume(14, 11, 9, seed, 0.1 * seed);
+      p(1, 1, 1) = p(12, 9, 7) = 1.0;
+      out.push_back({"volume", p, {1, 1, 1}, {12, 9, 7}});
+    }
+    return out;
+  }
+  static Case<3> energy() {
+    FitnessVolume q = testing::obstacle_volume(10, 9, 8, 7, 0.15);
+    q(1, 1, 1) = q(8, 7, 6) = 1.0;
+    return {"obstacles", q, {1, 1, 1}, {8, 7, 6}};
+  }
+};
+
+class EverySolverField : public ::testing::TestWithParam<SolverCase> {
+ protected:
+  PotentialOptions options() const {
+    PotentialOptions o;
+    o.solver = GetParam().solver;
+    return o;
+  }
+  int dim() const { return GetParam().dim; }
+};
+
+// Prop. 2 on random grids, with the residual recomputed from P and V and the cell roles.
+TEST_P(EverySolverField, NoInteriorExtremumOnRandomGrids) {
+  in_dimension(dim(), [&](auto d) {
+    constexpr int D = decltype(d)::value;
+    int seed = 0;
+    for (const Case<D>& c : FieldProblems<D>::random()) {
+      ++seed;
+      try {
+        const BasicPotential<D> pot = solve_potential(c.p, c.start, c.goal, options());
+        EXPECT_TRUE(pot.report.converged) << seed;
+        EXPECT_LT(testing::independent_relative_residual(c.p, pot), 1e-9) << seed;
+        EXPECT_LE(testing::max_principle_violation(pot), 1e-9) << seed;
+        // Extremes only on the boundary data: pockets reached only through the start (or goal)
+        // cell sit exactly at 1 (or 0), a plateau, never beyond.
+        for (std::size_t k = 0; k < pot.v.size(); ++k) {
+          const double v = pot.v.storage()[k];
+          if (pot.state.storage()[k] == CellState::kActive) {
+            EXPECT_GE(v, -1e-9);
+            EXPECT_LE(v, 1.0 + 1e-9);
+          }
+          if constexpr (D == 3) {
+            // Volumes have always held V in [0, 1] exactly; maps may stray by rounding (above).
+            ASSERT_TRUE(v >= 0.0 && v <= 1.0) << v;
+          }
+          if (!is_admissible(pot.state.storage()[k])) {
+            ASSERT_EQ(v, 1.0);
+          }
+        }
+        EXPECT_EQ(pot.unknowns + 2 + pot.excluded_cells + pot.forbidden_cells, c.p.size());
+      } catch (const Error& e) {
+        EXPECT_EQ(e.code(), ErrorCode::kNoPath) << seed;  // dense obstacles may seal the goal off
+      }
+    }
+  });
 }
 
 TEST(Properties, NoCurrentCrossesIntoForbiddenCells) {
@@ -68,32 +141,45 @@ TEST(Properties, NoCurrentCrossesIntoForbiddenCells) {
   }
 }
 
-TEST(Properties, SolutionMinimisesDirichletEnergy) {
-  FitnessMap p = testing::white_noise_map(25, 25, 3);
-  const Potential pot = solve_potential(p, {2, 2}, {22, 20});
-  const double e0 = dirichlet_energy(pot.faces, pot.state, pot.v);
-  EXPECT_GT(e0, 0.0);
-  std::mt19937 rng(2);
-  std::normal_distribution<double> n(0.0, 1.0);
-  for (const double scale : {1e-1, 1e-3, 1e-5}) {
-    Field<double> w = pot.v;
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      if (pot.state.storage()[k] == CellState::kActive) w.storage()[k] += scale * n(rng);
+// The Dirichlet principle of eq. (35): V minimises the energy, which equals the current.
+TEST_P(EverySolverField, SolutionMinimisesDirichletEnergy) {
+  in_dimension(dim(), [&](auto d) {
+    constexpr int D = decltype(d)::value;
+    const Case<D> c = FieldProblems<D>::energy();
+    const BasicPotential<D> pot = solve_potential(c.p, c.start, c.goal, options());
+    const double e0 = dirichlet_energy(c.p, pot);
+    EXPECT_GT(e0, 0.0);
+    if constexpr (D == 2) {
+      // A map keeps its faces: the energy from them is the same.
+      EXPECT_NEAR(dirichlet_energy(pot.faces, pot.state, pot.v), e0, 1e-12 * e0);
     }
     // E(V + d) - E(V) = d^T A d > 0 when V solves eq. (10): the first-order term vanishes.
-    EXPECT_GT(dirichlet_energy(pot.faces, pot.state, w), e0) << scale;
-  }
-  // Energy equals the current from the source (V(start) - V(goal) = 1): I = sum g (1 - V_n).
-  double current = 0.0;
-  const CellIndex s{2, 2};
-  const int di[4] = {1, -1, 0, 0};
-  const int dj[4] = {0, 0, 1, -1};
-  for (int k = 0; k < 4; ++k) {
-    current += testing::hm(p(s.i, s.j), p(s.i + di[k], s.j + dj[k])) *
-               (1.0 - pot.v(s.i + di[k], s.j + dj[k]));
-  }
-  EXPECT_NEAR(e0, current, 1e-8 * current);
+    auto perturbed = [&](auto&& delta) {
+      BasicPotential<D> moved = pot;
+      for (std::size_t k = 0; k < moved.v.size(); ++k) {
+        if (moved.state.storage()[k] == CellState::kActive) moved.v.storage()[k] += delta();
+      }
+      return dirichlet_energy(c.p, moved);
+    };
+    std::mt19937 rng(2);
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (const double scale : {1e-1, 1e-3, 1e-5}) {
+      EXPECT_GT(perturbed([&] { return scale * n(rng); }), e0) << scale;
+    }
+    std::mt19937 rng3(3);
+    std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+    EXPECT_GT(perturbed([&] { return u(rng3); }), e0);
+    // Energy equals the current from the source (V(start) - V(goal) = 1): I = sum g (1 - V_n).
+    double current = 0.0;
+    testing::for_each_face_neighbour(c.p.geometry(), c.start, [&](const Index<D>& m) {
+      current += testing::hm(c.p[c.start], c.p[m]) * (1.0 - pot.v[m]);
+    });
+    EXPECT_NEAR(e0, current, 1e-8 * current);
+  });
 }
+
+INSTANTIATE_TEST_SUITE_P(Solvers, EverySolverField, ::testing::ValuesIn(testing::solver_cases()),
+                         testing::solver_case_name);
 
 TEST(Properties, BadProblemsAreTypedErrors) {
   FitnessMap p = testing::uniform_map(10, 10);

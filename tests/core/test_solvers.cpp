@@ -110,40 +110,8 @@ Assembled<D> assemble(const Fitness<D>& p, Index<D> start, Index<D> goal) {
   return a;
 }
 
-/// Calls f(std::integral_constant<int, D>) for the run-time dimension `dim`.
-template <class F>
-void in_dimension(int dim, F&& f) {
-  if (dim == 2) {
-    f(std::integral_constant<int, 2>{});
-  } else {
-    f(std::integral_constant<int, 3>{});
-  }
-}
-
-struct SolverCase {
-  int dim;
-  std::string solver;
-};
-void PrintTo(const SolverCase& c, std::ostream* os) {
-  *os << c.solver << " " << c.dim << "d";
-}
-
-/// Every solver under test in both dimensions.
-std::vector<SolverCase> solver_cases() {
-  std::vector<SolverCase> out;
-  for (const int dim : {2, 3}) {
-    for (const std::string& name : testing::solvers_under_test()) out.push_back({dim, name});
-  }
-  return out;
-}
-/// gtest parameter names allow only [A-Za-z0-9_]: "hypre-pfmg" in 3D is listed as hypre_pfmg_3d.
-std::string solver_case_name(const ::testing::TestParamInfo<SolverCase>& info) {
-  std::string name = info.param.solver + "_" + std::to_string(info.param.dim) + "d";
-  for (char& ch : name) {
-    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-  }
-  return name;
-}
+using testing::in_dimension;
+using testing::SolverCase;
 
 class EverySolver : public ::testing::TestWithParam<SolverCase> {
  protected:
@@ -308,8 +276,8 @@ TEST_P(EverySolver, MaxIterationsReportsNotConverged) {
   });
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, EverySolver, ::testing::ValuesIn(solver_cases()),
-                         solver_case_name);
+INSTANTIATE_TEST_SUITE_P(Solvers, EverySolver, ::testing::ValuesIn(testing::solver_cases()),
+                         testing::solver_case_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(EverySolver);
 
 #ifndef GHPF_TEST_HYPRE_SOLVERS  // solver-independent: once, in core_tests

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The 7-point GHPF solve: residual recomputed from P and V, maximum principle (Prop. 2),
-// Dirichlet energy (eq. 35), cell roles and error codes, for every solver.
+// The 7-point GHPF solve: an exact layered solution, cell roles and error codes, and the one-layer
+// volume as the map. (The residual, maximum principle and Dirichlet energy bodies run on volumes
+// and maps alike: test_potential_properties.cpp, test_solvers.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,65 +11,9 @@
 #include "ghpf/potential/potential.hpp"
 #include "ghpf/solver/solver.hpp"
 #include "problems.hpp"
-#include "solvers_under_test.hpp"
 
 namespace ghpf {
 namespace {
-
-class EverySolverVolume : public ::testing::TestWithParam<std::string> {
- protected:
-  PotentialOptions options() const {
-    PotentialOptions o;
-    o.solver = GetParam();
-    return o;
-  }
-};
-
-TEST_P(EverySolverVolume, IndependentResidualAndMaximumPrincipleOnRandomVolumes) {
-  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
-    FitnessVolume p = testing::obstacle_volume(14, 11, 9, seed, 0.1 * seed);
-    p(1, 1, 1) = p(12, 9, 7) = 1.0;
-    try {
-      const VolumePotential pot = solve_potential(p, {1, 1, 1}, {12, 9, 7}, options());
-      EXPECT_TRUE(pot.report.converged);
-      EXPECT_LT(testing::independent_relative_residual(p, pot), 1e-9) << seed;
-      EXPECT_LE(testing::max_principle_violation(pot), 1e-9) << seed;
-      for (std::size_t c = 0; c < pot.v.size(); ++c) {
-        const double v = pot.v.storage()[c];
-        ASSERT_TRUE(v >= 0.0 && v <= 1.0) << v;
-        if (!is_admissible(pot.state.storage()[c])) {
-          ASSERT_EQ(v, 1.0);
-        }
-      }
-      EXPECT_EQ(pot.unknowns + 2 + pot.excluded_cells + pot.forbidden_cells, p.size());
-    } catch (const Error& e) {
-      EXPECT_EQ(e.code(), ErrorCode::kNoPath) << seed;  // sealed ends at high obstacle density
-    }
-  }
-}
-
-TEST_P(EverySolverVolume, SolutionMinimisesDirichletEnergy) {
-  const FitnessVolume p = testing::obstacle_volume(10, 9, 8, 7, 0.15);
-  FitnessVolume q = p;
-  q(1, 1, 1) = q(8, 7, 6) = 1.0;
-  const VolumePotential pot = solve_potential(q, {1, 1, 1}, {8, 7, 6}, options());
-  const double e0 = dirichlet_energy(q, pot);
-  // Any perturbation of the active V raises the energy (eq. 35: V is its minimiser).
-  VolumePotential moved = pot;
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
-  for (std::size_t c = 0; c < moved.v.size(); ++c) {
-    if (moved.state.storage()[c] == CellState::kActive) moved.v.storage()[c] += u(rng);
-  }
-  EXPECT_GT(dirichlet_energy(q, moved), e0);
-  EXPECT_GT(e0, 0.0);
-}
-
-// The built-in solvers (hypre runs these bodies in hypre_solver_tests, with the environment it
-// needs); names sanitised because gtest allows only [A-Za-z0-9_].
-INSTANTIATE_TEST_SUITE_P(Solvers, EverySolverVolume,
-                         ::testing::ValuesIn(testing::solvers_under_test()),
-                         testing::solver_test_name);
 
 TEST(VolumePotential, LayeredSlabIsPiecewiseLinear) {
   // P constant per layer across z: the exact solution between source and sink layers is

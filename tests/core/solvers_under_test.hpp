@@ -15,6 +15,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "ghpf/potential/potential.hpp"
 #include "ghpf/solver/solver.hpp"
 
 namespace ghpf::testing {
@@ -62,6 +63,17 @@ inline std::string solver_case_name(const ::testing::TestParamInfo<SolverCase>& 
   }
   return name;
 }
+
+/// The fixture of a TEST_P over SolverCase: the options that pick the solver, the dimension.
+class SolverTest : public ::testing::TestWithParam<SolverCase> {
+ protected:
+  PotentialOptions options() const {
+    PotentialOptions o;
+    o.solver = GetParam().solver;
+    return o;
+  }
+  int dim() const { return GetParam().dim; }
+};
 
 /// Calls f(std::integral_constant<int, D>) for the run-time dimension `dim`: a TEST_P body over
 /// SolverCase is then written once, `constexpr int D = decltype(d)::value;` inside.

@@ -29,7 +29,6 @@ ErrorCode error_of(const FitnessMap& p, CellIndex s, CellIndex g, PotentialOptio
 
 using testing::Case;
 using testing::in_dimension;
-using testing::SolverCase;
 
 /// The problems the solver-parameterised bodies run on, per dimension.
 template <int D>
@@ -73,15 +72,7 @@ struct FieldProblems<3> {
   }
 };
 
-class EverySolverField : public ::testing::TestWithParam<SolverCase> {
- protected:
-  PotentialOptions options() const {
-    PotentialOptions o;
-    o.solver = GetParam().solver;
-    return o;
-  }
-  int dim() const { return GetParam().dim; }
-};
+class EverySolverField : public testing::SolverTest {};
 
 // Prop. 2 on random grids, with the residual recomputed from P and V and the cell roles.
 TEST_P(EverySolverField, NoInteriorExtremumOnRandomGrids) {

@@ -111,17 +111,8 @@ Assembled<D> assemble(const Fitness<D>& p, Index<D> start, Index<D> goal) {
 }
 
 using testing::in_dimension;
-using testing::SolverCase;
 
-class EverySolver : public ::testing::TestWithParam<SolverCase> {
- protected:
-  PotentialOptions options() const {
-    PotentialOptions o;
-    o.solver = GetParam().solver;
-    return o;
-  }
-  int dim() const { return GetParam().dim; }
-};
+class EverySolver : public testing::SolverTest {};
 
 TEST_P(EverySolver, IndependentResidualMeetsTolerance) {
   in_dimension(dim(), [&](auto d) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "ghpf/metrics/metrics.hpp"
 #include "ghpf/path/policy.hpp"
@@ -25,22 +26,29 @@ Fitness<D> admissible_mask(const BasicPotential<D>& pot) {
   return m;
 }
 
-/// Traces from an off-centre point of every admissible cell (where the interpolated policy is
-/// least symmetric) to `goal` and checks both guarantees; returns the cells checked, stopping at
-/// the first failure.
+/// The admissible cells of a solved field, in storage order.
 template <int D>
-int expect_reaches_goal_from_everywhere(const BasicPotential<D>& pot, const Vec<D>& goal,
-                                        const std::string& what = "") {
+std::vector<Index<D>> admissible_cells(const BasicPotential<D>& pot) {
+  std::vector<Index<D>> out;
+  for (std::size_t c = 0; c < pot.state.size(); ++c) {
+    if (is_admissible(pot.state.storage()[c])) out.push_back(pot.v.geometry().cell_of_index(c));
+  }
+  return out;
+}
+
+/// Traces from the centre (+ `offset`, metres) of each of the given admissible cells to `goal`
+/// with one tracer and checks both guarantees; returns the paths checked, stopping at the first
+/// failure.
+template <int D>
+int expect_reaches_goal_from(const BasicPotential<D>& pot, const std::vector<Index<D>>& starts,
+                             const Vec<D>& goal, const std::string& what = "",
+                             const Vec<D>& offset = {}) {
   const Policy<D> policy(pot);
   BasicPathTracer<D> tracer(pot, policy);
   const Fitness<D> mask = admissible_mask(pot);
   const Geometry<D>& g = pot.v.geometry();
-  Vec<D> offset{};
-  for (int axis = 0; axis < D; ++axis) offset[axis] = (axis == 1 ? -0.15 : 0.2) * g.resolution;
   int checked = 0;
-  for (std::size_t n = 0; n < mask.size(); ++n) {
-    if (mask.storage()[n] == 0.0) continue;
-    const Index<D> c = g.cell_of_index(n);
+  for (const Index<D>& c : starts) {
     const BasicTracedPath<D> path = tracer.trace(g.cell_center(c) + offset, goal);
     EXPECT_TRUE(path.reached_goal()) << what << " from " << index_text(c);
     EXPECT_EQ(path.points.back(), goal) << what << " from " << index_text(c);
@@ -50,6 +58,19 @@ int expect_reaches_goal_from_everywhere(const BasicPotential<D>& pot, const Vec<
     if (m.min_fitness == 0.0 || !path.reached_goal()) return checked;
     ++checked;
   }
+  return checked;
+}
+
+/// The same from an off-centre point of every admissible cell (where the interpolated policy is
+/// least symmetric).
+template <int D>
+int expect_reaches_goal_from_everywhere(const BasicPotential<D>& pot, const Vec<D>& goal,
+                                        const std::string& what = "") {
+  Vec<D> offset{};
+  for (int axis = 0; axis < D; ++axis) {
+    offset[axis] = (axis == 1 ? -0.15 : 0.2) * pot.v.geometry().resolution;
+  }
+  const int checked = expect_reaches_goal_from(pot, admissible_cells(pot), goal, what, offset);
   EXPECT_GT(checked, 0) << what;
   return checked;
 }

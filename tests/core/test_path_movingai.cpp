@@ -7,12 +7,15 @@
 #include <filesystem>
 #include <ostream>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "ghpf/io/movingai.hpp"
 #include "ghpf/metrics/metrics.hpp"
 #include "ghpf/path/policy.hpp"
 #include "ghpf/path/tracer.hpp"
 #include "ghpf/potential/potential.hpp"
+#include "guarantees.hpp"
 
 namespace ghpf {
 namespace {
@@ -46,29 +49,19 @@ TEST_P(MovingAiMaps, ReachesGoalFromSampledCellsWithoutEnteringBlockedCells) {
     const CellIndex s = io::scenario_start_cell(e);
     const CellIndex t = io::scenario_goal_cell(e);
     const Potential pot = solve_potential(p, s, t);
-    const PolicyField policy(pot);
-    FitnessMap mask(p.geometry(), 0.0);
-    std::vector<CellIndex> admissible;
-    for (std::size_t c = 0; c < mask.size(); ++c) {
-      if (!is_admissible(pot.state.storage()[c])) continue;
-      mask.storage()[c] = 1.0;
-      admissible.push_back(p.geometry().cell_of_index(c));
-    }
+    const std::vector<CellIndex> admissible = testing::admissible_cells(pot);
     std::vector<CellIndex> starts{s};
     std::uniform_int_distribution<std::size_t> pick(0, admissible.size() - 1);
     for (int n = 0; n < 12; ++n) starts.push_back(admissible[pick(rng)]);
     const Vec2 goal = p.geometry().cell_center(t);
-    PathTracer tracer(pot, policy);
-    for (const CellIndex from : starts) {
-      const TracedPath path = tracer.trace(p.geometry().cell_center(from), goal);
-      ASSERT_TRUE(path.reached_goal()) << mc.map << " scenario " << k;
-      ASSERT_EQ(path.points.back(), goal);
-      ASSERT_GT(evaluate_path(mask, path.points).min_fitness, 0.0)
-          << mc.map << " scenario " << k << " from " << from.i << "," << from.j;
-    }
+    const std::string what = std::string(mc.map) + " scenario " + std::to_string(k);
+    ASSERT_EQ(testing::expect_reaches_goal_from(pot, starts, goal, what),
+              static_cast<int>(starts.size()));
     // Sanity of the scores: the 8-connected optimum cannot cut corners, an any-angle path can
     // (by up to 2 - sqrt(2) per turn in a one-cell corridor), so compare with the straight line.
-    const PathMetrics m = evaluate_path(p, tracer.trace(p.geometry().cell_center(s), goal).points);
+    const PolicyField policy(pot);
+    const PathMetrics m =
+        evaluate_path(p, trace_path(pot, policy, p.geometry().cell_center(s), goal).points);
     EXPECT_GE(m.length, norm(goal - p.geometry().cell_center(s)));
     EXPECT_LE(m.length, 1.5 * e.optimal_length) << mc.map;
   }

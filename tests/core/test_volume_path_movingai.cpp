@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <vector>
 
 #include "ghpf/io/movingai3d.hpp"
 #include "ghpf/metrics/metrics.hpp"
 #include "ghpf/path/policy.hpp"
 #include "ghpf/path/tracer.hpp"
 #include "ghpf/potential/potential.hpp"
+#include "guarantees.hpp"
 
 namespace ghpf {
 namespace {
@@ -76,22 +78,14 @@ TEST(VolumePathMovingAi, A1DensestWindowFromSampledVoxels) {
   const VoxelIndex s = free_near(w, {0, 0, 0});
   const VoxelIndex t = free_near(w, {39, 39, 39});
   const VolumePotential pot = solve_potential(w, s, t);
-  const VolumePolicy policy(pot);
-  FitnessVolume mask(w.geometry(), 0.0);
-  for (std::size_t n = 0; n < w.size(); ++n) {
-    mask.storage()[n] = is_admissible(pot.state.storage()[n]) ? 1.0 : 0.0;
-  }
+  std::vector<VoxelIndex> starts;  // every 97th voxel that is admissible: about 660 starts
   const VolumeGeometry& g = w.geometry();
-  int traced = 0;
-  for (std::size_t n = 0; n < w.size(); n += 97) {  // every 97th voxel: about 660 starts
+  for (std::size_t n = 0; n < w.size(); n += 97) {
     const VoxelIndex c = g.cell_of_index(n);
-    if (!is_admissible(pot.state[c])) continue;
-    const VolumePath path = trace_path(pot, policy, g.cell_center(c), g.cell_center(t));
-    ASSERT_TRUE(path.reached_goal());
-    const PathMetrics m = evaluate_path(mask, path.points);
-    ASSERT_GT(m.min_fitness, 0.0) << "entered a wall from " << c.i << "," << c.j << "," << c.k;
-    ++traced;
+    if (is_admissible(pot.state[c])) starts.push_back(c);
   }
+  const int traced = testing::expect_reaches_goal_from(pot, starts, g.cell_center(t), "A1");
+  ASSERT_EQ(traced, static_cast<int>(starts.size()));
   EXPECT_GT(traced, 300);
 }
 

@@ -12,7 +12,8 @@ void bind_errors(pybind11::module_& m);
 void bind_maps(pybind11::module_& m);
 /// ghpf.PathMetrics, evaluate_path.
 void bind_metrics(pybind11::module_& m);
-/// ghpf.SolveReport, Potential, Trace, PlanResult: results over ghpf's own storage.
+/// ghpf.SolveReport, Potential, Trace, PlanResult, VolumePotential, VolumePlanResult: results
+/// over ghpf's own storage.
 void bind_results(pybind11::module_& m);
 /// ghpf.solve, plan, policy, trace and their result types.
 void bind_solve(pybind11::module_& m);
@@ -23,7 +24,7 @@ void bind_planner(pybind11::module_& m);
 /// ghpf.plan_drift, the drift generators and DriftPlanResult (section IV).
 void bind_drift(pybind11::module_& m);
 
-/// ghpf.Volume, load_volume, solve_volume, plan_volume (3D, z up).
+/// ghpf.Volume, load_volume, solve_volume, plan_volume, VolumePlanner (3D, z up).
 void bind_volume(pybind11::module_& m);
 
 /// ghpf.astar, DStarLite, fast_marching, fast_marching_path and their results (`ghpf compare`).

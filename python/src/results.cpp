@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// Result types. Their arrays are views over the C++ results (read-only, no copies) and keep
-// the result object alive.
+// Result types, on maps and volumes (the members they share bound once over the dimension).
+// Their arrays are views over the C++ results (read-only, no copies) and keep the result object
+// alive.
 #include <pybind11/stl.h>
 
 #include <sstream>
+#include <string>
 
 #include "arrays.hpp"
 #include "bindings.hpp"
@@ -11,10 +13,6 @@
 
 namespace ghpf::python {
 namespace {
-
-py::tuple cell_tuple(CellIndex c) {
-  return py::make_tuple(c.i, c.j);
-}
 
 py::dict report_dict(const SolveReport& r) {
   py::dict d;
@@ -50,31 +48,99 @@ void bind_report(py::module_& m) {
       });
 }
 
+/// What a field's and a plan result's shared members say, per dimension ("" for none).
+struct ResultDocs {
+  const char* potential;  ///< the class docstrings
+  const char* plan_result;
+  const char* v;
+  const char* state;
+  const char* start;
+  const char* goal;
+  const char* path;
+  const char* report;
+  const char* field;
+};
+
+template <int D>
+py::tuple index_tuple(const Index<D>& c) {
+  if constexpr (D == 2) {
+    return py::make_tuple(c.i, c.j);
+  } else {
+    return py::make_tuple(c.i, c.j, c.k);
+  }
+}
+
+/// Potential / VolumePotential with the members they share: v, state, start_cell / start_voxel,
+/// goal_..., unknowns, forbidden_..., excluded_..., report. The caller adds the rest.
+template <int D>
+py::class_<BasicPotential<D>> bind_potential_members(py::module_& m, const char* name,
+                                                     const ResultDocs& docs) {
+  using P = BasicPotential<D>;
+  const std::string cell = kCellWord<D>;
+  py::class_<P> c(m, name, docs.potential);
+  c.def_property_readonly(
+       "v", [](py::object self) { return field_view(self.cast<P&>().v, self, false); }, docs.v)
+      .def_property_readonly(
+          "state", [](py::object self) { return field_view(self.cast<P&>().state, self, false); },
+          docs.state)
+      .def_property_readonly(("start_" + cell).c_str(),
+                             [](const P& p) { return index_tuple(p.start); }, docs.start)
+      .def_property_readonly(("goal_" + cell).c_str(),
+                             [](const P& p) { return index_tuple(p.goal); }, docs.goal)
+      .def_readonly("unknowns", &P::unknowns)
+      .def_readonly(("forbidden_" + cell + "s").c_str(), &P::forbidden_cells)
+      .def_readonly(("excluded_" + cell + "s").c_str(), &P::excluded_cells)
+      .def_readonly("report", &P::report);
+  return c;
+}
+
+/// PlanResult / VolumePlanResult with the members they share: path, metrics, report, potential.
+template <int D>
+py::class_<BasicPlanResult<D>> bind_plan_result_members(py::module_& m, const char* name,
+                                                        const ResultDocs& docs) {
+  using R = BasicPlanResult<D>;
+  py::class_<R> c(m, name, docs.plan_result);
+  c.def_property_readonly(
+       "path", [](py::object self) { return points_view(self.cast<R&>().path.points, self); },
+       docs.path)
+      .def_readonly("metrics", &R::metrics)
+      .def_property_readonly(
+          "report", [](R& r) -> SolveReport& { return r.potential.report; },
+          py::return_value_policy::reference_internal, docs.report)
+      .def_property_readonly(
+          "potential", [](R& r) -> BasicPotential<D>& { return r.potential; },
+          py::return_value_policy::reference_internal, docs.field);
+  return c;
+}
+
+const ResultDocs kMapDocs{
+    "The solved field V of eq. (10) with the role of every cell. numpy.asarray(potential) is V.",
+    "ghpf.plan's answer: the path, its scores, the field.",
+    "V as a read-only (ny, nx) float64 array (no copy): 1 at the start, 0 at the goal, "
+    "dimensionless; 1 in forbidden and excluded cells",
+    "(ny, nx) uint8: 0 forbidden (P = 0), 1 excluded (not connected), 2 active, 3 start, 4 goal",
+    "(i, j); (-1, -1) in the start-free settings",
+    "(i, j)",
+    "read-only (N, 2) float64 array of (x, y) world metres from start to goal (no copy)",
+    "the linear solve's report",
+    "the solved field"};
+
+const ResultDocs kVolumeDocs{
+    "The solved V of eq. (10) on a volume.",
+    "plan_volume's answer.",
+    "read-only (nz, ny, nx) float64 view of V (no copy)",
+    "(nz, ny, nx) uint8: 0 forbidden, 1 excluded, 2 active, 3 start, 4 goal",
+    "",
+    "",
+    "read-only (N, 3) float64 view, (x, y, z) world metres from start to goal",
+    "",
+    ""};
+
 void bind_potential(py::module_& m) {
-  py::class_<Potential>(m, "Potential",
-                        "The solved field V of eq. (10) with the role of every cell. "
-                        "numpy.asarray(potential) is V.")
-      .def_property_readonly(
-          "v", [](py::object self) { return field_view(self.cast<Potential&>().v, self, false); },
-          "V as a read-only (ny, nx) float64 array (no copy): 1 at the start, 0 at the goal, "
-          "dimensionless; 1 in forbidden and excluded cells")
-      .def_property_readonly(
-          "state",
-          [](py::object self) { return field_view(self.cast<Potential&>().state, self, false); },
-          "(ny, nx) uint8: 0 forbidden (P = 0), 1 excluded (not connected), 2 active, 3 start, "
-          "4 goal")
-      .def_property_readonly(
-          "start_cell", [](const Potential& p) { return cell_tuple(p.start); },
-          "(i, j); (-1, -1) in the start-free settings")
+  bind_potential_members<2>(m, "Potential", kMapDocs)
       .def_property_readonly(
           "setting", [](const Potential& p) { return std::string(hpf_setting_name(p.setting)); },
           "the HPF setting V solves: 'neumann', 'neumann-inflow', 'dirichlet' or 'biharmonic'")
-      .def_property_readonly(
-          "goal_cell", [](const Potential& p) { return cell_tuple(p.goal); }, "(i, j)")
-      .def_readonly("unknowns", &Potential::unknowns)
-      .def_readonly("forbidden_cells", &Potential::forbidden_cells)
-      .def_readonly("excluded_cells", &Potential::excluded_cells)
-      .def_readonly("report", &Potential::report)
       .def_property_readonly(
           "resolution", [](const Potential& p) { return p.v.geometry().resolution; },
           "metres per cell side")
@@ -93,6 +159,7 @@ void bind_potential(py::module_& m) {
             return dtype.is_none() ? v : py::array(v.attr("astype")(dtype));
           },
           py::arg("dtype") = py::none());
+  bind_potential_members<3>(m, "VolumePotential", kVolumeDocs);
 }
 
 void bind_trace(py::module_& m) {
@@ -110,21 +177,10 @@ void bind_trace(py::module_& m) {
 }
 
 void bind_plan_result(py::module_& m) {
-  py::class_<PlanResult>(m, "PlanResult", "ghpf.plan's answer: the path, its scores, the field.")
-      .def_property_readonly(
-          "path",
-          [](py::object self) { return points_view(self.cast<PlanResult&>().path.points, self); },
-          "read-only (N, 2) float64 array of (x, y) world metres from start to goal (no copy)")
+  bind_plan_result_members<2>(m, "PlanResult", kMapDocs)
       .def_property_readonly(
           "trace", [](PlanResult& r) -> TracedPath& { return r.path; },
           py::return_value_policy::reference_internal, "the path with its step counts")
-      .def_readonly("metrics", &PlanResult::metrics)
-      .def_property_readonly(
-          "report", [](PlanResult& r) -> SolveReport& { return r.potential.report; },
-          py::return_value_policy::reference_internal, "the linear solve's report")
-      .def_property_readonly(
-          "potential", [](PlanResult& r) -> Potential& { return r.potential; },
-          py::return_value_policy::reference_internal, "the solved field")
       .def_property_readonly(
           "times",
           [](const PlanResult& r) {
@@ -144,6 +200,12 @@ void bind_plan_result(py::module_& m) {
       });
 }
 
+void bind_volume_plan_result(py::module_& m) {
+  bind_plan_result_members<3>(m, "VolumePlanResult", kVolumeDocs)
+      .def_property_readonly("reached_goal",
+                             [](const VolumePlanResult& r) { return r.path.reached_goal(); });
+}
+
 }  // namespace
 
 void bind_results(py::module_& m) {
@@ -151,6 +213,7 @@ void bind_results(py::module_& m) {
   bind_potential(m);
   bind_trace(m);
   bind_plan_result(m);
+  bind_volume_plan_result(m);
 }
 
 }  // namespace ghpf::python

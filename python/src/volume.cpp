@@ -29,9 +29,6 @@ using io::LoadedVolume;
 py::tuple tuple3(Vec3 v) {
   return py::make_tuple(v.x, v.y, v.z);
 }
-py::tuple voxel_tuple(VoxelIndex c) {
-  return py::make_tuple(c.i, c.j, c.k);
-}
 
 LoadedVolume load(const fs::path& path, const std::string& format, std::optional<double> resolution,
                   std::optional<Triple> origin) {
@@ -63,44 +60,6 @@ void bind_volume_class(py::module_& m) {
         "Loads a volume as `ghpf plan` does: a MovingAI .3dmap, a 3D .npy or a VTK structured "
         "points file. format: 'auto', 'movingai3d', 'npy', 'vtk'. resolution (metres per voxel) "
         "and origin ((x, y, z) metres) place .npy and VTK files.");
-}
-
-void bind_volume_results(py::module_& m) {
-  py::class_<VolumePotential>(m, "VolumePotential", "The solved V of eq. (10) on a volume.")
-      .def_property_readonly(
-          "v",
-          [](py::object self) { return field_view(self.cast<VolumePotential&>().v, self, false); },
-          "read-only (nz, ny, nx) float64 view of V (no copy)")
-      .def_property_readonly(
-          "state",
-          [](py::object self) {
-            return field_view(self.cast<VolumePotential&>().state, self, false);
-          },
-          "(nz, ny, nx) uint8: 0 forbidden, 1 excluded, 2 active, 3 start, 4 goal")
-      .def_property_readonly("start_voxel",
-                             [](const VolumePotential& p) { return voxel_tuple(p.start); })
-      .def_property_readonly("goal_voxel",
-                             [](const VolumePotential& p) { return voxel_tuple(p.goal); })
-      .def_readonly("unknowns", &VolumePotential::unknowns)
-      .def_readonly("forbidden_voxels", &VolumePotential::forbidden_cells)
-      .def_readonly("excluded_voxels", &VolumePotential::excluded_cells)
-      .def_readonly("report", &VolumePotential::report);
-  py::class_<VolumePlanResult>(m, "VolumePlanResult", "plan_volume's answer.")
-      .def_property_readonly(
-          "path",
-          [](py::object self) {
-            return points_view(self.cast<VolumePlanResult&>().path.points, self);
-          },
-          "read-only (N, 3) float64 view, (x, y, z) world metres from start to goal")
-      .def_property_readonly("reached_goal",
-                             [](const VolumePlanResult& r) { return r.path.reached_goal(); })
-      .def_readonly("metrics", &VolumePlanResult::metrics)
-      .def_property_readonly(
-          "report", [](VolumePlanResult& r) -> SolveReport& { return r.potential.report; },
-          py::return_value_policy::reference_internal)
-      .def_property_readonly(
-          "potential", [](VolumePlanResult& r) -> VolumePotential& { return r.potential; },
-          py::return_value_policy::reference_internal);
 }
 
 VolumePotential solve_volume(const py::handle& p, const py::handle& start, const py::handle& goal,
@@ -145,7 +104,6 @@ void bind_volume_planner(py::module_& m) {
 
 void bind_volume(py::module_& m) {
   bind_volume_class(m);
-  bind_volume_results(m);
   bind_volume_planner(m);
   const PotentialOptions pd;
   const TraceOptions td;

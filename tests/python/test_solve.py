@@ -28,11 +28,17 @@ def discrete_residual(p, v):
     return r
 
 
-def test_corridor_is_linear():
-    # A 1 x 11 corridor with uniform P: V falls linearly by 1/10 per cell from start to goal.
-    p = np.ones((1, 11))
-    pot = ghpf.solve(p, (0.5, 0.5), (10.5, 0.5), tol=1e-13)
-    np.testing.assert_allclose(pot.v[0], np.linspace(1.0, 0.0, 11), atol=1e-10)
+@pytest.mark.parametrize("solve, shape, start, goal, start_cell", [
+    # A 1 x 11 corridor on a map: V falls by 1/10 per cell from start to goal.
+    (ghpf.solve, (1, 11), (0.5, 0.5), (10.5, 0.5), ("start_cell", (0, 0))),
+    # A 1 x 1 x 9 column in a volume: V falls by 1/8 per voxel from the bottom to the top.
+    (ghpf.solve_volume, (9, 1, 1), (0.5, 0.5, 0.5), (0.5, 0.5, 8.5), ("start_voxel", (0, 0, 0))),
+], ids=["map", "volume"])
+def test_uniform_corridor_is_linear(solve, shape, start, goal, start_cell):
+    pot = solve(np.ones(shape), start, goal, tol=1e-13)
+    assert pot.v.shape == shape and getattr(pot, start_cell[0]) == start_cell[1]
+    n = max(shape)
+    np.testing.assert_allclose(pot.v.reshape(n), np.linspace(1.0, 0.0, n), atol=1e-10)
 
 
 def test_corridor_series_conductance():

@@ -1,17 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
-# Volumes (3D): ghpf.Volume, solve_volume, plan_volume against answers computed here.
+# Volumes (3D): ghpf.Volume, solve_volume, plan_volume against answers computed here (the
+# uniform column is test_solve.py's corridor, run in both dimensions).
 import numpy as np
 import pytest
 
 import ghpf
-
-
-def test_column_is_linear():
-    # A 1 x 1 x 9 column with uniform P: V falls by 1/8 per voxel from the bottom to the top.
-    p = np.ones((9, 1, 1))
-    pot = ghpf.solve_volume(p, (0.5, 0.5, 0.5), (0.5, 0.5, 8.5), tol=1e-13)
-    assert pot.v.shape == (9, 1, 1) and pot.start_voxel == (0, 0, 0)
-    np.testing.assert_allclose(pot.v[:, 0, 0], np.linspace(1.0, 0.0, 9), atol=1e-10)
 
 
 def test_volume_is_a_view_and_placed():

@@ -21,6 +21,7 @@
 
 #include "dimensions.hpp"
 #include "guarantees.hpp"
+#include "problems.hpp"
 
 namespace ghpf {
 namespace {
@@ -31,15 +32,10 @@ using testing::cube;
 using testing::expect_reaches_goal_from_everywhere;
 using testing::point;
 
-// A random obstacle grid: P = 0 with probability `fraction`, graded P in [0.2, 1] elsewhere,
-// with the two corner cells kept free.
+// A random obstacle grid: P = 0 with probability `fraction`, graded P in [0.2, 1] elsewhere.
 template <int D>
 Fitness<D> obstacle_grid(int n, std::uint32_t seed, double fraction) {
-  Fitness<D> p(cube<D>(n), 1.0);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (double& v : p.storage()) v = u(rng) < fraction ? 0.0 : 0.2 + 0.8 * u(rng);
-  return p;
+  return testing::obstacle_grid(cube<D>(n), seed, fraction, 0.0, true, 0.2);
 }
 
 template <class T>

@@ -9,7 +9,6 @@
 
 #include "core/dimensions.hpp"
 #include "core/field_checks.hpp"
-#include "core/volumes.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/drift_metrics.hpp"
 #include "ghpf/metrics/metrics.hpp"

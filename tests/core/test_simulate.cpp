@@ -11,7 +11,6 @@
 #include "ghpf/plan/planner.hpp"
 #include "ghpf/plan/simulate.hpp"
 #include "problems.hpp"
-#include "volumes.hpp"
 
 namespace ghpf {
 namespace {

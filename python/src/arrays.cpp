@@ -91,22 +91,39 @@ py::array points_view(const std::vector<Vec<D>>& points, py::handle owner) {
 template py::array points_view(const std::vector<Vec2>&, py::handle);
 template py::array points_view(const std::vector<Vec3>&, py::handle);
 
-py::array vec2_field_view(Field<Vec2>& field, py::handle owner, bool writable) {
-  const py::ssize_t nx = ssize(field.nx());
-  const py::ssize_t ny = ssize(field.ny());
-  const auto d = static_cast<py::ssize_t>(sizeof(double));
-  py::array a(py::dtype::of<double>(), {ny, nx, py::ssize_t{2}}, {nx * 2 * d, 2 * d, d},
-              &field.storage().front().x, owner);
+template <int D>
+py::array vector_field_view(Field<Vec<D>, D>& field, py::handle owner, bool writable) {
+  static_assert(sizeof(Vec<D>) == D * sizeof(double), "a vector is D doubles");
+  const Geometry<D>& g = field.geometry();
+  // C order with the components last: shape (..., nx, D), x varying fastest after them.
+  std::vector<py::ssize_t> shape(D + 1), strides(D + 1);
+  auto stride = static_cast<py::ssize_t>(sizeof(double));
+  shape[D] = D;
+  strides[D] = stride;
+  stride *= D;
+  for (int axis = 0; axis < D; ++axis) {
+    shape[D - 1 - axis] = ssize(g.extent(axis));
+    strides[D - 1 - axis] = stride;
+    stride *= ssize(g.extent(axis));
+  }
+  py::array a(py::dtype::of<double>(), shape, strides, &field.storage().front().x, owner);
   if (!writable) make_read_only(a);
   return a;
 }
 
-py::array take_vec2_field(Field<Vec2>&& field) {
-  auto owned = std::make_unique<Field<Vec2>>(std::move(field));
-  const py::capsule owner(owned.get(), [](void* f) { delete static_cast<Field<Vec2>*>(f); });
-  Field<Vec2>& f = *owned.release();  // the capsule owns it now
-  return vec2_field_view(f, owner, true);
+template <int D>
+py::array take_vector_field(Field<Vec<D>, D>&& field) {
+  using F = Field<Vec<D>, D>;
+  auto owned = std::make_unique<F>(std::move(field));
+  const py::capsule owner(owned.get(), [](void* f) { delete static_cast<F*>(f); });
+  F& f = *owned.release();  // the capsule owns it now
+  return vector_field_view(f, owner, true);
 }
+
+template py::array vector_field_view(Field<Vec2>&, py::handle, bool);
+template py::array vector_field_view(Field<Vec3, 3>&, py::handle, bool);
+template py::array take_vector_field(Field<Vec2>&&);
+template py::array take_vector_field(Field<Vec3, 3>&&);
 
 std::vector<Vec2> points_from(const py::handle& array, const char* what) {
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);

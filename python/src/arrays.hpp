@@ -24,11 +24,14 @@ py::array field_view(Field<T, D>& field, py::handle owner, bool writable);
 template <int D>
 py::array points_view(const std::vector<Vec<D>>& points, py::handle owner);
 
-/// An (ny, nx, 2) float64 array over a vector field ([..., 0] = x component); `owner` holds it.
-py::array vec2_field_view(Field<Vec2>& field, py::handle owner, bool writable);
+/// An (ny, nx, 2) (or (nz, ny, nx, 3)) float64 array over a vector field ([..., 0] = x
+/// component); `owner` holds it. Read-only unless `writable`.
+template <int D>
+py::array vector_field_view(Field<Vec<D>, D>& field, py::handle owner, bool writable);
 
-/// A writable (ny, nx, 2) float64 array that takes over a vector field.
-py::array take_vec2_field(Field<Vec2>&& field);
+/// A writable (ny, nx, 2) (or (nz, ny, nx, 3)) float64 array that takes over a vector field.
+template <int D>
+py::array take_vector_field(Field<Vec<D>, D>&& field);
 
 /// A writable (ny, nx) array that takes over a scalar field (no copy).
 template <class T>

@@ -10,7 +10,7 @@
 #include "drift_array.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/plan/drift_planner.hpp"
-#include "grid_arrays.hpp"
+#include "grid_dispatch.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"
 #include "solve_guard.hpp"
@@ -37,7 +37,8 @@ BasicDriftField<D> drift_from_array(const py::handle& array, const Geometry<D>& 
   }
   BasicDriftField<D> drift(g);
   const py::capsule unowned(&drift, [](void*) {});
-  numpy.attr("copyto")(grid_view(drift, unowned, true), source, py::arg("casting") = "same_kind");
+  numpy.attr("copyto")(vector_field_view(drift, unowned, true), source,
+                       py::arg("casting") = "same_kind");
   validate_drift(drift);
   return drift;
 }
@@ -69,8 +70,8 @@ void bind_generators(py::module_& m) {
          const py::object& origin) {
         return on_fitness(p, resolution, origin, [&](const auto& fitness) -> py::object {
           constexpr int D = std::decay_t<decltype(fitness)>::dim;
-          return take_grid_field(
-              uniform_drift(fitness.geometry(), point_of<D>(velocity, "velocity")));
+          return take_vector_field(
+              uniform_drift(fitness.geometry(), point_from<D>(velocity, "velocity")));
         });
       },
       py::arg("p"), py::arg("velocity"), py::kw_only(), py::arg("resolution") = py::none(),
@@ -85,7 +86,7 @@ void bind_generators(py::module_& m) {
          std::optional<double> resolution, const py::object& origin) {
         const Rotation r = rotation_from(rotation);
         return on_fitness(p, resolution, origin, [&](const auto& fitness) -> py::object {
-          return take_grid_field(vortex_drift(fitness.geometry(), r, strength));
+          return take_vector_field(vortex_drift(fitness.geometry(), r, strength));
         });
       },
       py::arg("p"), py::arg("rotation") = "ccw", py::arg("strength") = 1.0, py::kw_only(),
@@ -99,7 +100,7 @@ void bind_generators(py::module_& m) {
       [](const py::handle& p, std::uint64_t seed, double correlation,
          std::optional<double> resolution, const py::object& origin) {
         return on_fitness(p, resolution, origin, [&](const auto& fitness) -> py::object {
-          return take_grid_field(random_drift(fitness.geometry(), seed, correlation));
+          return take_vector_field(random_drift(fitness.geometry(), seed, correlation));
         });
       },
       py::arg("p"), py::arg("seed"), py::arg("correlation") = 0.0, py::kw_only(),
@@ -125,7 +126,7 @@ void bind_plan_result(py::module_& m, const char* name, const char* doc) {
                  : "VolumePlanResult on the plain GHPF of the same volume")
       .def_property_readonly(
           "utility",
-          [](py::object self) { return grid_view(self.cast<R&>().utility, self, false); },
+          [](py::object self) { return field_view(self.cast<R&>().utility, self, false); },
           D == 2 ? "the drift utility of eq. (15) of the returned V, (ny, nx), in [0, 1] (no copy)"
                  : "the drift utility of eq. (15) of the returned V, (nz, ny, nx), in [0, 1] "
                    "(no copy)")
@@ -177,8 +178,8 @@ py::object plan_drift(const py::handle& p, const py::handle& start, const py::ha
   return on_fitness(p, resolution, origin, [&](const auto& fitness) -> py::object {
     constexpr int D = std::decay_t<decltype(fitness)>::dim;
     const BasicDriftField<D> drift = drift_from_array(drift_array, fitness.geometry());
-    const Vec<D> from = point_of<D>(start, "start");
-    const Vec<D> to = point_of<D>(goal, "goal");
+    const Vec<D> from = point_from<D>(start, "start");
+    const Vec<D> to = point_from<D>(goal, "goal");
     SolveGuard guard(std::move(progress));
     return py::cast(guarded(guard, [&](const SolveControl& control) {
       return plan_with_drift(fitness, from, to, drift, options, trace, control);

@@ -18,7 +18,7 @@
 #include "ghpf/error.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "ghpf/plan/simulate.hpp"
-#include "grid_arrays.hpp"
+#include "grid_dispatch.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"
 #include "solve_guard.hpp"
@@ -116,8 +116,8 @@ py::object simulate_py(const py::handle& p, const py::handle& start, const py::h
       drift = drift_from_array(drift_array, fitness.geometry());
       o.drift = &*drift;
     }
-    const Vec<D> from = point_of<D>(start, "start");
-    const Vec<D> to = point_of<D>(goal, "goal");
+    const Vec<D> from = point_from<D>(start, "start");
+    const Vec<D> to = point_from<D>(goal, "goal");
     SolveGuard guard(std::move(progress));
     return py::cast(guarded(guard, [&](const SolveControl& control) {
       Simulation<D> s{plan(fitness, from, to, plan_options, control), {}};
@@ -173,7 +173,7 @@ void bind_types(py::module_& m, const std::string& prefix) {
       .def_readonly("kicks", &Trial::kicks)
       .def_property_readonly(
           "trajectory",
-          [](py::object self) { return points_view_of(self.cast<Trial&>().trajectory, self); },
+          [](py::object self) { return points_view(self.cast<Trial&>().trajectory, self); },
           (std::string("read-only ") + points +
            " metres; empty unless the trial is one of the first recorded_trials")
               .c_str());
@@ -181,8 +181,7 @@ void bind_types(py::module_& m, const std::string& prefix) {
       .def_readonly("name", &Agent::name,
                     "'policy', or the replay's: 'ghpf-track', 'astar-open-loop', ...")
       .def_property_readonly(
-          "nominal",
-          [](py::object self) { return points_view_of(self.cast<Agent&>().nominal, self); },
+          "nominal", [](py::object self) { return points_view(self.cast<Agent&>().nominal, self); },
           (std::string("read-only ") + points + " metres: the path deviations are measured from")
               .c_str())
       .def_property_readonly(

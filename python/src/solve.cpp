@@ -64,7 +64,7 @@ py::array policy_py(const Potential& potential, const py::handle& points) {
       py::gil_scoped_release release;
       u = PolicyField(potential).at_cell_centres();
     }
-    return take_vec2_field(std::move(u));
+    return take_vector_field<2>(std::move(u));
   }
   const std::vector<Vec2> at = points_from(points, "points");
   py::array_t<double> out({static_cast<py::ssize_t>(at.size()), py::ssize_t{2}});

@@ -15,6 +15,7 @@
 #include "ghpf/io/movingai.hpp"
 #include "ghpf/io/volume_loader.hpp"
 #include "ghpf/solver/solver.hpp"
+#include "problem_ends.hpp"
 
 namespace ghpf::cli {
 
@@ -27,26 +28,6 @@ const CLI::Validator kPositive(
     "POSITIVE");
 
 namespace {
-
-/// Start and goal as typed: a world point, a cell, or neither (then the scenario gives them).
-struct EndSpec {
-  std::optional<Vec2> point;
-  std::optional<CellIndex> cell;
-};
-
-EndSpec parse_end(const std::string& point, const std::string& cell, const char* name) {
-  EndSpec spec;
-  if (!point.empty()) spec.point = parse_point(point, std::string("--") + name);
-  if (!cell.empty()) spec.cell = parse_cell(cell, std::string("--") + name + "-cell");
-  return spec;
-}
-
-void require_one(const EndSpec& spec, const char* name, std::string_view command) {
-  if (!spec.point && !spec.cell) {
-    throw Error(ErrorCode::kUsage, std::string(command) + ": give --" + name + " X,Y or --" + name +
-                                       "-cell I,J (or --scen FILE)");
-  }
-}
 
 io::MapFormat map_format(const std::string& name) {
   static const std::map<std::string, io::MapFormat> kFormats = {
@@ -72,21 +53,6 @@ void check_overrides_apply(const ProblemArgs& a, const io::LoadedMap& map) {
                                      a.map + "' (" + map.kind + ") places itself");
 }
 
-Endpoint at_cell(const GridGeometry& g, CellIndex cell, const char* name) {
-  if (!g.contains(cell)) {
-    throw Error(ErrorCode::kInvalidProblem, std::string(name) + " cell (" + std::to_string(cell.i) +
-                                                ", " + std::to_string(cell.j) +
-                                                ") is outside the map (" + std::to_string(g.nx) +
-                                                " x " + std::to_string(g.ny) + " cells)");
-  }
-  return {g.cell_center(cell), cell};
-}
-
-Endpoint resolve(const GridGeometry& g, const EndSpec& spec, const char* name) {
-  if (spec.cell) return at_cell(g, *spec.cell, name);
-  return {*spec.point, locate(g, *spec.point, name)};
-}
-
 void place_from_scenario(const ProblemArgs& a, LoadedProblem& out) {
   const GridGeometry& g = out.map.fitness.geometry();
   const auto entries = io::read_movingai_scen(a.scen);
@@ -102,8 +68,8 @@ void place_from_scenario(const ProblemArgs& a, LoadedProblem& out) {
                                         std::to_string(e.height) + " map, but '" + a.map + "' is " +
                                         std::to_string(g.nx) + " x " + std::to_string(g.ny));
   }
-  out.start = at_cell(g, io::scenario_start_cell(e), "start");
-  out.goal = at_cell(g, io::scenario_goal_cell(e), "goal");
+  out.start = at_cell<2>(g, io::scenario_start_cell(e), "start");
+  out.goal = at_cell<2>(g, io::scenario_goal_cell(e), "goal");
   out.scenario = ScenarioProblem{a.scen_index, e.optimal_length};
 }
 
@@ -211,12 +177,7 @@ void check_problem_args(const ProblemArgs& a, std::string_view command, bool sta
                                        std::string(command) +
                                        " takes 2D maps (ghpf plan takes volumes)");
   }
-  const EndSpec start = parse_end(a.start, a.start_cell, "start");
-  const EndSpec goal = parse_end(a.goal, a.goal_cell, "goal");
-  if (a.scen.empty()) {
-    if (!start_optional) require_one(start, "start", command);
-    require_one(goal, "goal", command);
-  }
+  check_ends<2>(a, command, start_optional);
   map_load_options(a);
 }
 
@@ -233,14 +194,10 @@ LoadedProblem load_problem(const ProblemArgs& a, bool start_optional) {
   out.load_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   check_overrides_apply(a, out.map);
-  const GridGeometry& g = out.map.fitness.geometry();
   if (!a.scen.empty()) {
     place_from_scenario(a, out);
   } else {
-    const EndSpec start = parse_end(a.start, a.start_cell, "start");
-    out.has_start = start.point || start.cell || !start_optional;
-    if (out.has_start) out.start = resolve(g, start, "start");
-    out.goal = resolve(g, parse_end(a.goal, a.goal_cell, "goal"), "goal");
+    place_ends(a, start_optional, out);
   }
   return out;
 }
@@ -268,5 +225,74 @@ PlanOptions plan_options(const SolverArgs& a) {
   }
   return options;
 }
+
+// ---- the ends, on maps and in volumes ------------------------------------------------------
+
+template <int D>
+EndSpec<D> parse_end(const std::string& point, const std::string& cell, const char* name) {
+  EndSpec<D> spec;
+  const std::string option = std::string("--") + name;
+  if constexpr (D == 2) {
+    if (!point.empty()) spec.point = parse_point(point, option);
+    if (!cell.empty()) spec.cell = parse_cell(cell, option + "-cell");
+  } else {
+    if (!point.empty()) spec.point = parse_point3(point, option);
+    if (!cell.empty()) spec.cell = parse_voxel(cell, option + "-cell");
+  }
+  return spec;
+}
+
+template <int D>
+void check_ends(const ProblemArgs& a, std::string_view command, bool start_optional) {
+  const EndSpec<D> start = parse_end<D>(a.start, a.start_cell, "start");
+  const EndSpec<D> goal = parse_end<D>(a.goal, a.goal_cell, "goal");
+  if (!a.scen.empty()) return;
+  auto require = [&](const EndSpec<D>& spec, const char* name) {
+    if (spec.point || spec.cell) return;
+    throw Error(ErrorCode::kUsage,
+                std::string(command) + ": give --" + name +
+                    (D == 2 ? " X,Y or --" : " X,Y,Z or --") + name +
+                    (D == 2 ? "-cell I,J (or --scen FILE)"
+                            : "-cell I,J,K (or --scen FILE.3dscen) for a volume"));
+  };
+  if (!start_optional) require(start, "start");
+  require(goal, "goal");
+}
+
+template <int D>
+BasicEndpoint<D> at_cell(const Geometry<D>& g, const Index<D>& c, const char* name) {
+  if (!g.contains(c)) {
+    std::string size;
+    for (int axis = 0; axis < D; ++axis) {
+      size += (axis > 0 ? " x " : "") + std::to_string(g.extent(axis));
+    }
+    throw Error(ErrorCode::kInvalidProblem, std::string(name) + " " + kCellWord<D> + " " +
+                                                index_text(c) + " is outside the " + kGridWord<D> +
+                                                " (" + size + " " + kCellWord<D> + "s)");
+  }
+  return {g.cell_center(c), c};
+}
+
+template <int D>
+void place_ends(const ProblemArgs& a, bool start_optional, BasicLoadedProblem<D>& out) {
+  const Geometry<D>& g = out.map.fitness.geometry();
+  auto place = [&](const EndSpec<D>& spec, const char* name) -> BasicEndpoint<D> {
+    if (spec.cell) return at_cell<D>(g, *spec.cell, name);
+    return {*spec.point, locate(g, *spec.point, name)};
+  };
+  const EndSpec<D> start = parse_end<D>(a.start, a.start_cell, "start");
+  out.has_start = start.point || start.cell || !start_optional;
+  if (out.has_start) out.start = place(start, "start");
+  out.goal = place(parse_end<D>(a.goal, a.goal_cell, "goal"), "goal");
+}
+
+template EndSpec<2> parse_end<2>(const std::string&, const std::string&, const char*);
+template EndSpec<3> parse_end<3>(const std::string&, const std::string&, const char*);
+template void check_ends<2>(const ProblemArgs&, std::string_view, bool);
+template void check_ends<3>(const ProblemArgs&, std::string_view, bool);
+template BasicEndpoint<2> at_cell<2>(const Geometry<2>&, const Index<2>&, const char*);
+template BasicEndpoint<3> at_cell<3>(const Geometry<3>&, const Index<3>&, const char*);
+template void place_ends<2>(const ProblemArgs&, bool, BasicLoadedProblem<2>&);
+template void place_ends<3>(const ProblemArgs&, bool, BasicLoadedProblem<3>&);
 
 }  // namespace ghpf::cli

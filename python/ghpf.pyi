@@ -129,6 +129,16 @@ class Trace:
     slide_steps: int
     fallback_steps: int
 
+class VolumeTrace:
+    """A path traced down u = -grad V in a volume."""
+    @property
+    def path(self) -> npt.NDArray[np.float64]:
+        """Read-only (N, 3) view, (x, y, z) metres, start first."""
+    reached_goal: bool
+    rk4_steps: int
+    slide_steps: int
+    fallback_steps: int
+
 class PlanResult:
     """ghpf.plan's answer."""
     @property
@@ -401,7 +411,7 @@ class Planner:
     def map(self) -> npt.NDArray[np.float64]: ...  # read-only (ny, nx) view of the session's P
 
 def trace(
-    potential: Potential,
+    potential: Union[Potential, VolumePotential],
     start: Point,
     goal: Point,
     *,
@@ -409,11 +419,15 @@ def trace(
     min_step_cells: float = 0.015625,
     stall_cells: float = 6.0,
     goal_radius_cells: float = 1.0,
-) -> Trace:
-    """Another start on a solved field: one solve, many paths."""
+) -> Union[Trace, VolumeTrace]:
+    """Another start on a solved field: one solve, many paths; (x, y, z) on a VolumePotential,
+    which returns a VolumeTrace."""
 
-def policy(potential: Potential, points: Optional[npt.ArrayLike] = None) -> npt.NDArray[np.float64]:
-    """u = -grad V in 1/m: (ny, nx, 2) at cell centres, or (N, 2) at (N, 2) points (metres)."""
+def policy(
+    potential: Union[Potential, VolumePotential], points: Optional[npt.ArrayLike] = None
+) -> npt.NDArray[np.float64]:
+    """u = -grad V in 1/m: (ny, nx, 2) at cell centres, or (N, 2) at (N, 2) points (metres);
+    on a VolumePotential (nz, ny, nx, 3), or (N, 3) at (N, 3) points."""
 
 # ---- drift (section IV, eq. 13-17) -----------------------------------------------------------
 
@@ -555,6 +569,8 @@ class VolumePlanResult:
     def path(self) -> npt.NDArray[np.float64]: ...  # read-only (N, 3) view, metres
     @property
     def reached_goal(self) -> bool: ...
+    @property
+    def trace(self) -> VolumeTrace: ...
     metrics: PathMetrics
     @property
     def report(self) -> SolveReport: ...

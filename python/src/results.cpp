@@ -162,17 +162,19 @@ void bind_potential(py::module_& m) {
   bind_potential_members<3>(m, "VolumePotential", kVolumeDocs);
 }
 
-void bind_trace(py::module_& m) {
-  py::class_<TracedPath>(m, "Trace", "A path traced down u = -grad V (eq. 11).")
+/// Trace (a map's path) / VolumeTrace (a volume's): the points and the step counts.
+template <int D>
+void bind_trace(py::module_& m, const char* name, const char* path_doc) {
+  using T = BasicTracedPath<D>;
+  py::class_<T>(m, name, "A path traced down u = -grad V (eq. 11).")
       .def_property_readonly(
-          "path",
-          [](py::object self) { return points_view(self.cast<TracedPath&>().points, self); },
-          "read-only (N, 2) float64 array of (x, y) world metres, start first (no copy)")
-      .def_property_readonly("reached_goal", &TracedPath::reached_goal)
-      .def_readonly("rk4_steps", &TracedPath::rk4_steps, "continuous steps on the policy")
-      .def_readonly("slide_steps", &TracedPath::slide_steps,
+          "path", [](py::object self) { return points_view(self.cast<T&>().points, self); },
+          path_doc)
+      .def_property_readonly("reached_goal", &T::reached_goal)
+      .def_readonly("rk4_steps", &T::rk4_steps, "continuous steps on the policy")
+      .def_readonly("slide_steps", &T::slide_steps,
                     "of those, steps along one axis past an obstacle corner")
-      .def_readonly("fallback_steps", &TracedPath::fallback_steps,
+      .def_readonly("fallback_steps", &T::fallback_steps,
                     "cell-to-cell steps of the descent fallback");
 }
 
@@ -203,7 +205,10 @@ void bind_plan_result(py::module_& m) {
 void bind_volume_plan_result(py::module_& m) {
   bind_plan_result_members<3>(m, "VolumePlanResult", kVolumeDocs)
       .def_property_readonly("reached_goal",
-                             [](const VolumePlanResult& r) { return r.path.reached_goal(); });
+                             [](const VolumePlanResult& r) { return r.path.reached_goal(); })
+      .def_property_readonly(
+          "trace", [](VolumePlanResult& r) -> VolumePath& { return r.path; },
+          py::return_value_policy::reference_internal, "the path with its step counts");
 }
 
 }  // namespace
@@ -211,7 +216,10 @@ void bind_volume_plan_result(py::module_& m) {
 void bind_results(py::module_& m) {
   bind_report(m);
   bind_potential(m);
-  bind_trace(m);
+  bind_trace<2>(m, "Trace",
+                "read-only (N, 2) float64 array of (x, y) world metres, start first (no copy)");
+  bind_trace<3>(m, "VolumeTrace",
+                "read-only (N, 3) float64 array of (x, y, z) world metres, start first (no copy)");
   bind_plan_result(m);
   bind_volume_plan_result(m);
 }

@@ -9,6 +9,8 @@
 #include "arrays.hpp"
 #include "bindings.hpp"
 #include "ghpf/error.hpp"
+#include "ghpf/path/policy.hpp"
+#include "ghpf/path/tracer.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "maps.hpp"
 #include "plan_options.hpp"
@@ -45,39 +47,59 @@ PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handl
                    std::move(progress));
 }
 
-TracedPath trace_py(const Potential& potential, const py::handle& start, const py::handle& goal,
-                    double step_cells, double min_step_cells, double stall_cells,
-                    double goal_radius_cells) {
+template <int D>
+BasicTracedPath<D> trace_py(const BasicPotential<D>& potential, const py::handle& start,
+                            const py::handle& goal, double step_cells, double min_step_cells,
+                            double stall_cells, double goal_radius_cells) {
   const TraceOptions options =
       trace_options(step_cells, min_step_cells, stall_cells, goal_radius_cells);
-  const Vec2 from = point_from(start, "start");
-  const Vec2 to = point_from(goal, "goal");
+  const Vec<D> from = point_from<D>(start, "start");
+  const Vec<D> to = point_from<D>(goal, "goal");
   py::gil_scoped_release release;
-  const PolicyField policy(potential);
+  const Policy<D> policy(potential);
   return trace_path(potential, policy, from, to, options);
 }
 
-py::array policy_py(const Potential& potential, const py::handle& points) {
+/// (N, D) points from an array-like of world metres.
+template <int D>
+std::vector<Vec<D>> points_of(const py::handle& array) {
+  if constexpr (D == 2) {
+    return points_from(array, "points");
+  } else {
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
+    if (!a || a.ndim() != 2 || a.shape(1) != 3) {
+      throw Error(ErrorCode::kUsage, "points must be an (N, 3) array of x, y, z in metres");
+    }
+    std::vector<Vec3> points(static_cast<std::size_t>(a.shape(0)));
+    const double* data = a.data();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      points[k] = {data[3 * k], data[3 * k + 1], data[3 * k + 2]};
+    }
+    return points;
+  }
+}
+
+template <int D>
+py::array policy_py(const BasicPotential<D>& potential, const py::handle& points) {
   if (points.is_none()) {
-    Field<Vec2> u;
+    Field<Vec<D>, D> u;
     {
       py::gil_scoped_release release;
-      u = PolicyField(potential).at_cell_centres();
+      u = Policy<D>(potential).at_cell_centres();
     }
-    return take_vector_field<2>(std::move(u));
+    return take_vector_field<D>(std::move(u));
   }
-  const std::vector<Vec2> at = points_from(points, "points");
-  py::array_t<double> out({static_cast<py::ssize_t>(at.size()), py::ssize_t{2}});
+  const std::vector<Vec<D>> at = points_of<D>(points);
+  py::array_t<double> out({static_cast<py::ssize_t>(at.size()), py::ssize_t{D}});
   double* o = out.mutable_data();
   {
     py::gil_scoped_release release;
-    const PolicyField policy(potential);
-    const GridGeometry& g = potential.v.geometry();
+    const Policy<D> policy(potential);
+    const Geometry<D>& g = potential.v.geometry();
     for (std::size_t k = 0; k < at.size(); ++k) {
       // at_grid is in 1/cell; per metre divides by the cell side.
-      const Vec2 u = policy.at_grid(g.world_to_grid(at[k]));
-      o[2 * k] = u.x / g.resolution;
-      o[2 * k + 1] = u.y / g.resolution;
+      const Vec<D> u = policy.at_grid(g.world_to_grid(at[k]));
+      for (int axis = 0; axis < D; ++axis) o[D * k + axis] = u[axis] / g.resolution;
     }
   }
   return out;
@@ -141,18 +163,26 @@ array of world metres, .metrics, .report and .potential.
 Trace options, in cells: step_cells (RK4 step), min_step_cells (smallest step before the
 descent fallback), stall_cells (arc length without descent that counts as a stall),
 goal_radius_cells (stop this close to the goal). objective, epsilon: as in solve.)");
-  m.def("trace", &trace_py, py::arg("potential"), py::arg("start"), py::arg("goal"), py::kw_only(),
-        py::arg("step_cells") = td.step_cells, py::arg("min_step_cells") = td.min_step_cells,
-        py::arg("stall_cells") = td.stall_cells,
+  m.def("trace", &trace_py<2>, py::arg("potential"), py::arg("start"), py::arg("goal"),
+        py::kw_only(), py::arg("step_cells") = td.step_cells,
+        py::arg("min_step_cells") = td.min_step_cells, py::arg("stall_cells") = td.stall_cells,
         py::arg("goal_radius_cells") = td.goal_radius_cells,
         "Traces a path down u = -grad V from start ((x, y) metres, any admissible cell) to goal "
         "on a solved Potential: one solve, many starts. Returns a Trace. Raises "
         "InvalidProblemError if start is not in an admissible cell.");
-  m.def("policy", &policy_py, py::arg("potential"), py::arg("points") = py::none(),
+  m.def("trace", &trace_py<3>, py::arg("potential"), py::arg("start"), py::arg("goal"),
+        py::kw_only(), py::arg("step_cells") = td.step_cells,
+        py::arg("min_step_cells") = td.min_step_cells, py::arg("stall_cells") = td.stall_cells,
+        py::arg("goal_radius_cells") = td.goal_radius_cells,
+        "The same on a solved VolumePotential: (x, y, z) metres; returns a VolumeTrace.");
+  m.def("policy", &policy_py<2>, py::arg("potential"), py::arg("points") = py::none(),
         "The navigation policy u = -grad V (eq. 11), 1/m, zero outside admissible cells. "
         "Without points: an (ny, nx, 2) float64 array of (u_x, u_y) at the cell centres (as "
         "`ghpf plan --policy` writes). With points, an (N, 2) array of (x, y) world metres: u "
         "there, interpolated from the face gradients, as an (N, 2) array.");
+  m.def("policy", &policy_py<3>, py::arg("potential"), py::arg("points") = py::none(),
+        "The same on a VolumePotential: (nz, ny, nx, 3) at the voxel centres, or (N, 3) at "
+        "(N, 3) points.");
 }
 
 }  // namespace ghpf::python

@@ -27,12 +27,18 @@ def test_stub_functions_take_the_module_keywords():
         if not isinstance(node, ast.FunctionDef):
             continue
         doc = getattr(ghpf, node.name).__doc__
-        # pybind11 writes the signature as the first docstring line: name(a: T, b: T = d) -> R
-        signature = doc.splitlines()[0]
-        built = re.findall(r"(\w+): ", signature.split("(", 1)[1].rsplit(")", 1)[0])
+        # pybind11 writes the signature as the first docstring line: name(a: T, b: T = d) -> R;
+        # an overloaded function (a map's and a volume's form) lists each as "K. name(...)".
+        lines = doc.splitlines()
+        signatures = [lines[0]]
+        if lines[0].startswith(node.name + "(*args, **kwargs)"):
+            signatures = [l.split(". ", 1)[1] for l in lines if re.match(r"\d+\. " + node.name + r"\(", l)]
+            assert signatures, node.name
         args = node.args
         stubbed = [a.arg for a in args.args + args.kwonlyargs]
-        assert stubbed == built, node.name
+        for signature in signatures:
+            built = re.findall(r"(\w+): ", signature.split("(", 1)[1].rsplit(")", 1)[0])
+            assert stubbed == built, node.name
 
 
 def test_docstrings_say_units():

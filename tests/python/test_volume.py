@@ -61,3 +61,30 @@ def test_volume_options_are_the_map_options():
         ghpf.solve_volume(p, None, (8.5, 4.5, 1.5), setting="biharmonic")
     with pytest.raises(ghpf.UsageError, match="needs a start"):
         ghpf.solve_volume(p, None, (8.5, 4.5, 1.5))
+
+
+def test_one_volume_solve_many_traces_and_the_policy():
+    # A start-free field solved once in a volume serves any start (trace), as on a map; the
+    # trace from the plan's own start is the plan's path, and the policy points down V.
+    p = np.ones((6, 8, 10))
+    p[:5, :, 5] = 0.0
+    goal = (8.5, 4.5, 1.5)
+    field = ghpf.solve_volume(p, None, goal, setting="dirichlet")
+    planned = ghpf.plan_volume(p, (1.5, 4.5, 1.5), goal, setting="dirichlet")
+    again = ghpf.trace(field, (1.5, 4.5, 1.5), goal)
+    assert isinstance(again, ghpf.VolumeTrace) and again.reached_goal
+    np.testing.assert_array_equal(again.path, planned.path)
+    np.testing.assert_array_equal(planned.trace.path, planned.path)
+    other = ghpf.trace(field, (2.5, 1.5, 3.5), goal)
+    assert other.reached_goal and other.path.shape[1] == 3
+    np.testing.assert_allclose(other.path[-1], goal, atol=1.0)
+    # Every step of a trace goes down V.
+    u = ghpf.policy(field)
+    assert u.shape == (6, 8, 10, 3) and not np.any(u[p == 0.0])
+    at = ghpf.policy(field, other.path[:-1])
+    step = np.diff(other.path, axis=0)
+    assert at.shape == (len(step), 3) and np.all(np.sum(at * step, axis=1) > 0.0)
+    with pytest.raises(ghpf.UsageError, match=r"\(N, 3\)"):
+        ghpf.policy(field, np.zeros((2, 2)))
+    with pytest.raises(ghpf.InvalidProblemError, match="admissible voxel"):
+        ghpf.trace(field, (5.5, 4.5, 1.5), goal)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ghpf/plan/planner_session.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "ghpf/grid/validate.hpp"
 #include "ghpf/potential/screened_potential.hpp"
 #include "ghpf/potential/setting_potential.hpp"
+#include "potential/potential_detail.hpp"
 
 namespace ghpf {
 
@@ -41,7 +43,22 @@ void check_value(double v, const Index<D>& c) {
   throw Error(ErrorCode::kInvalidMap, msg.str());
 }
 
+// Above this many cells a session keeps no system between plans: it would hold about 65 bytes a
+// cell (81 a voxel) beside the field, over a gigabyte.
+constexpr std::size_t kMaxKeptCells = std::size_t{1} << 24;
+
 }  // namespace
+
+// What solve_kept keeps between plans: the conductivity and its faces (updated where cells
+// changed), the assembled operator with its right-hand side (rows updated where the roles stand,
+// assembled again where they do not), and the solver's vector (the old V's buffer, reused).
+template <int D>
+struct BasicPlanner<D>::Kept {
+  Fitness<D> sigma;
+  FaceConductances faces;
+  AssembledSystem sys;
+  std::vector<double> x;
+};
 
 std::string_view session_reuse_name(SessionReuse reuse) {
   switch (reuse) {
@@ -94,6 +111,8 @@ BasicPlanner<D>& BasicPlanner<D>::operator=(BasicPlanner&& other) noexcept {
   goal_ = other.goal_;
   result_ = std::move(other.result_);
   report_ = other.report_;
+  kept_ = std::move(other.kept_);
+  changed_ = std::move(other.changed_);
   changed_cells_ = other.changed_cells_;
   start_moved_ = other.start_moved_;
   goal_moved_ = other.goal_moved_;
@@ -109,6 +128,14 @@ template <int D>
 bool BasicPlanner<D>::field_needs_start() const {
   return options_.potential.setting == HpfSetting::kNeumann &&
          options_.potential.objective == Objective::kHarmonic;
+}
+
+template <int D>
+bool BasicPlanner<D>::keeps_system() const {
+  const PotentialOptions& o = options_.potential;
+  return o.objective == Objective::kHarmonic &&
+         (o.setting == HpfSetting::kNeumann || o.setting == HpfSetting::kDirichlet) &&
+         p_.size() <= kMaxKeptCells;
 }
 
 template <int D>
@@ -160,6 +187,7 @@ void BasicPlanner<D>::update_cells(std::span<const std::type_identity_t<Index<D>
     if (v == values[k]) continue;
     v = values[k];
     ++changed_cells_;
+    note_change(p_.geometry().index(cells[k]));
   }
 }
 
@@ -181,6 +209,7 @@ void BasicPlanner<D>::update_box(const Index<D>& lo, const Index<D>& hi, double 
     if (v != value) {
       v = value;
       ++changed_cells_;
+      note_change(p_.geometry().index(c));
     }
     int axis = 0;
     while (axis < D && c[axis] == hi[axis]) {
@@ -208,6 +237,140 @@ BasicPotential<D> BasicPlanner<D>::solve(const Vec<D>& start, const Vec<D>& goal
     return solve_potential(p_, locate(p_.geometry(), start, "start"), goal_cell, o, control, warm);
   }
   return solve_goal_potential(p_, goal_cell, o, control, warm);
+}
+
+template <int D>
+void BasicPlanner<D>::note_change(std::size_t cell) {
+  if (!kept_) return;
+  // Past an eighth of the map, updating cell by cell costs more than building anew.
+  if (changed_.size() >= p_.size() / 8) {
+    kept_.reset();
+    changed_.clear();
+    return;
+  }
+  changed_.push_back(cell);
+}
+
+template <int D>
+bool BasicPlanner<D>::solve_kept(const Vec<D>& start, const Vec<D>& goal,
+                                 const SolveControl& control, SessionReport& rep) {
+  const PotentialOptions& o = options_.potential;
+  const Geometry<D>& g = p_.geometry();
+  const std::size_t n = g.cell_count();
+  const bool dirichlet = o.setting == HpfSetting::kDirichlet;
+  const Index<D> goal_cell = locate(g, goal, "goal");
+  BasicPotential<D>* last = result_ ? &result_->potential : nullptr;
+  rep.reuse = last != nullptr ? SessionReuse::kWarmStart : SessionReuse::kNothing;
+  // The roles are found again only when they can have changed: a new goal, a new neumann
+  // source, or a cell whose conductivity crossed 0 (a wall appeared or went; connectivity may
+  // have changed anywhere). A P that moved between positive values leaves every role as it was.
+  bool reclassify = last == nullptr || goal_moved_ || (field_needs_start() && start_moved_);
+  const bool fresh = !kept_;
+  if (fresh) {
+    kept_ = std::make_unique<Kept>();
+    kept_->sigma = conductivity(p_, o.gamma, o.floor);
+    kept_->faces = face_conductances(kept_->sigma);
+    reclassify = true;
+  } else {
+    std::vector<double>& sigma = kept_->sigma.storage();
+    for (const std::size_t c : changed_) {
+      const double s = detail::conductivity_of(p_.storage()[c], o.gamma, o.floor);
+      reclassify = reclassify || ((s > 0.0) != (sigma[c] > 0.0));
+      sigma[c] = s;
+    }
+    detail::update_faces(kept_->sigma, std::span<const std::size_t>(changed_), kept_->faces);
+  }
+  Kept& k = *kept_;
+  // The new roles, when found again (the last result's stand otherwise): built beside the last
+  // result, which stays whole until nothing can throw any more.
+  BasicPotential<D> next;
+  if (reclassify) {
+    if (dirichlet) {
+      detail::check_endpoint(k.sigma, goal_cell, "goal");
+      for (int axis = 0; axis < D; ++axis) next.start[axis] = -1;
+      next.goal = goal_cell;
+      next.setting = o.setting;
+      detail::classify_towards_goal(k.sigma, k.faces, next);
+    } else {
+      classify_cells(k.sigma, locate(g, start, "start"), goal_cell, next);
+    }
+    k.sys = assemble_system(k.faces, next.state);
+    if (dirichlet) detail::add_dirichlet_walls(k.sigma, next.state, k.sys);
+  } else {
+    // The rows that hear of a changed cell: its own and its 2 D neighbours'.
+    std::vector<std::size_t> rows;
+    rows.reserve(changed_.size() * (2 * D + 1));
+    for (const std::size_t c : changed_) {
+      rows.push_back(c);
+      const Index<D> cell = g.cell_of_index(c);
+      for (int axis = 0; axis < D; ++axis) {
+        if (cell[axis] > 0) rows.push_back(c - g.stride(axis));
+        if (cell[axis] + 1 < g.extent(axis)) rows.push_back(c + g.stride(axis));
+      }
+    }
+    detail::reassemble_rows(k.sigma, k.faces, last->state, dirichlet,
+                            std::span<const std::size_t>(rows), k.sys);
+  }
+  const Field<CellState, D>& state = reclassify ? next.state : last->state;
+  // The initial guess of solve_goal_potential and solve_potential: the last V clamped to
+  // [0, 1] on the unknowns, 0 elsewhere.
+  std::vector<double>& x = k.x;
+  x.assign(n, 0.0);
+  if (last != nullptr) {
+    const std::vector<double>& warm = last->v.storage();
+    for (std::size_t c = 0; c < n; ++c) {
+      if (k.sys.system.unknown[c]) x[c] = std::clamp(warm[c], 0.0, 1.0);
+    }
+  }
+  const SolveReport report =
+      make_solver(o.solver)->solve(k.sys.system, k.sys.rhs, x, o.solver_params, control);
+  detail::require_converged(report, o);
+  // V as those functions write it: the unknowns' values, 0 at the sink, 1 at the source and in
+  // forbidden and excluded cells.
+  const std::vector<CellState>& roles = state.storage();
+  for (std::size_t c = 0; c < n; ++c) {
+    if (roles[c] != CellState::kActive) x[c] = roles[c] == CellState::kSink ? 0.0 : 1.0;
+  }
+  if (reclassify) {
+    next.v = Field<double, D>(g, std::move(x));
+    // The one error left (a start cut off from the goal) is raised before anything is replaced.
+    if (!field_needs_start()) check_path_start(next, start, "start");
+  } else if (!field_needs_start()) {
+    check_path_start(*last, start, "start");
+  }
+  // Nothing throws from here on.
+  if (last == nullptr) {
+    if constexpr (D == 2) next.faces = k.faces;
+    next.report = report;
+    result_.emplace();
+    result_->potential = std::move(next);
+    k.x.clear();
+    return false;
+  }
+  const std::vector<double>& new_v = reclassify ? next.v.storage() : x;
+  const bool stands =
+      new_v == last->v.storage() && (!reclassify || next.state.storage() == last->state.storage());
+  if (reclassify) {
+    next.v.storage().swap(last->v.storage());
+    k.x = std::move(next.v.storage());  // the old V's buffer, for the next solve
+    last->state = std::move(next.state);
+    last->start = next.start;
+    last->goal = next.goal;
+    last->forbidden_cells = next.forbidden_cells;
+    last->excluded_cells = next.excluded_cells;
+    last->unknowns = next.unknowns;
+  } else if (!stands) {
+    x.swap(last->v.storage());
+  }
+  if constexpr (D == 2) {
+    if (fresh) {
+      last->faces = k.faces;
+    } else {
+      detail::update_faces(k.sigma, std::span<const std::size_t>(changed_), last->faces);
+    }
+  }
+  last->report = report;
+  return stands;
 }
 
 template <int D>
@@ -253,6 +416,36 @@ const BasicPlanResult<D>& BasicPlanner<D>::plan(const SolveControl& control) {
     result_->times = PlanTimes{0.0, r.times.trace, seconds_since(t0)};
     rep.reuse = SessionReuse::kField;
     rep.trace_seconds = r.times.trace;
+  } else if (keeps_system()) {
+    bool field_stands = false;
+    try {
+      field_stands = solve_kept(start, goal, control, rep);
+    } catch (...) {
+      // The kept system may be half updated: the next plan builds it again from the map.
+      kept_.reset();
+      changed_.clear();
+      throw;
+    }
+    BasicPlanResult<D>& kept = *result_;
+    kept.times.solve = seconds_since(t0);
+    if (!field_stands) {
+      tracer_.reset();
+      policy_.reset();
+    }
+    if (field_stands && !start_moved_) {
+      // The same V, roles, start and goal: the trace, a function of those alone, would give the
+      // same path. Only its scores change, with P under it.
+      const auto t1 = std::chrono::steady_clock::now();
+      kept.metrics = evaluate_path(p_, kept.path.points);
+      kept.times.trace = seconds_since(t1);
+    } else {
+      trace(kept.potential, kept);
+    }
+    kept.times.total = seconds_since(t0);
+    rep.iterations = kept.potential.report.iterations;
+    rep.setup_seconds = kept.potential.report.setup_seconds;
+    rep.solve_seconds = kept.times.solve;
+    rep.trace_seconds = kept.times.trace;
   } else {
     BasicPlanResult<D> r;
     r.potential = solve(start, goal, control, rep.reuse);
@@ -273,6 +466,7 @@ const BasicPlanResult<D>& BasicPlanner<D>::plan(const SolveControl& control) {
     rep.trace_seconds = kept.times.trace;
   }
   changed_cells_ = 0;
+  changed_.clear();
   start_moved_ = false;
   goal_moved_ = false;
   report_ = rep;

@@ -18,11 +18,6 @@ namespace detail {
 
 namespace {
 
-// Harmonic mean: the series conductance of two half cells, and exactly 0 if either is 0.
-inline double harmonic_mean(double a, double b) {
-  return (a > 0.0 && b > 0.0) ? 2.0 * a * b / (a + b) : 0.0;
-}
-
 template <int D>
 std::string size_text(const Geometry<D>& g) {
   std::string text;
@@ -122,13 +117,8 @@ template <int D>
 Fitness<D> conductivity(const Fitness<D>& p, double gamma, double floor) {
   detail::check_conductivity_options(gamma, floor);
   Fitness<D> out = p;
-  if (gamma != 1.0) {
-    for (double& v : out.storage()) {
-      if (v > 0.0) v = std::max(std::pow(v, gamma), kMinSharpenedConductivity);
-    }
-  }
-  if (floor > 0.0) {
-    for (double& v : out.storage()) v = std::max(v, floor);
+  if (gamma != 1.0 || floor > 0.0) {
+    for (double& v : out.storage()) v = detail::conductivity_of(v, gamma, floor);
   }
   return out;
 }
@@ -237,6 +227,87 @@ AssembledSystem assemble_system(const FaceConductances& faces, const Field<CellS
   return out;
 }
 
+namespace detail {
+
+template <int D>
+void update_faces(const Fitness<D>& sigma, std::span<const std::size_t> changed,
+                  FaceConductances& faces) {
+  const Geometry<D>& g = sigma.geometry();
+  const std::vector<double>& s = sigma.storage();
+  for (const std::size_t c : changed) {
+    const Index<D> cell = g.cell_of_index(c);
+    for (int axis = 0; axis < D; ++axis) {
+      std::vector<double>& f = faces.along(axis);
+      const std::size_t stride = g.stride(axis);
+      if (cell[axis] + 1 < g.extent(axis)) f[c] = harmonic_mean(s[c], s[c + stride]);
+      if (cell[axis] > 0) f[c - stride] = harmonic_mean(s[c - stride], s[c]);
+    }
+  }
+}
+
+template <int D>
+void reassemble_rows(const Fitness<D>& sigma, const FaceConductances& faces,
+                     const Field<CellState, D>& state, bool walls,
+                     std::span<const std::size_t> rows, AssembledSystem& s) {
+  const Geometry<D>& g = state.geometry();
+  StencilSystem& a = s.system;
+  const auto& st = state.storage();
+  auto is_fixed = [](CellState x) { return x == CellState::kSource || x == CellState::kSink; };
+  auto slots = [&](int axis) -> std::vector<double>& {
+    return axis == 0 ? a.east : (axis == 1 ? a.north : a.up);
+  };
+  for (const std::size_t r : rows) {
+    const Index<D> cell = g.cell_of_index(r);
+    // The couplings of the faces above r (those below are the rows below's own): a face couples
+    // two unknowns, or it is 0 in the operator (assemble_system's couple()).
+    for (int axis = 0; axis < D; ++axis) {
+      const double gf = faces.along(axis)[r];
+      const bool both = gf != 0.0 && a.unknown[r] && a.unknown[r + g.stride(axis)];
+      slots(axis)[r] = both ? gf : 0.0;
+    }
+    double diag = 0.0;
+    double rhs = 0.0;
+    if (a.unknown[r]) {
+      // assemble_system visits the faces cell by cell, each cell's axes in order: row r hears
+      // first from the faces below it (the largest stride, the lowest cell, first), then from
+      // its own faces above, axis by axis.
+      for (int axis = D - 1; axis >= 0; --axis) {
+        if (cell[axis] == 0) continue;
+        const std::size_t c = r - g.stride(axis);
+        const double gf = faces.along(axis)[c];
+        if (gf == 0.0 || !is_fixed(st[c])) continue;
+        diag += gf;
+        rhs += st[c] == CellState::kSource ? gf : 0.0;
+      }
+      for (int axis = 0; axis < D; ++axis) {
+        const double gf = faces.along(axis)[r];
+        if (gf == 0.0) continue;
+        const std::size_t d = r + g.stride(axis);
+        if (a.unknown[d] || !is_fixed(st[d])) continue;
+        diag += gf;
+        rhs += st[d] == CellState::kSource ? gf : 0.0;
+      }
+      if (walls) {
+        // add_dirichlet_walls' order: per axis, the face above, then the face below.
+        for (int axis = 0; axis < D; ++axis) {
+          for (const int step : {1, -1}) {
+            Index<D> n = cell;
+            n[axis] += step;
+            if (g.contains(n) && state[n] != CellState::kForbidden) continue;
+            const double half_cell = 2.0 * sigma.storage()[r];
+            diag += half_cell;
+            rhs += half_cell;
+          }
+        }
+      }
+    }
+    a.diag_extra[r] = diag;
+    s.rhs[r] = rhs;
+  }
+}
+
+}  // namespace detail
+
 template <int D>
 BasicPotential<D> solve_potential(const Fitness<D>& p_in, Index<D> start, Index<D> goal,
                                   const PotentialOptions& options, const SolveControl& control,
@@ -333,6 +404,11 @@ double dirichlet_energy(const Fitness<D>& p, const BasicPotential<D>& potential,
   template double dirichlet_energy<D>(const FaceConductances&, const Field<CellState, D>&,         \
                                       const Field<double, D>&);                                    \
   template double dirichlet_energy<D>(const Fitness<D>&, const BasicPotential<D>&, double);        \
+  template void detail::update_faces<D>(const Fitness<D>&, std::span<const std::size_t>,           \
+                                        FaceConductances&);                                        \
+  template void detail::reassemble_rows<D>(const Fitness<D>&, const FaceConductances&,             \
+                                           const Field<CellState, D>&, bool,                       \
+                                           std::span<const std::size_t>, AssembledSystem&);        \
   template void detail::check_endpoint<D>(const Fitness<D>&, Index<D>, const char*);               \
   template std::vector<std::uint8_t> detail::reachable<D>(const Geometry<D>&,                      \
                                                           const FaceConductances&, Index<D>);      \

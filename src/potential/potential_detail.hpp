@@ -2,7 +2,10 @@
 // Internal header: the pieces of solve_potential that the other settings share.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -12,6 +15,48 @@ namespace ghpf::detail {
 
 /// Error(kUsage) for gamma outside [1, kMaxGamma] or a floor outside [0, 1].
 void check_conductivity_options(double gamma, double floor);
+
+/// sigma of one cell: max(P^gamma, kMinSharpenedConductivity) where P > 0 and gamma != 1, then
+/// max(., floor). conductivity() applies it to every cell; a session to the cells it changed,
+/// with the same bits.
+inline double conductivity_of(double p, double gamma, double floor) {
+  double v = p;
+  if (gamma != 1.0 && v > 0.0) v = std::max(std::pow(v, gamma), kMinSharpenedConductivity);
+  if (floor > 0.0) v = std::max(v, floor);
+  return v;
+}
+
+/// Harmonic mean: the series conductance of two half cells, and exactly 0 if either is 0.
+inline double harmonic_mean(double a, double b) {
+  return (a > 0.0 && b > 0.0) ? 2.0 * a * b / (a + b) : 0.0;
+}
+
+/// face_conductances again on the faces of the cells in `changed` (their own and their lower
+/// neighbours' faces), after sigma changed there: the same bits as a full face_conductances.
+template <int D>
+void update_faces(const Fitness<D>& sigma, std::span<const std::size_t> changed,
+                  FaceConductances& faces);
+
+/// The roles of a goal-rooted problem (the settings other than neumann): the cells connected to
+/// out.goal through `faces` are unknowns, the goal the sink. Error(kNoPath) when the goal has no
+/// neighbour to connect to.
+template <int D>
+void classify_towards_goal(const Fitness<D>& sigma, const FaceConductances& faces,
+                           BasicPotential<D>& out);
+
+/// The dirichlet setting's data: V = 1 on the map edge and on every face of a P = 0 cell, added
+/// to the diagonal and the right-hand side of the active cells beside them.
+template <int D>
+void add_dirichlet_walls(const Fitness<D>& sigma, const Field<CellState, D>& state,
+                         AssembledSystem& s);
+
+/// Rows `rows` of assemble_system (with add_dirichlet_walls when `walls`) again, after the faces
+/// or sigma around them changed and the roles did not: each row's couplings, diagonal extra and
+/// right-hand side summed in the order of the full assembly, so the same bits.
+template <int D>
+void reassemble_rows(const Fitness<D>& sigma, const FaceConductances& faces,
+                     const Field<CellState, D>& state, bool walls,
+                     std::span<const std::size_t> rows, AssembledSystem& s);
 
 /// Error(kInvalidProblem) naming `what` if c is outside the grid or sigma(c) = 0.
 template <int D>

@@ -14,13 +14,13 @@
 
 namespace ghpf {
 
-namespace {
+namespace detail {
 
 // The cell roles of a goal-only problem: unknowns are the cells connected to the goal.
 template <int D>
-void classify(const Fitness<D>& sigma, BasicPotential<D>& out) {
-  const std::vector<std::uint8_t> connected =
-      detail::reachable(sigma.geometry(), out.faces, out.goal);
+void classify_towards_goal(const Fitness<D>& sigma, const FaceConductances& faces,
+                           BasicPotential<D>& out) {
+  const std::vector<std::uint8_t> connected = detail::reachable(sigma.geometry(), faces, out.goal);
   detail::assign_cell_states(sigma, connected, out);
   out.state[out.goal] = CellState::kSink;
   --out.unknowns;
@@ -30,6 +30,10 @@ void classify(const Fitness<D>& sigma, BasicPotential<D>& out) {
                                         " has no neighbour with P > 0; nothing leads to it");
   }
 }
+
+}  // namespace detail
+
+namespace {
 
 // Calls f(c, open) for each of the 2 D faces of active cell c: open is false where the face
 // lies on the grid's edge.
@@ -46,9 +50,13 @@ void for_each_face(const Field<CellState, D>& state, std::size_t c, F&& f) {
   }
 }
 
+}  // namespace
+
+namespace detail {
+
 // Dirichlet data V = 1 on the map edge and on every face of a P = 0 cell: the face sits half a
 // cell from the centre, so its conductance is 2 P (the half cell's), moved to the diagonal and,
-// times V = 1, to the right-hand side.
+// times V = 1, to the right-hand side. reassemble_rows repeats this order row by row.
 template <int D>
 void add_dirichlet_walls(const Fitness<D>& sigma, const Field<CellState, D>& state,
                          AssembledSystem& s) {
@@ -63,6 +71,10 @@ void add_dirichlet_walls(const Fitness<D>& sigma, const Field<CellState, D>& sta
     });
   }
 }
+
+}  // namespace detail
+
+namespace {
 
 // Non-homogeneous Neumann data: the same inflow through every map-edge face of an active cell,
 // 1 in all, so that the goal (V = 0) absorbs a unit current (the flux balance of eq. 9).
@@ -115,7 +127,7 @@ BasicPotential<D> solve_goal_potential(const Fitness<D>& p_in, Index<D> goal,
   out.goal = goal;
   out.setting = options.setting;
   out.faces = face_conductances(p);
-  classify(p, out);
+  detail::classify_towards_goal(p, out.faces, out);
 
   std::vector<double> x(p.size(), 0.0);
   if constexpr (D == 2) {
@@ -127,7 +139,7 @@ BasicPotential<D> solve_goal_potential(const Fitness<D>& p_in, Index<D> goal,
     AssembledSystem sys = assemble_system(out.faces, out.state);
     if constexpr (D == 3) out.faces = FaceConductances{};  // as in solve_potential: V and roles
     if (options.setting == HpfSetting::kDirichlet) {
-      add_dirichlet_walls(p, out.state, sys);
+      detail::add_dirichlet_walls(p, out.state, sys);
       if (warm_start != nullptr && warm_start->size() == x.size()) {
         for (std::size_t c = 0; c < x.size(); ++c) {
           if (sys.system.unknown[c]) x[c] = std::clamp(warm_start->storage()[c], 0.0, 1.0);
@@ -159,6 +171,14 @@ BasicPotential<D> solve_goal_potential(const Fitness<D>& p_in, Index<D> goal,
   return out;
 }
 
+template void detail::classify_towards_goal<2>(const Fitness<2>&, const FaceConductances&,
+                                               BasicPotential<2>&);
+template void detail::classify_towards_goal<3>(const Fitness<3>&, const FaceConductances&,
+                                               BasicPotential<3>&);
+template void detail::add_dirichlet_walls<2>(const Fitness<2>&, const Field<CellState, 2>&,
+                                             AssembledSystem&);
+template void detail::add_dirichlet_walls<3>(const Fitness<3>&, const Field<CellState, 3>&,
+                                             AssembledSystem&);
 template BasicPotential<2> solve_goal_potential<2>(const Fitness<2>&, Index<2>,
                                                    const PotentialOptions&, const SolveControl&,
                                                    const Field<double, 2>*);

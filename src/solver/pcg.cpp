@@ -43,7 +43,9 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
   const int max_iterations =
       params.max_iterations > 0 ? params.max_iterations : default_max_iterations;
 
-  LargeVector<double> r(n), z(n), p(n), q(n);
+  // z, p and q only once an iteration runs: a warm start that already meets the tolerance
+  // (a session's replan after a small change) pays for one residual, not four vectors.
+  LargeVector<double> r(n), z, p, q;
   const double b_norm = norm_unknowns(a, b);
   residual(a, b, x, r);
   double r_norm = norm_unknowns(a, r);
@@ -63,6 +65,9 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
   Preconditioner& m = preconditioner();
   report.setup_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_began).count();
+  z.resize(n);
+  p.resize(n);
+  q.resize(n);
 
   m.apply(r, z);
   std::copy(z.begin(), z.end(), p.begin());

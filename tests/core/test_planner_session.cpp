@@ -16,6 +16,7 @@
 #include "ghpf/metrics/path_distance.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "ghpf/plan/planner_session.hpp"
+#include "ghpf/potential/setting_potential.hpp"
 
 namespace ghpf {
 namespace {
@@ -203,6 +204,224 @@ TYPED_TEST(Session, RandomChangeSequencesMatchFreshPlans) {
     if (sc.setting != HpfSetting::kNeumann || sc.objective == Objective::kRisk) {
       EXPECT_GT(traced_only, 0) << sc.name;
     }
+  }
+}
+
+// The session keeps its conductivity, faces and operator between plans and updates the cells a
+// change touched. Its field must be the same bits as the solve it replaces: solve_potential /
+// solve_goal_potential of the same map, warm-started from the session's last V (and the path
+// the same points as a trace of that field), after walls appear and vanish (the roles found
+// again), P moves between positive values (rows updated in place), the start and the goal move,
+// with gamma and a floor too.
+TYPED_TEST(Session, KeptSystemIsTheWarmStartedSolveBitForBit) {
+  constexpr int D = TypeParam::value;
+  const int n = D == 2 ? 36 : 11;
+  const int block = D == 2 ? 5 : 3;
+  struct Variant {
+    HpfSetting setting;
+    double gamma;
+    double floor;
+  };
+  int stood = 0;  // plans that updated rows and whose V came out the same bits (0 iterations)
+  for (const Variant var :
+       {Variant{HpfSetting::kDirichlet, 1.0, 0.0}, Variant{HpfSetting::kNeumann, 1.0, 0.0},
+        Variant{HpfSetting::kDirichlet, 2.0, 0.0}, Variant{HpfSetting::kNeumann, 1.5, 0.0},
+        Variant{HpfSetting::kDirichlet, 1.0, 0.02}}) {
+    PlanOptions options;
+    options.potential.setting = var.setting;
+    options.potential.gamma = var.gamma;
+    options.potential.floor = var.floor;
+    options.potential.solver_params.threads = 1;
+    const std::string name = std::string(hpf_setting_name(var.setting)) + " gamma " +
+                             std::to_string(var.gamma) + " floor " + std::to_string(var.floor);
+    std::mt19937 rng(41 + static_cast<unsigned>(var.gamma * 10) +
+                     static_cast<unsigned>(var.setting));
+    const Fitness<D> original = graded_map<D>(n, 9);
+    BasicPlanner<D> session(original, options);
+    const Geometry<D>& g = session.map().geometry();
+    auto admissible_point = [&]() {
+      while (true) {
+        const Index<D> c = random_cell<D>(rng, n);
+        if (session.map()[c] > 0.0) return centre(g, c);
+      }
+    };
+    session.set_start(admissible_point());
+    session.set_goal(admissible_point());
+    std::uniform_int_distribution<int> op(0, 9);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int in_place = 0;  // plans that updated rows without finding the roles again
+    for (int step = 0; step < 24; ++step) {
+      const int kind = step == 0 ? 9 : op(rng);
+      const std::string what =
+          name + " step " + std::to_string(step) + " op " + std::to_string(kind);
+      Index<D> lo = random_cell<D>(rng, n - block);
+      Index<D> hi = lo;
+      for (int axis = 0; axis < D; ++axis) hi[axis] += block - 1;
+      if (kind == 0) session.update_box(lo, hi, 0.0);
+      if (kind >= 1 && kind <= 5) session.update_box(lo, hi, 0.1 + 0.9 * u(rng));
+      if (kind == 6) {
+        // One cell, barely: the last V still meets the tolerance, no iteration runs, and V
+        // (clamped to [0, 1] once already) comes out the same bits: the path stands.
+        for (int k = 0; k < 2; ++k) {
+          const Index<D> c = random_cell<D>(rng, n);
+          session.update_box(c, c, session.map()[c] * (1.0 - 1e-13));
+        }
+      }
+      if (kind == 7) {
+        try {
+          session.set_start(admissible_point());
+        } catch (const Error& e) {
+          EXPECT_EQ(e.code(), ErrorCode::kNoPath) << what;
+        }
+      }
+      if (kind == 8) session.set_goal(admissible_point());
+      if (kind == 9) {
+        // Back to the original map: every wall gone, P as it was.
+        std::vector<Index<D>> cells;
+        std::vector<double> values;
+        for (std::size_t c = 0; c < g.cell_count(); ++c) {
+          cells.push_back(g.cell_of_index(c));
+          values.push_back(original.storage()[c]);
+        }
+        session.update_cells(cells, values);
+      }
+      const std::optional<BasicPlanResult<D>> before = session.last_result();
+      const Index<D> start_cell = *g.cell_at(*session.start());
+      const Index<D> goal_cell = *g.cell_at(*session.goal());
+      const Field<double, D>* warm = before ? &before->potential.v : nullptr;
+      std::optional<BasicPotential<D>> ref;
+      std::optional<ErrorCode> ref_error;
+      try {
+        ref =
+            var.setting == HpfSetting::kNeumann
+                ? solve_potential(session.map(), start_cell, goal_cell, options.potential, {}, warm)
+                : solve_goal_potential(session.map(), goal_cell, options.potential, {}, warm);
+        if (var.setting != HpfSetting::kNeumann) {
+          (void)check_path_start(*ref, *session.start(), "start");
+        }
+      } catch (const Error& e) {
+        ref_error = e.code();
+        ref.reset();
+      }
+      std::optional<ErrorCode> session_error;
+      const BasicPlanResult<D>* r = nullptr;
+      try {
+        r = &session.plan();
+      } catch (const Error& e) {
+        session_error = e.code();
+      }
+      ASSERT_EQ(ref_error.has_value(), session_error.has_value()) << what;
+      if (ref_error) {
+        EXPECT_EQ(*ref_error, *session_error) << what;
+        // Undo the change that failed (a wall over the start or the goal, or between them).
+        std::vector<Index<D>> cells;
+        std::vector<double> values;
+        for (std::size_t c = 0; c < g.cell_count(); ++c) {
+          cells.push_back(g.cell_of_index(c));
+          values.push_back(original.storage()[c]);
+        }
+        session.update_cells(cells, values);
+        continue;
+      }
+      if (session.report().reuse == SessionReuse::kResult ||
+          session.report().reuse == SessionReuse::kField) {
+        continue;  // no solve: the field tests above cover these
+      }
+      ASSERT_EQ(r->potential.state.storage(), ref->state.storage()) << what;
+      ASSERT_EQ(r->potential.v.storage(), ref->v.storage()) << what;
+      EXPECT_EQ(r->potential.unknowns, ref->unknowns) << what;
+      EXPECT_EQ(r->potential.excluded_cells, ref->excluded_cells) << what;
+      EXPECT_EQ(r->potential.forbidden_cells, ref->forbidden_cells) << what;
+      EXPECT_EQ(r->potential.report.iterations, ref->report.iterations) << what;
+      EXPECT_EQ(r->potential.report.initial_residual, ref->report.initial_residual) << what;
+      EXPECT_EQ(r->potential.report.final_residual, ref->report.final_residual) << what;
+      if constexpr (D == 2) {
+        EXPECT_EQ(r->potential.faces.east, ref->faces.east) << what;
+        EXPECT_EQ(r->potential.faces.north, ref->faces.north) << what;
+      }
+      const Policy<D> policy(*ref);
+      BasicPathTracer<D> tracer(*ref, policy, options.trace);
+      EXPECT_EQ(r->path.points, tracer.trace(*session.start(), *session.goal()).points) << what;
+      const bool changed_only = kind <= 6 && step > 0;
+      if (changed_only && before &&
+          r->potential.state.storage() == before->potential.state.storage()) {
+        ++in_place;
+        if (r->potential.v.storage() == before->potential.v.storage()) ++stood;
+      }
+    }
+    EXPECT_GT(in_place, 0) << name;
+  }
+  EXPECT_GT(stood, 0);
+}
+
+// A wall that closes a ring cuts the cells inside it off from the goal: they must be excluded,
+// as a fresh plan finds them, and active again when the ring opens.
+TYPED_TEST(Session, KeptSystemFindsCutOffRegions) {
+  constexpr int D = TypeParam::value;
+  const int n = D == 2 ? 24 : 10;
+  for (const HpfSetting setting : {HpfSetting::kDirichlet, HpfSetting::kNeumann}) {
+    PlanOptions options = tight_options();
+    options.potential.setting = setting;
+    // Graded P with no walls (a uniform map's paths sit on its symmetry lines, where any
+    // rounding moves them).
+    Fitness<D> map(cube<D>(n), 1.0);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.2, 1.0);
+    for (double& v : map.storage()) v = u(rng);
+    BasicPlanner<D> session(map, options);
+    const Geometry<D>& g = map.geometry();
+    Index<D> a{}, b{};
+    for (int axis = 0; axis < D; ++axis) {
+      a[axis] = 1;
+      b[axis] = n - 2;
+    }
+    session.set_start(centre(g, a));
+    session.set_goal(centre(g, b));
+    session.plan();
+    const std::size_t excluded_before = session.last_result()->potential.excluded_cells;
+    // The shell of the box 6..10 (6..8 in 3D) around a pocket: every cell of the box with a
+    // coordinate on its boundary.
+    const int lo = n / 4;
+    const int hi = lo + (D == 2 ? 4 : 2);
+    std::vector<Index<D>> shell;
+    Index<D> c{};
+    for (std::size_t k = 0; k < g.cell_count(); ++k) {
+      c = g.cell_of_index(k);
+      bool inside = true;
+      bool on_face = false;
+      for (int axis = 0; axis < D; ++axis) {
+        inside = inside && c[axis] >= lo && c[axis] <= hi;
+        on_face = on_face || c[axis] == lo || c[axis] == hi;
+      }
+      if (inside && on_face) shell.push_back(c);
+    }
+    // All of the shell but the middle of one side first (still connected through that face),
+    // then that cell (cut off).
+    Index<D> gap{};
+    for (int axis = 0; axis < D; ++axis) gap[axis] = (lo + hi) / 2;
+    gap[0] = lo;
+    std::erase(shell, gap);
+    shell.push_back(gap);
+    std::vector<double> zeros(shell.size() - 1, 0.0);
+    session.update_cells(std::span<const Index<D>>(shell.data(), shell.size() - 1), zeros);
+    expect_matches_fresh(session, 1e-7, "ring open");
+    EXPECT_EQ(session.last_result()->potential.excluded_cells, excluded_before);
+    session.update_cells(std::vector<Index<D>>{shell.back()}, std::vector<double>{0.0});
+    expect_matches_fresh(session, 1e-7, "ring closed");
+    std::size_t pocket = 1;
+    for (int axis = 0; axis < D; ++axis) pocket *= static_cast<std::size_t>(hi - lo - 1);
+    EXPECT_EQ(session.last_result()->potential.excluded_cells, excluded_before + pocket);
+    Index<D> mid{};
+    for (int axis = 0; axis < D; ++axis) mid[axis] = (lo + hi) / 2;
+    EXPECT_EQ(session.last_result()->potential.state[mid], CellState::kExcluded);
+    // P inside the pocket moves: the roles stand (no wall crossed 0), the pocket stays out.
+    session.update_cells(std::vector<Index<D>>{mid}, std::vector<double>{0.3});
+    expect_matches_fresh(session, 1e-7, "pocket P");
+    EXPECT_EQ(session.last_result()->potential.state[mid], CellState::kExcluded);
+    // The ring opens again.
+    session.update_cells(std::vector<Index<D>>{shell.back()}, std::vector<double>{0.8});
+    expect_matches_fresh(session, 1e-7, "ring reopened");
+    EXPECT_EQ(session.last_result()->potential.excluded_cells, excluded_before);
   }
 }
 

@@ -93,6 +93,15 @@ class BasicPlanner {
   // The solve that the changes call for, warm-started from the last V where that is valid.
   BasicPotential<D> solve(const Vec<D>& start, const Vec<D>& goal, const SolveControl& control,
                           SessionReuse& reuse) const;
+  // Lists a changed cell for the kept system (or drops it, past an eighth of the map).
+  void note_change(std::size_t cell);
+  // Whether plan() solves through the kept system (the harmonic neumann and dirichlet fields).
+  bool keeps_system() const;
+  // The kept system's solve: updates what the changed cells touched, solves from the last V and
+  // writes the new field into result_ (in place, after everything that can throw). Returns
+  // whether V and the roles came out the same bits as before (the policy, tracer and path stand).
+  bool solve_kept(const Vec<D>& start, const Vec<D>& goal, const SolveControl& control,
+                  SessionReport& rep);
 
   Fitness<D> p_;
   PlanOptions options_;
@@ -104,7 +113,14 @@ class BasicPlanner {
   // while the field stands, so a new start costs one trace.
   std::unique_ptr<Policy<D>> policy_;
   std::unique_ptr<BasicPathTracer<D>> tracer_;
-  // Changes since the last successful plan.
+  // The conductivity, its faces, the assembled operator and the solver's vector of the last
+  // plan (the harmonic neumann and dirichlet fields): a map change updates the cells it
+  // touched instead of building them again. Dropped after an error or a change too large to
+  // be worth it.
+  struct Kept;
+  std::unique_ptr<Kept> kept_;
+  // Changes since the last successful plan; changed_ lists the cells (for kept_).
+  std::vector<std::size_t> changed_;
   std::size_t changed_cells_ = 0;
   bool start_moved_ = true;
   bool goal_moved_ = true;

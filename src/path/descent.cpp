@@ -2,6 +2,7 @@
 #include "path/descent.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <queue>
 
@@ -50,6 +51,49 @@ bool move_is_clear(const BasicPotential<D>& potential, const Index<D>& from, con
   return true;
 }
 
+// One of the 3^D - 1 moves out of a cell, in for_each_neighbour's order: its offset, its step
+// in the cell index, its length, and the index steps of the other cells of its bounding box
+// (the cells move_is_clear checks besides the target).
+template <int D>
+struct Move {
+  Index<D> offset{};
+  std::ptrdiff_t step = 0;
+  double length = 0.0;
+  int box_cells = 0;
+  std::ptrdiff_t box[(1 << D) - 2] = {};
+};
+
+template <int D>
+std::vector<Move<D>> moves_of(const Geometry<D>& g) {
+  std::vector<Move<D>> moves;
+  for_each_neighbour(Index<D>{}, [&](const Index<D>&, const Index<D>& offset) {
+    Move<D> m;
+    m.offset = offset;
+    int moved = 0;
+    for (int axis = 0; axis < D; ++axis) {
+      m.step += offset[axis] * static_cast<std::ptrdiff_t>(g.stride(axis));
+      moved += offset[axis] * offset[axis];
+    }
+    m.length = moved == 1 ? 1.0 : std::sqrt(static_cast<double>(moved));
+    // The proper, nonempty subsets of the moved axes: the box's cells other than both ends.
+    int axes[D];
+    int count = 0;
+    for (int axis = 0; axis < D; ++axis) {
+      if (offset[axis] != 0) axes[count++] = axis;
+    }
+    for (int mask = 1; mask + 1 < (1 << count); ++mask) {
+      std::ptrdiff_t step = 0;
+      for (int b = 0; b < count; ++b) {
+        if (mask & (1 << b))
+          step += offset[axes[b]] * static_cast<std::ptrdiff_t>(g.stride(axes[b]));
+      }
+      m.box[m.box_cells++] = step;
+    }
+    moves.push_back(m);
+  });
+  return moves;
+}
+
 template <int D>
 std::vector<std::int64_t> build_descent_tree(const BasicPotential<D>& potential) {
   const Geometry<D>& g = potential.v.geometry();
@@ -60,6 +104,13 @@ std::vector<std::int64_t> build_descent_tree(const BasicPotential<D>& potential)
   std::vector<double> length(n, kInf);
   std::vector<std::int64_t> parent(n, -1);
   std::vector<std::uint8_t> done(n, 0);
+  // The roles read once into a byte a cell, and each move's index steps computed once: the
+  // loop below then tests a move with a few loads instead of rebuilding cell indices. The
+  // moves, their order and every comparison are move_is_clear's and for_each_neighbour's, and
+  // the heap sees the same pushes in the same order, so the tree is the same.
+  std::vector<std::uint8_t> open(n);
+  for (std::size_t c = 0; c < n; ++c) open[c] = is_admissible(potential.state.storage()[c]);
+  const std::vector<Move<D>> moves = moves_of(g);
 
   struct Entry {
     double ridge;
@@ -81,21 +132,30 @@ std::vector<std::int64_t> build_descent_tree(const BasicPotential<D>& potential)
     if (done[e.cell]) continue;
     done[e.cell] = 1;
     const Index<D> c = g.cell_of_index(e.cell);
-    for_each_neighbour(c, [&](const Index<D>& m, const Index<D>& offset) {
-      if (!admissible(potential, m) || !move_is_clear(potential, c, m)) return;
-      const std::size_t k = g.index(m);
-      if (done[k]) return;
-      int moved = 0;
-      for (int axis = 0; axis < D; ++axis) moved += offset[axis] * offset[axis];
+    for (const Move<D>& move : moves) {
+      // Inside the grid: every coordinate of the target (then every cell of its box is too).
+      bool inside = true;
+      for (int axis = 0; axis < D; ++axis) {
+        const int t = c[axis] + move.offset[axis];
+        inside = inside && t >= 0 && t < g.extent(axis);
+      }
+      if (!inside) continue;
+      const std::size_t k = e.cell + static_cast<std::size_t>(move.step);
+      if (!open[k]) continue;
+      bool clear = true;
+      for (int b = 0; b < move.box_cells; ++b) {
+        clear = clear && open[e.cell + static_cast<std::size_t>(move.box[b])];
+      }
+      if (!clear || done[k]) continue;
       const double r = std::max(e.ridge, v[k]);
-      const double len = e.length + (moved == 1 ? 1.0 : std::sqrt(static_cast<double>(moved)));
+      const double len = e.length + move.length;
       if (r < ridge[k] || (r == ridge[k] && len < length[k])) {
         ridge[k] = r;
         length[k] = len;
         parent[k] = static_cast<std::int64_t>(e.cell);
         heap.push({r, len, k});
       }
-    });
+    }
   }
   return parent;
 }

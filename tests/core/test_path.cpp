@@ -5,12 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <queue>
+#include <random>
 
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/metrics.hpp"
 #include "ghpf/path/policy.hpp"
 #include "ghpf/path/tracer.hpp"
 #include "ghpf/potential/potential.hpp"
+#include "ghpf/potential/setting_potential.hpp"
+#include "path/descent.hpp"
 #include "problems.hpp"
 
 #include "guarantees.hpp"
@@ -122,6 +127,101 @@ TEST(Path, ConvergesUnderRefinement) {
   EXPECT_LT(d3, 0.01) << d1 << " " << d2 << " " << d3;  // a hundredth of the domain
   ::testing::Test::RecordProperty(
       "hausdorff", std::to_string(d1) + " " + std::to_string(d2) + " " + std::to_string(d3));
+}
+
+// The descent tree as it was first written (cell indices rebuilt per move, move_is_clear per
+// neighbour): build_descent_tree, which tests a move with precomputed index steps, must give
+// the same tree, since every path's fallback follows it.
+template <int D>
+std::vector<std::int64_t> reference_descent_tree(const BasicPotential<D>& potential) {
+  const Geometry<D>& g = potential.v.geometry();
+  const std::vector<double>& v = potential.v.storage();
+  const std::size_t n = g.cell_count();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> ridge(n, kInf), length(n, kInf);
+  std::vector<std::int64_t> parent(n, -1);
+  std::vector<std::uint8_t> done(n, 0);
+  struct Entry {
+    double ridge;
+    double length;
+    std::size_t cell;
+    bool operator>(const Entry& o) const {
+      return ridge != o.ridge ? ridge > o.ridge : length > o.length;
+    }
+  };
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  const std::size_t goal = g.index(potential.goal);
+  ridge[goal] = v[goal];
+  length[goal] = 0.0;
+  parent[goal] = static_cast<std::int64_t>(goal);
+  heap.push({ridge[goal], 0.0, goal});
+  auto admissible = [&](const Index<D>& c) {
+    return g.contains(c) && is_admissible(potential.state[c]);
+  };
+  while (!heap.empty()) {
+    const Entry e = heap.top();
+    heap.pop();
+    if (done[e.cell]) continue;
+    done[e.cell] = 1;
+    const Index<D> c = g.cell_of_index(e.cell);
+    Index<D> offset{};
+    for (int axis = 0; axis < D; ++axis) offset[axis] = -1;
+    while (true) {
+      bool zero = true;
+      Index<D> m = c;
+      int moved = 0;
+      for (int axis = 0; axis < D; ++axis) {
+        m[axis] += offset[axis];
+        zero = zero && offset[axis] == 0;
+        moved += offset[axis] * offset[axis];
+      }
+      if (!zero && admissible(m) && detail::move_is_clear(potential, c, m) && !done[g.index(m)]) {
+        const std::size_t k = g.index(m);
+        const double r = std::max(e.ridge, v[k]);
+        const double len = e.length + (moved == 1 ? 1.0 : std::sqrt(static_cast<double>(moved)));
+        if (r < ridge[k] || (r == ridge[k] && len < length[k])) {
+          ridge[k] = r;
+          length[k] = len;
+          parent[k] = static_cast<std::int64_t>(e.cell);
+          heap.push({r, len, k});
+        }
+      }
+      int axis = 0;
+      while (axis < D && offset[axis] == 1) offset[axis++] = -1;
+      if (axis == D) break;
+      ++offset[axis];
+    }
+  }
+  return parent;
+}
+
+template <int D>
+void expect_reference_tree(int n, std::uint32_t seed) {
+  Geometry<D> g{};
+  g.nx = g.ny = n;
+  if constexpr (D == 3) g.nz = n;
+  g.resolution = 1.0;
+  Fitness<D> p(g, 1.0);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double& x : p.storage()) x = u(rng) < 0.15 ? 0.0 : 0.1 + 0.9 * u(rng);
+  Index<D> goal{};
+  for (int axis = 0; axis < D; ++axis) goal[axis] = n / 2;
+  p[goal] = 1.0;
+  for (const HpfSetting setting : {HpfSetting::kDirichlet, HpfSetting::kNeumannInflow}) {
+    PotentialOptions o;
+    o.setting = setting;
+    const BasicPotential<D> potential = solve_goal_potential(p, goal, o);
+    EXPECT_EQ(detail::build_descent_tree(potential), reference_descent_tree(potential))
+        << D << "D seed " << seed << " " << hpf_setting_name(setting);
+  }
+}
+
+TEST(DescentTree, IsTheReferenceDijkstraIn2DAnd3D) {
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    expect_reference_tree<2>(41, seed);
+    expect_reference_tree<3>(13, seed);
+  }
 }
 
 }  // namespace

@@ -51,88 +51,64 @@ bool move_is_clear(const BasicPotential<D>& potential, const Index<D>& from, con
   return true;
 }
 
-// One of the 3^D - 1 moves out of a cell, in for_each_neighbour's order: its offset, its step
-// in the cell index, its length, and the index steps of the other cells of its bounding box
-// (the cells move_is_clear checks besides the target).
 template <int D>
-struct Move {
-  Index<D> offset{};
-  std::ptrdiff_t step = 0;
-  double length = 0.0;
-  int box_cells = 0;
-  std::ptrdiff_t box[(1 << D) - 2] = {};
-};
-
-template <int D>
-std::vector<Move<D>> moves_of(const Geometry<D>& g) {
-  std::vector<Move<D>> moves;
+DescentTree<D>::DescentTree(const BasicPotential<D>& potential) : potential_(&potential) {
+  const Geometry<D>& g = potential.v.geometry();
+  const std::size_t n = g.cell_count();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  ridge_.assign(n, kInf);
+  length_.assign(n, kInf);
+  parent_.assign(n, -1);
+  done_.assign(n, 0);
+  // The roles read once into a byte a cell, and each move's index steps computed once: settle()
+  // then tests a move with a few loads instead of rebuilding cell indices. The moves, their
+  // order (for_each_neighbour's) and every test (move_is_clear's: the target and the other
+  // cells of the move's bounding box) are those of the first implementation, and the heap sees
+  // the same pushes in the same order, so the tree is the same.
+  open_.resize(n);
+  for (std::size_t c = 0; c < n; ++c) open_[c] = is_admissible(potential.state.storage()[c]);
   for_each_neighbour(Index<D>{}, [&](const Index<D>&, const Index<D>& offset) {
-    Move<D> m;
+    Move m;
     m.offset = offset;
     int moved = 0;
-    for (int axis = 0; axis < D; ++axis) {
-      m.step += offset[axis] * static_cast<std::ptrdiff_t>(g.stride(axis));
-      moved += offset[axis] * offset[axis];
-    }
-    m.length = moved == 1 ? 1.0 : std::sqrt(static_cast<double>(moved));
-    // The proper, nonempty subsets of the moved axes: the box's cells other than both ends.
     int axes[D];
     int count = 0;
     for (int axis = 0; axis < D; ++axis) {
+      m.step += offset[axis] * static_cast<std::ptrdiff_t>(g.stride(axis));
+      moved += offset[axis] * offset[axis];
       if (offset[axis] != 0) axes[count++] = axis;
     }
+    m.length = moved == 1 ? 1.0 : std::sqrt(static_cast<double>(moved));
+    // The proper, nonempty subsets of the moved axes: the box's cells other than both ends.
     for (int mask = 1; mask + 1 < (1 << count); ++mask) {
       std::ptrdiff_t step = 0;
       for (int b = 0; b < count; ++b) {
-        if (mask & (1 << b))
+        if (mask & (1 << b)) {
           step += offset[axes[b]] * static_cast<std::ptrdiff_t>(g.stride(axes[b]));
+        }
       }
       m.box[m.box_cells++] = step;
     }
-    moves.push_back(m);
+    moves_.push_back(m);
   });
-  return moves;
+  const std::size_t goal = g.index(potential.goal);
+  ridge_[goal] = potential.v.storage()[goal];
+  length_[goal] = 0.0;
+  parent_[goal] = static_cast<std::int64_t>(goal);
+  heap_.push({ridge_[goal], 0.0, goal});
 }
 
 template <int D>
-std::vector<std::int64_t> build_descent_tree(const BasicPotential<D>& potential) {
-  const Geometry<D>& g = potential.v.geometry();
-  const std::vector<double>& v = potential.v.storage();
-  const std::size_t n = g.cell_count();
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<double> ridge(n, kInf);
-  std::vector<double> length(n, kInf);
-  std::vector<std::int64_t> parent(n, -1);
-  std::vector<std::uint8_t> done(n, 0);
-  // The roles read once into a byte a cell, and each move's index steps computed once: the
-  // loop below then tests a move with a few loads instead of rebuilding cell indices. The
-  // moves, their order and every comparison are move_is_clear's and for_each_neighbour's, and
-  // the heap sees the same pushes in the same order, so the tree is the same.
-  std::vector<std::uint8_t> open(n);
-  for (std::size_t c = 0; c < n; ++c) open[c] = is_admissible(potential.state.storage()[c]);
-  const std::vector<Move<D>> moves = moves_of(g);
-
-  struct Entry {
-    double ridge;
-    double length;
-    std::size_t cell;
-    bool operator>(const Entry& o) const {
-      return ridge != o.ridge ? ridge > o.ridge : length > o.length;
-    }
-  };
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
-  const std::size_t goal = g.index(potential.goal);
-  ridge[goal] = v[goal];
-  length[goal] = 0.0;
-  parent[goal] = static_cast<std::int64_t>(goal);
-  heap.push({ridge[goal], 0.0, goal});
-  while (!heap.empty()) {
-    const Entry e = heap.top();
-    heap.pop();
-    if (done[e.cell]) continue;
-    done[e.cell] = 1;
+void DescentTree<D>::settle(std::size_t until) {
+  const Geometry<D>& g = potential_->v.geometry();
+  const std::vector<double>& v = potential_->v.storage();
+  while (!heap_.empty() && (until == kAll || !done_[until])) {
+    const Entry e = heap_.top();
+    heap_.pop();
+    if (done_[e.cell]) continue;
+    done_[e.cell] = 1;
     const Index<D> c = g.cell_of_index(e.cell);
-    for (const Move<D>& move : moves) {
+    for (const Move& move : moves_) {
       // Inside the grid: every coordinate of the target (then every cell of its box is too).
       bool inside = true;
       for (int axis = 0; axis < D; ++axis) {
@@ -141,28 +117,56 @@ std::vector<std::int64_t> build_descent_tree(const BasicPotential<D>& potential)
       }
       if (!inside) continue;
       const std::size_t k = e.cell + static_cast<std::size_t>(move.step);
-      if (!open[k]) continue;
+      if (!open_[k]) continue;
       bool clear = true;
       for (int b = 0; b < move.box_cells; ++b) {
-        clear = clear && open[e.cell + static_cast<std::size_t>(move.box[b])];
+        clear = clear && open_[e.cell + static_cast<std::size_t>(move.box[b])];
       }
-      if (!clear || done[k]) continue;
+      if (!clear || done_[k]) continue;
       const double r = std::max(e.ridge, v[k]);
       const double len = e.length + move.length;
-      if (r < ridge[k] || (r == ridge[k] && len < length[k])) {
-        ridge[k] = r;
-        length[k] = len;
-        parent[k] = static_cast<std::int64_t>(e.cell);
-        heap.push({r, len, k});
+      if (r < ridge_[k] || (r == ridge_[k] && len < length_[k])) {
+        ridge_[k] = r;
+        length_[k] = len;
+        parent_[k] = static_cast<std::int64_t>(e.cell);
+        heap_.push({r, len, k});
       }
     }
   }
-  return parent;
+  if (heap_.empty()) {
+    // Every reachable cell is settled: only the tree is needed from here on.
+    std::vector<double>().swap(ridge_);
+    std::vector<double>().swap(length_);
+    std::vector<std::uint8_t>().swap(open_);
+    decltype(heap_)().swap(heap_);
+  }
+}
+
+template <int D>
+std::int64_t DescentTree<D>::parent(std::size_t c) {
+  // A cell the Dijkstra never reaches (not admissible, or cut off) is answered once the heap
+  // runs dry, as the full build answers it: -1.
+  if (!done_.empty() && !done_[c] && !heap_.empty()) settle(c);
+  return parent_[c];
+}
+
+template <int D>
+const std::vector<std::int64_t>& DescentTree<D>::complete() {
+  settle(kAll);
+  return parent_;
+}
+
+template <int D>
+std::vector<std::int64_t> build_descent_tree(const BasicPotential<D>& potential) {
+  DescentTree<D> tree(potential);
+  return std::vector<std::int64_t>(tree.complete());
 }
 
 template bool move_is_clear<2>(const BasicPotential<2>&, const Index<2>&, const Index<2>&);
 template bool move_is_clear<3>(const BasicPotential<3>&, const Index<3>&, const Index<3>&);
 template std::vector<std::int64_t> build_descent_tree<2>(const BasicPotential<2>&);
 template std::vector<std::int64_t> build_descent_tree<3>(const BasicPotential<3>&);
+template class DescentTree<2>;
+template class DescentTree<3>;
 
 }  // namespace ghpf::detail

@@ -21,7 +21,7 @@ template <int D>
 class Tracer {
  public:
   Tracer(const BasicPotential<D>& potential, const Policy<D>& policy, const TraceOptions& options,
-         std::vector<std::int64_t>& tree)
+         std::unique_ptr<detail::DescentTree<D>>& tree)
       : potential_(potential),
         policy_(policy),
         options_(options),
@@ -225,11 +225,11 @@ class Tracer {
   // the goal). Each move is clear (its bounding box is admissible), so it stays inside
   // admissible cells from any point of the first cell.
   void descend(bool to_goal) {
-    if (tree_.empty()) tree_ = detail::build_descent_tree(potential_);
+    if (!tree_) tree_ = std::make_unique<detail::DescentTree<D>>(potential_);
     std::size_t c = g_.index(*g_.cell_at_grid(pos_));
     const std::size_t goal = g_.index(potential_.goal);
     while (c != goal) {
-      const std::int64_t next = tree_[c];
+      const std::int64_t next = tree_->parent(c);
       if (next < 0) {
         throw Error(ErrorCode::kInternal,
                     std::string("descent tree does not cover an admissible ") + kCellWord<D>);
@@ -268,8 +268,8 @@ class Tracer {
   Vec<D> pos_{};
   Vec<D> goal_{};
   double best_ = 1.0;
-  double arc_ = 0.0;                 // arc length traced so far, cells
-  std::vector<std::int64_t>& tree_;  // built on the first stall, shared by later traces
+  double arc_ = 0.0;                               // arc length traced so far, cells
+  std::unique_ptr<detail::DescentTree<D>>& tree_;  // started on the first stall, kept
   BasicTracedPath<D> out_;
 };
 
@@ -279,6 +279,25 @@ template <int D>
 BasicPathTracer<D>::BasicPathTracer(const BasicPotential<D>& potential, const Policy<D>& policy,
                                     TraceOptions options)
     : potential_(potential), policy_(policy), options_(options) {}
+
+template <int D>
+BasicPathTracer<D>::BasicPathTracer(const BasicPathTracer& other)
+    : potential_(other.potential_),
+      policy_(other.policy_),
+      options_(other.options_),
+      descent_tree_(other.descent_tree_
+                        ? std::make_unique<detail::DescentTree<D>>(*other.descent_tree_)
+                        : nullptr) {}
+
+template <int D>
+BasicPathTracer<D>::BasicPathTracer(BasicPathTracer&& other) noexcept
+    : potential_(other.potential_),
+      policy_(other.policy_),
+      options_(other.options_),
+      descent_tree_(std::move(other.descent_tree_)) {}
+
+template <int D>
+BasicPathTracer<D>::~BasicPathTracer() = default;
 
 template <int D>
 BasicTracedPath<D> BasicPathTracer<D>::trace(const Vec<D>& start, const Vec<D>& goal) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "ghpf/grid/grid.hpp"
@@ -11,6 +12,11 @@
 #include "ghpf/potential/potential.hpp"
 
 namespace ghpf {
+
+namespace detail {
+template <int D>
+class DescentTree;
+}  // namespace detail
 
 struct TraceOptions {
   double step_cells = 0.25;          ///< RK4 arc-length step, in cells
@@ -62,13 +68,17 @@ class BasicPathTracer {
  public:
   BasicPathTracer(const BasicPotential<D>& potential, const Policy<D>& policy,
                   TraceOptions options = {});
+  BasicPathTracer(const BasicPathTracer& other);
+  BasicPathTracer(BasicPathTracer&& other) noexcept;
+  ~BasicPathTracer();
   BasicTracedPath<D> trace(const Vec<D>& start, const Vec<D>& goal);
 
  private:
   const BasicPotential<D>& potential_;
   const Policy<D>& policy_;
   TraceOptions options_;
-  std::vector<std::int64_t> descent_tree_;  // built on the first stall, kept for later traces
+  // Started on the first stall and grown as far as the stalls need, kept for later traces.
+  std::unique_ptr<detail::DescentTree<D>> descent_tree_;
 };
 using PathTracer = BasicPathTracer<2>;
 using VolumePathTracer = BasicPathTracer<3>;

@@ -326,10 +326,20 @@ bool BasicPlanner<D>::solve_kept(const Vec<D>& start, const Vec<D>& goal,
       make_solver(o.solver)->solve(k.sys.system, k.sys.rhs, x, o.solver_params, control);
   detail::require_converged(report, o);
   // V as those functions write it: the unknowns' values, 0 at the sink, 1 at the source and in
-  // forbidden and excluded cells.
+  // forbidden and excluded cells. After a warm start the unknowns are also clamped to [0, 1]
+  // (where the exact V lies: the maximum principle), as the next warm start would clamp them:
+  // otherwise the rounding above 1 that a solve leaves in the flat far field (1e-11 on 1000^2
+  // dirichlet) is clamped away by the next plan, which changes V although no iteration ran,
+  // and the policy, tracer and descent tree (0.3 s on 1000^2) are built again for nothing. A
+  // cold solve is left as it is: the first plan is a fresh plan's, bit for bit.
   const std::vector<CellState>& roles = state.storage();
+  const bool clamp = last != nullptr;
   for (std::size_t c = 0; c < n; ++c) {
-    if (roles[c] != CellState::kActive) x[c] = roles[c] == CellState::kSink ? 0.0 : 1.0;
+    if (roles[c] != CellState::kActive) {
+      x[c] = roles[c] == CellState::kSink ? 0.0 : 1.0;
+    } else if (clamp) {
+      x[c] = std::clamp(x[c], 0.0, 1.0);
+    }
   }
   if (reclassify) {
     next.v = Field<double, D>(g, std::move(x));

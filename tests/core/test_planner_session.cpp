@@ -209,7 +209,8 @@ TYPED_TEST(Session, RandomChangeSequencesMatchFreshPlans) {
 
 // The session keeps its conductivity, faces and operator between plans and updates the cells a
 // change touched. Its field must be the same bits as the solve it replaces: solve_potential /
-// solve_goal_potential of the same map, warm-started from the session's last V (and the path
+// solve_goal_potential of the same map, warm-started from the session's last V, clamped to
+// [0, 1] (and the path
 // the same points as a trace of that field), after walls appear and vanish (the roles found
 // again), P moves between positive values (rows updated in place), the start and the goal move,
 // with gamma and a floor too.
@@ -298,6 +299,14 @@ TYPED_TEST(Session, KeptSystemIsTheWarmStartedSolveBitForBit) {
                 : solve_goal_potential(session.map(), goal_cell, options.potential, {}, warm);
         if (var.setting != HpfSetting::kNeumann) {
           (void)check_path_start(*ref, *session.start(), "start");
+        }
+        // After a warm start the session clamps V to [0, 1] (as its next warm start would).
+        if (ref && warm != nullptr) {
+          for (std::size_t c = 0; c < g.cell_count(); ++c) {
+            if (ref->state.storage()[c] != CellState::kActive) continue;
+            double& v = ref->v.storage()[c];
+            v = std::clamp(v, 0.0, 1.0);
+          }
         }
       } catch (const Error& e) {
         ref_error = e.code();

@@ -414,6 +414,14 @@ const BasicPlanResult<D>& BasicPlanner<D>::plan(const SolveControl& control) {
     r.status = plan_status(r.path);
     r.times.trace = seconds_since(t1);
   };
+  // After a solve (kept system or not): the totals and what the report says of the solve.
+  auto report_solve = [&](BasicPlanResult<D>& r) {
+    r.times.total = seconds_since(t0);
+    rep.iterations = r.potential.report.iterations;
+    rep.setup_seconds = r.potential.report.setup_seconds;
+    rep.solve_seconds = r.times.solve;
+    rep.trace_seconds = r.times.trace;
+  };
   if (field_current) {
     // A new start in a goal-rooted field: the field stands, only the path is new. The trace
     // runs before anything is replaced, so a start it refuses leaves the last result whole.
@@ -451,11 +459,7 @@ const BasicPlanResult<D>& BasicPlanner<D>::plan(const SolveControl& control) {
     } else {
       trace(kept.potential, kept);
     }
-    kept.times.total = seconds_since(t0);
-    rep.iterations = kept.potential.report.iterations;
-    rep.setup_seconds = kept.potential.report.setup_seconds;
-    rep.solve_seconds = kept.times.solve;
-    rep.trace_seconds = kept.times.trace;
+    report_solve(kept);
   } else {
     BasicPlanResult<D> r;
     r.potential = solve(start, goal, control, rep.reuse);
@@ -467,13 +471,8 @@ const BasicPlanResult<D>& BasicPlanner<D>::plan(const SolveControl& control) {
     policy_.reset();
     result_.reset();
     result_.emplace(std::move(r));
-    BasicPlanResult<D>& kept = *result_;
-    trace(kept.potential, kept);
-    kept.times.total = seconds_since(t0);
-    rep.iterations = kept.potential.report.iterations;
-    rep.setup_seconds = kept.potential.report.setup_seconds;
-    rep.solve_seconds = kept.times.solve;
-    rep.trace_seconds = kept.times.trace;
+    trace(result_->potential, *result_);
+    report_solve(*result_);
   }
   changed_cells_ = 0;
   changed_.clear();

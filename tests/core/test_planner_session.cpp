@@ -65,6 +65,15 @@ Index<D> random_cell(std::mt19937& rng, int n) {
   return c;
 }
 
+// The centre of a random cell with P > 0 in the session's map (an n^D grid).
+template <int D>
+Vec<D> random_admissible_point(const BasicPlanner<D>& session, std::mt19937& rng, int n) {
+  while (true) {
+    const Index<D> c = random_cell<D>(rng, n);
+    if (session.map()[c] > 0.0) return centre(session.map().geometry(), c);
+  }
+}
+
 // Compares a session's plan with a fresh ghpf::plan of the same map, start, goal and options:
 // the same outcome (or the same error), V to `v_tol`, the same cell roles, the path within 0.1
 // cell.
@@ -135,13 +144,7 @@ TYPED_TEST(Session, RandomChangeSequencesMatchFreshPlans) {
                      static_cast<unsigned>(sc.objective));
     const Fitness<D> original = graded_map<D>(n, 3);
     BasicPlanner<D> session(original, options);
-    const Geometry<D>& g = session.map().geometry();
-    auto admissible_point = [&]() {
-      while (true) {
-        const Index<D> c = random_cell<D>(rng, n);
-        if (session.map()[c] > 0.0) return centre(g, c);
-      }
-    };
+    auto admissible_point = [&]() { return random_admissible_point(session, rng, n); };
     session.set_start(admissible_point());
     session.set_goal(admissible_point());
     std::uniform_int_distribution<int> op(0, 5);
@@ -240,12 +243,7 @@ TYPED_TEST(Session, KeptSystemIsTheWarmStartedSolveBitForBit) {
     const Fitness<D> original = graded_map<D>(n, 9);
     BasicPlanner<D> session(original, options);
     const Geometry<D>& g = session.map().geometry();
-    auto admissible_point = [&]() {
-      while (true) {
-        const Index<D> c = random_cell<D>(rng, n);
-        if (session.map()[c] > 0.0) return centre(g, c);
-      }
-    };
+    auto admissible_point = [&]() { return random_admissible_point(session, rng, n); };
     session.set_start(admissible_point());
     session.set_goal(admissible_point());
     std::uniform_int_distribution<int> op(0, 9);

@@ -61,6 +61,9 @@ template <int D>
 Request check_request(const PlanArgs& a) {
   const bool many = wants_many_starts(a);
   if (many) check_many_starts(a);
+  if (a.drift.given() && a.fan != 0) {
+    throw Error(ErrorCode::kUsage, "--fan: the drift planner traces the start's streamline");
+  }
   if constexpr (D == 3) {
     if (a.no_arrows) {
       throw Error(ErrorCode::kUsage, "--no-arrows: pictures of volumes have no arrows");

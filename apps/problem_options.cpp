@@ -159,6 +159,13 @@ void add_solver_options(CLI::App& command, SolverArgs& args) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str()
       ->type_name("CELLS");
+  command
+      .add_option("--fan", args.fan,
+                  "Best of the fan: also trace from K points a cell around the start and keep "
+                  "the least-risk path (0 = the start's streamline)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str()
+      ->type_name("K");
 }
 
 io::MapLoadOptions map_load_options(const ProblemArgs& a) {
@@ -218,6 +225,7 @@ PlanOptions plan_options(const SolverArgs& a) {
   options.potential.solver_params.max_iterations = a.max_iterations;
   options.potential.objective = a.objective == "risk" ? Objective::kRisk : Objective::kHarmonic;
   options.potential.epsilon_cells = a.epsilon;
+  options.trace.fan = a.fan;
   if (options.potential.objective == Objective::kRisk) {
     check_risk_options(options.potential);  // --gamma / --floor with risk: the usage error, once
   } else if (a.epsilon != 0.0) {

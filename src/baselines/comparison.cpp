@@ -111,12 +111,12 @@ PlannerRun Comparison::run_ghpf(const Field<double>* warm, const char* mode) {
     const Potential v =
         solve_potential(p_, start_cell_, goal_cell_, options_.potential, control_, warm);
     const PolicyField policy(v);
-    TracedPath path = trace_path(v, policy, start_, goal_, options_.trace);
+    PathTracer tracer(v, policy, options_.trace);
+    TracedPath path = trace_fan(p_, v, tracer, start_, goal_, options_.trace.fan, r.metrics);
     r.seconds = seconds_since(t0);
     if (!path.reached_goal()) throw Error(ErrorCode::kInternal, "ghpf: the traced path stopped");
     r.iterations = v.report.iterations;
     r.path = std::move(path.points);
-    r.metrics = evaluate_path(p_, r.path);
     last_v_ = v.v;
   });
 }

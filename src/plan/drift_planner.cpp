@@ -245,6 +245,11 @@ BasicDriftPlanResult<D> plan_with_drift(const Fitness<D>& p,
                                         const DriftOptions& options, const TraceOptions& trace,
                                         const SolveControl& control,
                                         const DriftProgress& on_iterate) {
+  if (trace.fan != 0) {
+    // The drift-aware plan is compared with the drift-blind one streamline for streamline.
+    throw Error(ErrorCode::kUsage,
+                "the drift planner traces the start's streamline: fan must be 0");
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const Index<D> start_cell = locate(p.geometry(), start, "start");
   const Index<D> goal_cell = locate(p.geometry(), goal, "goal");

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ghpf/plan/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "ghpf/error.hpp"
 #include "ghpf/potential/setting_potential.hpp"
+#include "path/descent.hpp"
 
 namespace ghpf {
 
@@ -21,6 +25,26 @@ void write_point(std::ostream& out, const Vec<D>& p) {
   out << "(";
   for (int axis = 0; axis < D; ++axis) out << (axis > 0 ? ", " : "") << p[axis];
   out << ")";
+}
+
+/// The k-th of n unit directions: evenly spaced on the circle, or on the sphere along a golden
+/// spiral (equal areas per point).
+template <int D>
+Vec<D> fan_direction(int k, int n) {
+  Vec<D> d{};
+  if constexpr (D == 2) {
+    const double a = 2.0 * std::numbers::pi * k / n;
+    d.x = std::cos(a);
+    d.y = std::sin(a);
+  } else {
+    const double z = 1.0 - (2.0 * k + 1.0) / n;
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double a = k * std::numbers::pi * (3.0 - std::sqrt(5.0));
+    d.x = r * std::cos(a);
+    d.y = r * std::sin(a);
+    d.z = z;
+  }
+  return d;
 }
 
 }  // namespace
@@ -50,6 +74,40 @@ void check_trace_options(const TraceOptions& o) {
   if (!(o.max_length_cells >= 0.0)) {
     throw Error(ErrorCode::kUsage, "trace options: the look-ahead length must be >= 0");
   }
+  if (o.fan < 0 || o.fan > 1024) {
+    throw Error(ErrorCode::kUsage, "trace options: the fan must be 0 to 1024 streamlines, got " +
+                                       std::to_string(o.fan));
+  }
+}
+
+template <int D>
+BasicTracedPath<D> trace_fan(const Fitness<D>& p, const BasicPotential<D>& potential,
+                             BasicPathTracer<D>& tracer, const Vec<D>& start, const Vec<D>& goal,
+                             int fan, PathMetrics& metrics) {
+  BasicTracedPath<D> best = tracer.trace(start, goal);
+  metrics = evaluate_path(p, best.points);
+  if (fan == 0) return best;
+  const Geometry<D>& g = potential.v.geometry();
+  const Index<D> from = *g.cell_at(start);
+  for (int k = 0; k < fan; ++k) {
+    Vec<D> q = start;
+    const Vec<D> d = fan_direction<D>(k, fan);
+    for (int axis = 0; axis < D; ++axis) q[axis] += g.resolution * d[axis];
+    const std::optional<Index<D>> cell = g.cell_at(q);
+    // Within one cell of the start, q's cell is the start's or a neighbour; the step is taken
+    // only where the fallback could take it (every cell of its bounding box admissible).
+    if (!cell || !is_admissible(potential.state[*cell])) continue;
+    if (*cell != from && !detail::move_is_clear(potential, from, *cell)) continue;
+    BasicTracedPath<D> candidate = tracer.trace(q, goal);
+    if (!candidate.reached_goal()) continue;
+    candidate.points.insert(candidate.points.begin(), start);
+    const PathMetrics m = evaluate_path(p, candidate.points);
+    if (m.risk < metrics.risk) {
+      best = std::move(candidate);
+      metrics = m;
+    }
+  }
+  return best;
 }
 
 template <int D>
@@ -127,8 +185,9 @@ BasicMultiPlanResult<D> plan_starts(const Fitness<D>& p,
   const Policy<D> policy(r.potential);
   BasicPathTracer<D> tracer(r.potential, policy, options.trace);
   for (const Vec<D>& s : starts) {
-    r.paths.push_back(tracer.trace(s, goal));
-    r.metrics.push_back(evaluate_path(p, r.paths.back().points));
+    PathMetrics m;
+    r.paths.push_back(trace_fan(p, r.potential, tracer, s, goal, options.trace.fan, m));
+    r.metrics.push_back(m);
   }
   r.times.trace = seconds_since(t1);
   r.times.total = seconds_since(t0);
@@ -161,14 +220,20 @@ BasicPlanResult<D> plan(const Fitness<D>& p, const Vec<D>& start, const Vec<D>& 
   r.times.solve = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   const Policy<D> policy(r.potential);
-  r.path = trace_path(r.potential, policy, start, goal, options.trace);
+  BasicPathTracer<D> tracer(r.potential, policy, options.trace);
+  r.path = trace_fan(p, r.potential, tracer, start, goal, options.trace.fan, r.metrics);
   r.times.trace = seconds_since(t1);
-  r.metrics = evaluate_path(p, r.path.points);
   r.times.total = seconds_since(t0);
   r.status = plan_status(r.path);
   return r;
 }
 
+template BasicTracedPath<2> trace_fan<2>(const Fitness<2>&, const BasicPotential<2>&,
+                                         BasicPathTracer<2>&, const Vec<2>&, const Vec<2>&, int,
+                                         PathMetrics&);
+template BasicTracedPath<3> trace_fan<3>(const Fitness<3>&, const BasicPotential<3>&,
+                                         BasicPathTracer<3>&, const Vec<3>&, const Vec<3>&, int,
+                                         PathMetrics&);
 template Index<2> locate<2>(const Geometry<2>&, const Vec<2>&, const char*);
 template Index<3> locate<3>(const Geometry<3>&, const Vec<3>&, const char*);
 template Index<2> check_path_start<2>(const BasicPotential<2>&, const Vec<2>&, std::string_view);

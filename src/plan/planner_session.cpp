@@ -79,6 +79,12 @@ BasicPlanner<D>::BasicPlanner(Fitness<D> p, PlanOptions options)
     : p_(std::move(p)), options_(std::move(options)) {
   validate_fitness(p_);
   check_trace_options(options_.trace);
+  if (options_.trace.fan != 0) {
+    // The session keeps one tracer and its descent tree for the start's streamline.
+    throw Error(ErrorCode::kUsage,
+                "the planner session traces the start's streamline: fan must "
+                "be 0 (the fan is plan()'s)");
+  }
   // The options a plan would refuse are refused here, before the first plan: conductivity
   // checks gamma and floor on a one-cell map, make_solver the solver's name.
   Geometry<D> g = p_.geometry();

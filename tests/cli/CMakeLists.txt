@@ -543,6 +543,16 @@ ghpf_cli_test(objective_risk EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objecti
   JSON_KEYS risk STDOUT "screened-lse")
 ghpf_cli_test(objective_risk_epsilon EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objective risk
   --epsilon 2 STDOUT "risk")
+# Best of the fan (--fan K): plan, compare and bench take it; drift and the session refuse it.
+ghpf_cli_test(fan EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --fan 16 --json
+  STDOUT "\"status\":\"reached" JSON_KEYS risk)
+ghpf_cli_test(fan_volume EXIT 0 ARGS plan --map ${box} ${box_ends} --fan 8 --quiet)
+ghpf_cli_test(fan_compare EXIT 0 ARGS compare --map ${yaml} ${ok_ends} --fan 8 STDOUT "ghpf")
+ghpf_cli_test(usage_fan_range EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --fan 2000 STDERR "--fan")
+ghpf_cli_test(usage_fan_drift EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --fan 4
+  --drift uniform:0.1,0 STDERR "--fan: the drift planner traces the start's streamline")
+ghpf_cli_test(usage_fan_session EXIT 2 ARGS bench replan --map ${yaml} ${ok_ends} --fan 4
+  STDERR "fan must be 0")
 # Commands whose planners are 2D say so for a volume (they blamed its X,Y,Z start, or the
 # .3dmap extension).
 ghpf_cli_test(usage_compare_volume EXIT 2 ARGS compare --map ${box} ${box_ends}

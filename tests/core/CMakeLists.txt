@@ -10,6 +10,7 @@ ghpf_add_test(core_tests
   test_metrics.cpp
   test_policy.cpp
   test_planner.cpp
+  test_fan.cpp
   test_gamma.cpp
   test_setting_potential.cpp
   test_biharmonic.cpp

@@ -27,6 +27,12 @@ struct TraceOptions {
   /// trace to the goal. A look-ahead for agents that follow the policy step by step
   /// (simulate.hpp).
   double max_length_cells = 0.0;
+  /// Best of the fan (plan() and plan_starts()): besides the streamline from the start, trace
+  /// from `fan` points one cell around it (evenly spaced on the circle, or spread over the
+  /// sphere in a volume) and keep the path of least risk (eq. 5), the start joined to the point
+  /// by a straight step. Every streamline reaches the goal (Prop. 3), so each candidate keeps
+  /// the guarantees; 0 = the start's streamline alone, as the paper traces it. At most 1024.
+  int fan = 0;
 };
 
 /// How a trace ended.

@@ -60,6 +60,16 @@ using VolumePlanResult = BasicPlanResult<3>;
 template <int D>
 Index<D> locate(const Geometry<D>& geometry, const Vec<D>& point, const char* what);
 
+/// The path of a plan on a solved field: the streamline from `start`, or with `fan` > 0
+/// (TraceOptions::fan) the least risk (eq. 5, against `p`) of it and the streamlines from `fan`
+/// points a cell around the start, each joined to it by one straight move that the descent
+/// fallback could take (every cell of its bounding box admissible); candidates whose point is
+/// not admissible are skipped. `metrics` receives the kept path's scores.
+template <int D>
+BasicTracedPath<D> trace_fan(const Fitness<D>& p, const BasicPotential<D>& potential,
+                             BasicPathTracer<D>& tracer, const Vec<D>& start, const Vec<D>& goal,
+                             int fan, PathMetrics& metrics);
+
 /// Error(kUsage) for trace options no trace can follow (a step that is not positive, a negative
 /// look-ahead); every plan checks them before it solves.
 void check_trace_options(const TraceOptions& options);

@@ -65,6 +65,17 @@ Index<D> random_cell(std::mt19937& rng, int n) {
   return c;
 }
 
+// The session's plan (into `r`), or the code of the error it raised.
+template <int D>
+std::optional<ErrorCode> plan_or_error(BasicPlanner<D>& session, const BasicPlanResult<D>*& r) {
+  try {
+    r = &session.plan();
+    return std::nullopt;
+  } catch (const Error& e) {
+    return e.code();
+  }
+}
+
 // The centre of a random cell with P > 0 in the session's map (an n^D grid).
 template <int D>
 Vec<D> random_admissible_point(const BasicPlanner<D>& session, std::mt19937& rng, int n) {
@@ -87,13 +98,8 @@ void expect_matches_fresh(BasicPlanner<D>& session, double v_tol, const std::str
   } catch (const Error& e) {
     fresh_error = e.code();
   }
-  std::optional<ErrorCode> session_error;
   const BasicPlanResult<D>* r = nullptr;
-  try {
-    r = &session.plan();
-  } catch (const Error& e) {
-    session_error = e.code();
-  }
+  const std::optional<ErrorCode> session_error = plan_or_error(session, r);
   ASSERT_EQ(fresh_error.has_value(), session_error.has_value()) << where;
   if (fresh_error) {
     EXPECT_EQ(*fresh_error, *session_error) << where;
@@ -310,13 +316,8 @@ TYPED_TEST(Session, KeptSystemIsTheWarmStartedSolveBitForBit) {
         ref_error = e.code();
         ref.reset();
       }
-      std::optional<ErrorCode> session_error;
       const BasicPlanResult<D>* r = nullptr;
-      try {
-        r = &session.plan();
-      } catch (const Error& e) {
-        session_error = e.code();
-      }
+      const std::optional<ErrorCode> session_error = plan_or_error(session, r);
       ASSERT_EQ(ref_error.has_value(), session_error.has_value()) << what;
       if (ref_error) {
         EXPECT_EQ(*ref_error, *session_error) << what;

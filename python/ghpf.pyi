@@ -363,6 +363,7 @@ def plan(
     goal_radius_cells: float = 1.0,
     objective: str = "harmonic",  # or 'risk'
     epsilon: float = 0.0,  # cells, 0 = 3.5
+    fan: int = 0,  # best of the fan: extra streamlines a cell around the start
 ) -> PlanResult:
     """Solve, trace (eq. 11) and score (eq. 5) as `ghpf plan`."""
 
@@ -658,6 +659,7 @@ def plan_volume(
     gamma: float = 1.0,
     objective: str = "harmonic",
     epsilon: float = 0.0,
+    fan: int = 0,
 ) -> VolumePlanResult: ...
 
 # ---- baselines (`ghpf compare`): same maps, world points and metrics -------------------------

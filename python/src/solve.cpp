@@ -39,12 +39,13 @@ PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handl
                    const std::string& solver, double tol, double abs_tol, int max_iter,
                    py::object progress, double step_cells, double min_step_cells,
                    double stall_cells, double goal_radius_cells, const std::string& objective,
-                   double epsilon) {
+                   double epsilon, int fan) {
   const FitnessArg map(p, resolution, origin);
-  return plan_grid(map.map(), start, goal,
-                   plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
-                                min_step_cells, stall_cells, goal_radius_cells, objective, epsilon),
-                   std::move(progress));
+  PlanOptions options =
+      plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
+                   min_step_cells, stall_cells, goal_radius_cells, objective, epsilon);
+  options.trace.fan = fan;
+  return plan_grid(map.map(), start, goal, options, std::move(progress));
 }
 
 template <int D>
@@ -154,7 +155,7 @@ Raises UsageError, InvalidMapError, InvalidProblemError, NoPathError, NotConverg
         py::arg("stall_cells") = td.stall_cells,
         py::arg("goal_radius_cells") = td.goal_radius_cells,
         py::arg("objective") = std::string(objective_name(pd.objective)),
-        py::arg("epsilon") = pd.epsilon_cells,
+        py::arg("epsilon") = pd.epsilon_cells, py::arg("fan") = 0,
         R"(Plans as `ghpf plan` does: solve (see solve, same options, setting included; a start
 is needed for the path in every setting), trace dx/ds = u/|u| from start to goal (eq. 11), score
 the path (eq. 5). Returns a PlanResult with .path, an (N, 2)
@@ -162,7 +163,9 @@ array of world metres, .metrics, .report and .potential.
 
 Trace options, in cells: step_cells (RK4 step), min_step_cells (smallest step before the
 descent fallback), stall_cells (arc length without descent that counts as a stall),
-goal_radius_cells (stop this close to the goal). objective, epsilon: as in solve.)");
+goal_radius_cells (stop this close to the goal). objective, epsilon: as in solve.
+fan: best of the fan (`ghpf plan --fan`): also trace from this many points a cell around the
+start and keep the path of least risk (eq. 5); 0 = the start's streamline, at most 1024.)");
   m.def("trace", &trace_py<2>, py::arg("potential"), py::arg("start"), py::arg("goal"),
         py::kw_only(), py::arg("step_cells") = td.step_cells,
         py::arg("min_step_cells") = td.min_step_cells, py::arg("stall_cells") = td.stall_cells,

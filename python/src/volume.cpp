@@ -80,12 +80,13 @@ VolumePlanResult plan_volume(const py::handle& p, const py::handle& start, const
                              int max_iter, py::object progress, double step_cells,
                              double min_step_cells, double stall_cells, double goal_radius_cells,
                              const std::string& setting, double gamma, const std::string& objective,
-                             double epsilon) {
+                             double epsilon, int fan) {
   const VolumeArg volume(p, resolution, origin);
-  return plan_grid(volume.map(), start, goal,
-                   plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
-                                min_step_cells, stall_cells, goal_radius_cells, objective, epsilon),
-                   std::move(progress));
+  PlanOptions options =
+      plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
+                   min_step_cells, stall_cells, goal_radius_cells, objective, epsilon);
+  options.trace.fan = fan;
+  return plan_grid(volume.map(), start, goal, options, std::move(progress));
 }
 
 void bind_volume_planner(py::module_& m) {
@@ -129,9 +130,10 @@ void bind_volume(py::module_& m) {
         py::arg("goal_radius_cells") = td.goal_radius_cells,
         py::arg("setting") = std::string(hpf_setting_name(pd.setting)), py::arg("gamma") = pd.gamma,
         py::arg("objective") = std::string(objective_name(pd.objective)),
-        py::arg("epsilon") = pd.epsilon_cells,
+        py::arg("epsilon") = pd.epsilon_cells, py::arg("fan") = 0,
         "plan on a volume: solve, trace (trace options in voxels), score. start, goal (x, y, z) "
-        "world metres. Returns a VolumePlanResult with .path an (N, 3) array of metres.");
+        "world metres. fan: as in plan. Returns a VolumePlanResult with .path an (N, 3) array "
+        "of metres.");
 }
 
 }  // namespace ghpf::python

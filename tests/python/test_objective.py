@@ -57,3 +57,24 @@ def test_simulate_follows_the_objective_asked_for():
     assert ghpf.simulate(p, s, g, trials=2, seed=3).plan.report.solver == "mg"
     with pytest.raises(ghpf.UsageError, match="gamma must stay 1"):
         ghpf.simulate(p, s, g, objective="risk", gamma=2.0, trials=1)
+
+
+def test_best_of_the_fan_never_raises_the_risk():
+    # plan(fan=K) keeps the least-risk of the start's streamline and K more from around it, as
+    # `ghpf plan --fan` does: the risk can only go down, the ends stay, P = 0 is never crossed.
+    rng = np.random.default_rng(4)
+    p = 0.05 + 0.95 * rng.random((40, 48))
+    p[rng.random((40, 48)) < 0.12] = 0.0
+    p[1, 1] = p[38, 46] = 1.0
+    start, goal = (1.5, 1.5), (46.5, 38.5)
+    plain = ghpf.plan(p, start, goal)
+    fan = ghpf.plan(p, start, goal, fan=16)
+    assert fan.metrics.risk <= plain.metrics.risk
+    assert fan.metrics.min_fitness > 0.0 and fan.trace.reached_goal
+    np.testing.assert_allclose(fan.path[0], start)
+    np.testing.assert_allclose(fan.path[-1], goal)
+    np.testing.assert_array_equal(ghpf.plan(p, start, goal, fan=0).path, plain.path)
+    vol = ghpf.plan_volume(np.ones((6, 8, 10)), (1.5, 1.5, 1.5), (8.5, 6.5, 4.5), fan=8)
+    assert vol.reached_goal
+    with pytest.raises(ghpf.UsageError, match="fan"):
+        ghpf.plan(p, start, goal, fan=5000)

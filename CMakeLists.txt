@@ -22,6 +22,10 @@ endif()
 add_library(ghpf_build_flags INTERFACE)
 target_compile_features(ghpf_build_flags INTERFACE cxx_std_20)
 target_compile_options(ghpf_build_flags INTERFACE -Wall -Wextra -Wpedantic)
+if(NOT GHPF_OPENMP)
+  # Without OpenMP the solver's pragmas are meant to be ignored: no warning for each of them.
+  target_compile_options(ghpf_build_flags INTERFACE -Wno-unknown-pragmas)
+endif()
 if(GHPF_SANITIZE)
   target_compile_options(ghpf_build_flags INTERFACE -fsanitize=address,undefined
                                                     -fno-omit-frame-pointer -fno-sanitize-recover=all)

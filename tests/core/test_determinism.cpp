@@ -18,7 +18,7 @@ namespace {
 
 // A 256 x 256 random-obstacle map (65536 cells: above the parallel threshold, so every
 // reduction of the solver runs on all threads), start and goal cleared in opposite corners.
-FitnessMap determinism_map() {
+[[maybe_unused]] FitnessMap determinism_map() {
   FitnessMap p = testing::obstacle_map(256, 256, 14, 0.25);
   for (int j = 0; j < 6; ++j) {
     for (int i = 0; i < 6; ++i) {
@@ -29,7 +29,7 @@ FitnessMap determinism_map() {
   return p;
 }
 
-PlanResult plan_with_threads(const FitnessMap& p, int threads) {
+[[maybe_unused]] PlanResult plan_with_threads(const FitnessMap& p, int threads) {
   // Asked for explicitly, so that the solve's load guard (solver/solve_threads.hpp) keeps the
   // count on a machine that ctest -j keeps busy: the guarantee is for a given thread count.
   PlanOptions options;
@@ -37,11 +37,11 @@ PlanResult plan_with_threads(const FitnessMap& p, int threads) {
   return plan(p, {4.5, 4.5}, {251.5, 251.5}, options);
 }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+[[maybe_unused]] bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-bool same_points(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+[[maybe_unused]] bool same_points(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec2)) == 0;
 }
 

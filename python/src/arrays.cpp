@@ -125,17 +125,24 @@ template py::array vector_field_view(Field<Vec3, 3>&, py::handle, bool);
 template py::array take_vector_field(Field<Vec2>&&);
 template py::array take_vector_field(Field<Vec3, 3>&&);
 
-std::vector<Vec2> points_from(const py::handle& array, const char* what) {
+template <int D>
+std::vector<Vec<D>> points_from(const py::handle& array, const char* what) {
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
-  if (!a || a.ndim() != 2 || a.shape(1) != 2) {
-    throw Error(ErrorCode::kUsage,
-                std::string(what) + " must be an (N, 2) array of x, y in metres");
+  if (!a || a.ndim() != 2 || a.shape(1) != D) {
+    throw Error(ErrorCode::kUsage, std::string(what) + " must be an (N, " + std::to_string(D) +
+                                       ") array of " + (D == 2 ? "x, y" : "x, y, z") +
+                                       " in metres");
   }
-  std::vector<Vec2> points(static_cast<std::size_t>(a.shape(0)));
+  std::vector<Vec<D>> points(static_cast<std::size_t>(a.shape(0)));
   const double* data = a.data();
-  for (std::size_t k = 0; k < points.size(); ++k) points[k] = {data[2 * k], data[2 * k + 1]};
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    for (int axis = 0; axis < D; ++axis) points[k][axis] = data[D * k + axis];
+  }
   return points;
 }
+
+template std::vector<Vec2> points_from<2>(const py::handle&, const char*);
+template std::vector<Vec3> points_from<3>(const py::handle&, const char*);
 
 template <int D>
 Vec<D> point_from(const py::handle& object, const char* what) {

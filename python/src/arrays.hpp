@@ -41,7 +41,8 @@ py::array take_field(Field<T>&& field);
 py::array cells_view(const std::vector<CellIndex>& cells, py::handle owner);
 
 /// Points from an (N, 2) array-like of world metres (a copy: paths are small).
-std::vector<Vec2> points_from(const py::handle& array, const char* what);
+template <int D = 2>
+std::vector<Vec<D>> points_from(const py::handle& array, const char* what);
 
 /// A world point from a 2-sequence (x, y) (or a 3-sequence (x, y, z)) in metres.
 template <int D = 2>

@@ -61,25 +61,6 @@ BasicTracedPath<D> trace_py(const BasicPotential<D>& potential, const py::handle
   return trace_path(potential, policy, from, to, options);
 }
 
-/// (N, D) points from an array-like of world metres.
-template <int D>
-std::vector<Vec<D>> points_of(const py::handle& array) {
-  if constexpr (D == 2) {
-    return points_from(array, "points");
-  } else {
-    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
-    if (!a || a.ndim() != 2 || a.shape(1) != 3) {
-      throw Error(ErrorCode::kUsage, "points must be an (N, 3) array of x, y, z in metres");
-    }
-    std::vector<Vec3> points(static_cast<std::size_t>(a.shape(0)));
-    const double* data = a.data();
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      points[k] = {data[3 * k], data[3 * k + 1], data[3 * k + 2]};
-    }
-    return points;
-  }
-}
-
 template <int D>
 py::array policy_py(const BasicPotential<D>& potential, const py::handle& points) {
   if (points.is_none()) {
@@ -90,7 +71,7 @@ py::array policy_py(const BasicPotential<D>& potential, const py::handle& points
     }
     return take_vector_field<D>(std::move(u));
   }
-  const std::vector<Vec<D>> at = points_of<D>(points);
+  const std::vector<Vec<D>> at = points_from<D>(points, "points");
   py::array_t<double> out({static_cast<py::ssize_t>(at.size()), py::ssize_t{D}});
   double* o = out.mutable_data();
   {

@@ -65,6 +65,19 @@ Index<D> random_cell(std::mt19937& rng, int n) {
   return c;
 }
 
+// Every cell of the session's map set back to `original` (one update of the whole map).
+template <int D>
+void restore_map(BasicPlanner<D>& session, const Fitness<D>& original) {
+  const Geometry<D>& g = original.geometry();
+  std::vector<Index<D>> cells;
+  std::vector<double> values;
+  for (std::size_t c = 0; c < g.cell_count(); ++c) {
+    cells.push_back(g.cell_of_index(c));
+    values.push_back(original.storage()[c]);
+  }
+  session.update_cells(cells, values);
+}
+
 // The session's plan (into `r`), or the code of the error it raised.
 template <int D>
 std::optional<ErrorCode> plan_or_error(BasicPlanner<D>& session, const BasicPlanResult<D>*& r) {
@@ -282,13 +295,7 @@ TYPED_TEST(Session, KeptSystemIsTheWarmStartedSolveBitForBit) {
       if (kind == 8) session.set_goal(admissible_point());
       if (kind == 9) {
         // Back to the original map: every wall gone, P as it was.
-        std::vector<Index<D>> cells;
-        std::vector<double> values;
-        for (std::size_t c = 0; c < g.cell_count(); ++c) {
-          cells.push_back(g.cell_of_index(c));
-          values.push_back(original.storage()[c]);
-        }
-        session.update_cells(cells, values);
+        restore_map(session, original);
       }
       const std::optional<BasicPlanResult<D>> before = session.last_result();
       const Index<D> start_cell = *g.cell_at(*session.start());
@@ -322,13 +329,7 @@ TYPED_TEST(Session, KeptSystemIsTheWarmStartedSolveBitForBit) {
       if (ref_error) {
         EXPECT_EQ(*ref_error, *session_error) << what;
         // Undo the change that failed (a wall over the start or the goal, or between them).
-        std::vector<Index<D>> cells;
-        std::vector<double> values;
-        for (std::size_t c = 0; c < g.cell_count(); ++c) {
-          cells.push_back(g.cell_of_index(c));
-          values.push_back(original.storage()[c]);
-        }
-        session.update_cells(cells, values);
+        restore_map(session, original);
         continue;
       }
       if (session.report().reuse == SessionReuse::kResult ||

@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <queue>
 #include <utility>
 #include <vector>
 
+#include "baselines/unreached.hpp"
 #include "ghpf/baselines/grid_graph.hpp"
 
 namespace ghpf::baselines::detail {
@@ -22,7 +22,6 @@ namespace ghpf::baselines::detail {
 template <class Heuristic, class Edges>
 GridPath best_first(const GridGeometry& g, CellIndex start, CellIndex goal, const char* planner,
                     Heuristic&& heuristic, Edges&& for_each_edge) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> cost(g.cell_count(), kInf);
   std::vector<std::int64_t> parent(g.cell_count(), -1);
   std::vector<std::uint8_t> closed(g.cell_count(), 0);

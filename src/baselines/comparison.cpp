@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 
+#include "elapsed.hpp"
 #include "ghpf/baselines/astar.hpp"
 #include "ghpf/baselines/fast_marching.hpp"
 #include "ghpf/baselines/least_risk.hpp"
@@ -17,6 +18,8 @@ namespace ghpf::baselines {
 
 namespace {
 
+using ghpf::detail::seconds_since;
+
 using Clock = std::chrono::steady_clock;
 
 // A graph planner's cell path as a row: its own cost, the cells it expanded, and the world
@@ -27,10 +30,6 @@ void record_grid_path(const FitnessMap& p, const GridPath& path, Vec2 start, Vec
   r.expanded = path.expanded;
   r.path = world_path(p.geometry(), path.cells, start, goal);
   r.metrics = evaluate_path(p, r.path);
-}
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
 bool is_reference(const std::string& planner) {

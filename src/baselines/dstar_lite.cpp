@@ -2,10 +2,11 @@
 // The "optimized" D* Lite of Koenig & Likhachev (2002, Fig. 4) on a lazily cleaned binary heap.
 #include "ghpf/baselines/dstar_lite.hpp"
 
+#include "baselines/unreached.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <string>
 
 #include "ghpf/error.hpp"
@@ -14,8 +15,6 @@
 namespace ghpf::baselines {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Heap order: smallest key on top.
 struct Later {

@@ -6,12 +6,12 @@
 #include <array>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <numbers>
 #include <queue>
 #include <string>
 #include <utility>
 
+#include "baselines/unreached.hpp"
 #include "ghpf/baselines/fast_marching.hpp"
 #include "ghpf/baselines/grid_graph.hpp"
 #include "ghpf/error.hpp"
@@ -23,7 +23,6 @@ namespace ghpf::baselines {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 enum : std::uint8_t { kFar = 0, kTrial = 1, kKnown = 2 };
 
 // The upwind term of one axis: a (T - b)^2, with `upwind` the nearer known value T1.

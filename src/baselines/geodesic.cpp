@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <string>
 
+#include "baselines/unreached.hpp"
 #include "ghpf/baselines/fast_marching.hpp"
 #include "ghpf/baselines/grid_graph.hpp"
 #include "ghpf/error.hpp"
@@ -16,7 +16,6 @@ namespace ghpf::baselines {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kStepCells = 0.25;  // arc-length step of the continuous descent
 constexpr double kStallCells = 6.0;  // arc length without reaching a lower cell = a stall
 

@@ -2,12 +2,12 @@
 #include "ghpf/baselines/least_risk.hpp"
 
 #include "baselines/best_first.hpp"
+#include "baselines/unreached.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <queue>
 #include <utility>
 
@@ -16,8 +16,6 @@
 namespace ghpf::baselines {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 LongMove make_move(int di, int dj) {
   LongMove m;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "drift_sources.hpp"
+#include "file_extension.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/drift_io.hpp"
 #include "ghpf/io/npy.hpp"
@@ -84,11 +85,7 @@ BasicLoadedDrift<D> random(std::string_view spec, std::string_view args, const G
           "random seed " + std::to_string(*seed) + ", correlation " + fmt(length) + " m"};
 }
 
-std::string lower_extension(const fs::path& p) {
-  std::string e = p.extension().string();
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
+using ghpf::io::detail::lower_extension;
 
 LoadedDrift from_file(std::string_view spec, const GridGeometry& map,
                       const DriftLoadOptions& options) {

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <string>
 
+#include "file_extension.hpp"
 #include "ghpf/io/atomic_file.hpp"
 #include "ghpf/limits.hpp"
 #include "image_codecs.hpp"
@@ -14,12 +15,7 @@
 namespace ghpf::io {
 namespace {
 
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
+using ghpf::io::detail::lower_extension;
 
 void check_raster(const std::filesystem::path& path, int width, int height, std::size_t size,
                   int channels) {

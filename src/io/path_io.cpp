@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "file_extension.hpp"
 #include "ghpf/io/atomic_file.hpp"
 #include "io_error.hpp"
 
@@ -19,7 +20,7 @@ namespace ghpf::io {
 namespace {
 
 // ordered_json keeps the keys in the order written: "schema" first, position before orientation.
-using json = nlohmann::ordered_json;
+using OrderedJson = nlohmann::ordered_json;
 
 // Heading (yaw, radians) at each pose: the direction of the segment that leaves it. The last
 // pose keeps the heading it arrived with; a repeated point (zero-length segment) keeps the
@@ -49,12 +50,7 @@ std::string shortest(double v) {
   return std::string(buf.data(), ec == std::errc{} ? end : buf.data());
 }
 
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
+using ghpf::io::detail::lower_extension;
 
 // The unit quaternion (x, y, z, w) of each pose. In 2D a rotation by the heading about z, kept
 // as the yaw alone so that x and y are exactly 0.
@@ -110,7 +106,7 @@ double z_of(const Vec<D>& p) {
 template <int D>
 std::string path_document(std::span<const Vec<D>> points, const std::string& frame_id, int indent) {
   const auto q = orientations(points);
-  json poses = json::array();
+  OrderedJson poses = OrderedJson::array();
   for (std::size_t k = 0; k < points.size(); ++k) {
     poses.push_back({
         {"header", {{"frame_id", frame_id}}},
@@ -119,7 +115,7 @@ std::string path_document(std::span<const Vec<D>> points, const std::string& fra
           {"orientation", {{"x", q[k][0]}, {"y", q[k][1]}, {"z", q[k][2]}, {"w", q[k][3]}}}}},
     });
   }
-  const json doc = {
+  const OrderedJson doc = {
       {"schema", "ghpf.path/1"},
       {"header", {{"frame_id", frame_id}}},
       {"poses", std::move(poses)},

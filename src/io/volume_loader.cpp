@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "file_extension.hpp"
 #include "ghpf/io/movingai3d.hpp"
 #include "ghpf/io/npy.hpp"
 #include "ghpf/io/vtk.hpp"
@@ -18,12 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string lower_extension(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
+using ghpf::io::detail::lower_extension;
 
 VolumeFormat format_from_extension(const fs::path& path) {
   const std::string ext = lower_extension(path);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "elapsed.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/metrics.hpp"
 #include "ghpf/path/policy.hpp"
@@ -18,6 +19,8 @@
 namespace ghpf {
 
 namespace {
+
+using ghpf::detail::seconds_since;
 
 // Below this fraction of the typical size a gradient or a drift has no direction worth trusting.
 constexpr double kRelativeEps = 1e-3;
@@ -106,10 +109,6 @@ void store_iterate(const std::vector<double>& x, const std::vector<std::uint8_t>
       << r.change << " after " << r.outer_iterations << " outer iterations (tolerances "
       << o.residual_tol << ", " << o.change_tol << ")";
   throw Error(ErrorCode::kNotConverged, msg.str());
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <optional>
 #include <sstream>
 
+#include "elapsed.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/potential/setting_potential.hpp"
 #include "path/descent.hpp"
@@ -16,9 +17,7 @@ namespace ghpf {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using ghpf::detail::seconds_since;
 
 template <int D>
 void write_point(std::ostream& out, const Vec<D>& p) {

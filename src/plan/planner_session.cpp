@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "elapsed.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/grid/validate.hpp"
 #include "ghpf/potential/screened_potential.hpp"
@@ -17,9 +18,7 @@ namespace ghpf {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using ghpf::detail::seconds_since;
 
 // Error(kInvalidProblem) for a cell outside the grid, naming it.
 template <int D>

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dimensions.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/path_distance.hpp"
 #include "ghpf/plan/planner.hpp"
@@ -23,23 +24,19 @@ namespace {
 
 template <class T>
 class Session : public ::testing::Test {};
-using BothDimensions =
-    ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
-TYPED_TEST_SUITE(Session, BothDimensions);
+TYPED_TEST_SUITE(Session, testing::BothDimensions);
 
+// Half-metre cells: the path tolerances below are in cells, so a resolution other than 1 checks
+// that they are.
 template <int D>
-Geometry<D> cube(int n) {
-  Geometry<D> g{};
-  g.nx = g.ny = n;
-  if constexpr (D == 3) g.nz = n;
-  g.resolution = 0.5;  // metres: the path tolerances below are in cells
-  return g;
+Geometry<D> half_metre_cube(int n) {
+  return testing::cube<D>(n, 0.5);
 }
 
 // Graded P in [0.1, 1] with a few walls: a map where the field has structure everywhere.
 template <int D>
 Fitness<D> graded_map(int n, std::uint32_t seed) {
-  Fitness<D> p(cube<D>(n), 1.0);
+  Fitness<D> p(half_metre_cube<D>(n), 1.0);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (double& v : p.storage()) v = u(rng) < 0.05 ? 0.0 : 0.1 + 0.9 * u(rng);
@@ -373,7 +370,7 @@ TYPED_TEST(Session, KeptSystemFindsCutOffRegions) {
     options.potential.setting = setting;
     // Graded P with no walls (a uniform map's paths sit on its symmetry lines, where any
     // rounding moves them).
-    Fitness<D> map(cube<D>(n), 1.0);
+    Fitness<D> map(half_metre_cube<D>(n), 1.0);
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> u(0.2, 1.0);
     for (double& v : map.storage()) v = u(rng);
@@ -497,7 +494,7 @@ TYPED_TEST(Session, ReusesWhatTheChangesLeftValid) {
 TYPED_TEST(Session, BadCallsChangeNothing) {
   constexpr int D = TypeParam::value;
   const int n = D == 2 ? 24 : 8;
-  Fitness<D> map(cube<D>(n), 1.0);
+  Fitness<D> map(half_metre_cube<D>(n), 1.0);
   Index<D> wall_lo{}, wall_hi{};
   for (int axis = 0; axis < D; ++axis) {
     wall_lo[axis] = 0;
@@ -570,7 +567,7 @@ TYPED_TEST(Session, BadCallsChangeNothing) {
 }
 
 TEST(SessionOptions, RefusedAtConstruction) {
-  const Fitness<2> map(cube<2>(8), 1.0);
+  const Fitness<2> map(half_metre_cube<2>(8), 1.0);
   PlanOptions bad_gamma;
   bad_gamma.potential.gamma = 0.5;
   EXPECT_THROW((Planner{map, bad_gamma}), Error);
@@ -580,7 +577,7 @@ TEST(SessionOptions, RefusedAtConstruction) {
   PlanOptions biharmonic;
   biharmonic.potential.setting = HpfSetting::kBiharmonic;
   EXPECT_NO_THROW((Planner{map, biharmonic}));
-  EXPECT_THROW((VolumePlanner{Fitness<3>(cube<3>(4), 1.0), biharmonic}), Error);
+  EXPECT_THROW((VolumePlanner{Fitness<3>(half_metre_cube<3>(4), 1.0), biharmonic}), Error);
   Fitness<2> nan_map = map;
   nan_map.storage()[3] = std::nan("");
   EXPECT_THROW(Planner{nan_map}, Error);

@@ -11,11 +11,12 @@
 namespace ghpf::maptools {
 namespace {
 
-const GridGeometry kGrid{200, 150, 1.0, {}};
+// 200 x 150 cells: enough samples for the moment tests below.
+const GridGeometry kNoiseGrid{200, 150, 1.0, {}};
 
 TEST(WhiteNoise, UniformMomentsWithinFourSigma) {
   const double lo = 0.1, hi = 0.9;
-  const FitnessMap p = white_noise(kGrid, 42, lo, hi);
+  const FitnessMap p = white_noise(kNoiseGrid, 42, lo, hi);
   const double n = static_cast<double>(p.size());
   double mean = 0.0;
   for (const double v : p.storage()) {
@@ -36,7 +37,7 @@ TEST(WhiteNoise, UniformMomentsWithinFourSigma) {
 }
 
 TEST(WhiteNoise, NeighboursAreUncorrelated) {
-  const FitnessMap p = white_noise(kGrid, 7);
+  const FitnessMap p = white_noise(kNoiseGrid, 7);
   double mean = 0.0;
   for (const double v : p.storage()) mean += v;
   mean /= static_cast<double>(p.size());
@@ -82,9 +83,9 @@ TEST(WhiteNoise, SameSeedSameMapOtherSeedOtherMap) {
 }
 
 TEST(WhiteNoise, RefusesABadRange) {
-  EXPECT_THROW(white_noise(kGrid, 1, 0.5, 0.5), Error);
-  EXPECT_THROW(white_noise(kGrid, 1, -0.1, 0.5), Error);
-  EXPECT_THROW(white_noise(kGrid, 1, 0.2, 1.1), Error);
+  EXPECT_THROW(white_noise(kNoiseGrid, 1, 0.5, 0.5), Error);
+  EXPECT_THROW(white_noise(kNoiseGrid, 1, -0.1, 0.5), Error);
+  EXPECT_THROW(white_noise(kNoiseGrid, 1, 0.2, 1.1), Error);
 }
 
 }  // namespace

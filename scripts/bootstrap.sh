@@ -3,7 +3,7 @@
 # From a fresh Debian 12 machine to a built ghpf in one command (README.md):
 #   bash scripts/bootstrap.sh demo   install missing packages, build Release, plan on the demo map
 #   bash scripts/bootstrap.sh test   install missing packages, build and ctest a Release tree, an
-#                                    ASan+UBSan tree (GHPF_SANITIZE=ON, RelWithDebInfo) and a
+#                                    ASan+UBSan tree (GHPF_SANITIZE=ON, -O1 -g1) and a
 #                                    serial tree (GHPF_OPENMP=OFF, no hypre, no Python), then run
 #                                    each libFuzzer harness 20 s (clang tree build/fuzz)
 #   bash scripts/bootstrap.sh deps   only install the missing packages
@@ -26,6 +26,7 @@ readonly RELEASE_DIR=build/release
 readonly SANITIZE_DIR=build/sanitize
 readonly SERIAL_DIR=build/serial
 readonly FUZZ_DIR=build/fuzz
+readonly SANITIZE_OPT="-O1 -g1 -DNDEBUG"
 # Seconds each libFuzzer harness runs in `test` (15 harnesses: 5 minutes in all).
 readonly FUZZ_SECONDS=${GHPF_FUZZ_SECONDS:-20}
 
@@ -112,7 +113,13 @@ cmd_test() {
   run_ctest "$RELEASE_DIR" || release_rc=$?
 
   # Benchmarks are built (and smoke-tested, if they register tests) in the Release tree only.
+  # The three check trees below are unity builds (one compile per 8 sources: 41 % less compile
+  # CPU on the tests) and the sanitizer tree is -O1 with line tables only (-g1: ASan and UBSan
+  # still report file:line), half the compile CPU of -O2 -g for a slower test run. The Release
+  # tree, the one users build, stays one compile per source, so it alone still catches a
+  # source that compiles only after another's includes.
   configure "$SANITIZE_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGHPF_SANITIZE=ON \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$SANITIZE_OPT" -DCMAKE_UNITY_BUILD=ON \
     -DGHPF_BUILD_BENCH=OFF
   rm -f "$SANITIZE_DIR/ctest.log"
   if cmake --build "$SANITIZE_DIR" -j "$JOBS"; then
@@ -128,7 +135,7 @@ cmd_test() {
   # hypre, so that neither can stop compiling unseen. Benchmarks and Python stay in Release.
   local serial_rc=0 serial_note=
   configure "$SERIAL_DIR" -DCMAKE_BUILD_TYPE=Release -DGHPF_OPENMP=OFF -DGHPF_HYPRE=OFF \
-    -DGHPF_PYTHON=OFF -DGHPF_BUILD_BENCH=OFF
+    -DGHPF_PYTHON=OFF -DGHPF_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON
   rm -f "$SERIAL_DIR/ctest.log"
   if cmake --build "$SERIAL_DIR" -j "$JOBS"; then
     run_ctest "$SERIAL_DIR" || serial_rc=$?
@@ -143,7 +150,7 @@ cmd_test() {
   configure "$FUZZ_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
     -DCMAKE_CXX_COMPILER=clang++ -DGHPF_FUZZ=ON -DGHPF_BUILD_TESTS=OFF -DGHPF_BUILD_APPS=OFF \
     -DGHPF_BUILD_BENCH=OFF -DGHPF_BUILD_EXAMPLES=OFF -DGHPF_PYTHON=OFF -DGHPF_INSTALL=OFF \
-    -DGHPF_OPENMP=OFF
+    -DGHPF_OPENMP=OFF -DCMAKE_UNITY_BUILD=ON
   if cmake --build "$FUZZ_DIR" -j "$JOBS" --target fuzz_all; then
     bash scripts/fuzz.sh "$FUZZ_DIR" "$FUZZ_SECONDS" || fuzz_rc=$?
   else

@@ -319,38 +319,54 @@ void prolong_add(const Level& f, std::span<const float> e, std::span<float> x) {
 
 void DenseCholesky::factor(const Level& a) {
   m_ = a.n;
-  l_.assign(m_ * m_, 0.0);
+  std::vector<double> full(m_ * m_, 0.0);
   for (std::size_t i = 0; i < m_; ++i) {
-    l_[i * m_ + i] = a.diag[i];
-    for (std::uint32_t k = a.row[i]; k < a.row[i + 1]; ++k) l_[i * m_ + a.col[k]] += a.val[k];
+    full[i * m_ + i] = a.diag[i];
+    for (std::uint32_t k = a.row[i]; k < a.row[i + 1]; ++k) full[i * m_ + a.col[k]] += a.val[k];
   }
   for (std::size_t k = 0; k < m_; ++k) {
-    double d = l_[k * m_ + k];
-    for (std::size_t p = 0; p < k; ++p) d -= l_[k * m_ + p] * l_[k * m_ + p];
+    double d = full[k * m_ + k];
+    for (std::size_t p = 0; p < k; ++p) d -= full[k * m_ + p] * full[k * m_ + p];
     if (!(d > 0.0)) {
       throw Error(ErrorCode::kInternal, "mg: coarsest operator is not positive definite");
     }
     d = std::sqrt(d);
-    l_[k * m_ + k] = d;
+    full[k * m_ + k] = d;
     for (std::size_t r = k + 1; r < m_; ++r) {
-      double s = l_[r * m_ + k];
-      for (std::size_t p = 0; p < k; ++p) s -= l_[r * m_ + p] * l_[k * m_ + p];
-      l_[r * m_ + k] = s / d;
+      double s = full[r * m_ + k];
+      for (std::size_t p = 0; p < k; ++p) s -= full[r * m_ + p] * full[k * m_ + p];
+      full[r * m_ + k] = s / d;
     }
   }
+  packed_.resize(m_ * (m_ + 1) / 2);
+  for (std::size_t k = 0; k < m_; ++k) {
+    std::copy(&full[k * m_], &full[k * m_] + k + 1, &packed_[k * (k + 1) / 2]);
+  }
+  y_.assign(m_, 0.0);
 }
 
 void DenseCholesky::solve(std::span<const float> b, std::span<float> x) const {
-  std::vector<double> y(m_);
+  // Both substitutions walk the rows of the packed factor in memory order: forward L y = b by
+  // dot products with row k (in four partial sums: one chain of dependent additions was
+  // latency-bound), backward L^T x = y by subtracting row k times x_k (the K-cycle
+  // solves this level up to 2^l times per outer iteration; the column walk of L^T missed the
+  // cache on every entry).
+  std::vector<double>& y = y_;
   for (std::size_t k = 0; k < m_; ++k) {
-    double s = b[k];
-    for (std::size_t p = 0; p < k; ++p) s -= l_[k * m_ + p] * y[p];
-    y[k] = s / l_[k * m_ + k];
+    const double* row = &packed_[k * (k + 1) / 2];
+    std::array<double, 4> s{static_cast<double>(b[k]), 0.0, 0.0, 0.0};
+    std::size_t p = 0;
+    for (; p + 4 <= k; p += 4) {
+      for (std::size_t q = 0; q < 4; ++q) s[q] -= row[p + q] * y[p + q];
+    }
+    for (; p < k; ++p) s[0] -= row[p] * y[p];
+    y[k] = ((s[0] + s[1]) + (s[2] + s[3])) / row[k];
   }
   for (std::size_t k = m_; k-- > 0;) {
-    double s = y[k];
-    for (std::size_t r = k + 1; r < m_; ++r) s -= l_[r * m_ + k] * y[r];
-    y[k] = s / l_[k * m_ + k];
+    const double* row = &packed_[k * (k + 1) / 2];
+    const double yk = y[k] / row[k];
+    y[k] = yk;
+    for (std::size_t p = 0; p < k; ++p) y[p] -= row[p] * yk;
   }
   for (std::size_t k = 0; k < m_; ++k) x[k] = static_cast<float>(y[k]);
 }

@@ -99,7 +99,8 @@ class DenseCholesky {
 
  private:
   std::size_t m_ = 0;
-  std::vector<double> l_;
+  std::vector<double> packed_;     // its lower triangle, row k at k (k + 1) / 2
+  mutable std::vector<double> y_;  // solve's scratch
 };
 
 }  // namespace ghpf::detail::mg

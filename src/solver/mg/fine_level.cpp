@@ -107,6 +107,9 @@ FineLevel::FineLevel(const StencilSystem& s) : nx_(s.nx), ny_(s.ny), nz_(s.nz), 
     }
   }
   r_.assign(eliminated_.empty() ? 0 : n, 0.0f);
+  b_.resize(n);
+  x_.resize(n);
+  zeros_.assign(static_cast<std::size_t>(nx_), 0.0f);
 }
 
 Level FineLevel::coarse_level(const StencilSystem& s) const {
@@ -114,9 +117,9 @@ Level FineLevel::coarse_level(const StencilSystem& s) const {
 }
 
 template <class V>
-double FineLevel::neighbour_sum(std::size_t c, int i, int j, int k, const V& x) const {
+float FineLevel::neighbour_sum(std::size_t c, int i, int j, int k, const V& x) const {
   const std::size_t sx = static_cast<std::size_t>(nx_);
-  double s = 0.0;
+  float s = 0.0f;
   if (i > 0) s += east_[c - 1] * x(c - 1);
   if (i + 1 < nx_) s += east_[c] * x(c + 1);
   if (j > 0) s += north_[c - sx] * x(c - sx);
@@ -128,22 +131,56 @@ double FineLevel::neighbour_sum(std::size_t c, int i, int j, int k, const V& x) 
   return s;
 }
 
-void FineLevel::sweep(int colour, std::span<const double> b, std::span<double> x) const {
+FineLevel::RowStencil FineLevel::row_stencil(std::span<const float> x, int j, int k) const {
+  const std::size_t sx = static_cast<std::size_t>(nx_);
+  const std::size_t base =
+      (static_cast<std::size_t>(k) * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(j)) *
+      sx;
+  RowStencil r;
+  r.x = x.data() + base;
+  r.e = east_.data() + base;
+  // A missing neighbour row is read through zero faces from this row's own x: the same sum as
+  // the guarded one (adding 0 g x changes no bits of a finite sum), without the branches.
+  const float* zero = zeros_.data();
+  r.xs = j > 0 ? r.x - sx : r.x;
+  r.gs = j > 0 ? north_.data() + base - sx : zero;
+  r.xn = j + 1 < ny_ ? r.x + sx : r.x;
+  r.gn = j + 1 < ny_ ? north_.data() + base : zero;
+  if (!up_.empty()) {
+    r.xd = k > 0 ? r.x - layer_ : r.x;
+    r.gd = k > 0 ? up_.data() + base - layer_ : zero;
+    r.xu = k + 1 < nz_ ? r.x + layer_ : r.x;
+    r.gu = k + 1 < nz_ ? up_.data() + base : zero;
+  } else {
+    r.xd = r.xu = r.x;
+    r.gd = r.gu = zero;
+  }
+  return r;
+}
+
+void FineLevel::sweep(int colour) {
   const int rows = ny_ * nz_;
-  auto value = [&](std::size_t d) { return x[d]; };
+  const int last = nx_ - 1;
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {
     const int j = row % ny_, k = row / ny_;
+    const RowStencil r = row_stencil(x_, j, k);
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
-    for (int i = (colour + j + k) & 1; i < nx_; i += 2) {
-      const std::size_t c = base + static_cast<std::size_t>(i);
-      if (inv_diag_[c] == 0.0f) continue;
-      x[c] = (b[c] + neighbour_sum(c, i, j, k, value)) * inv_diag_[c];
+    float* x = x_.data() + base;
+    const float* b = b_.data() + base;
+    const float* inv = inv_diag_.data() + base;
+    // Cells off the unknowns have inv = 0 (and zero faces), so they stay 0 without a branch.
+    int i = (colour + j + k) & 1;
+    if (i == 0) {
+      x[0] = (b[0] + r.sum<false, true>(0)) * inv[0];
+      i = 2;
     }
+    for (; i < last; i += 2) x[i] = (b[i] + r.sum<true, true>(i)) * inv[i];
+    if (i == last) x[i] = (b[i] + r.sum<true, false>(i)) * inv[i];
   }
 }
 
-void FineLevel::presmooth(std::span<const double> b, std::span<double> x) const {
+void FineLevel::presmooth(std::span<const double> r) {
   const int rows = ny_ * nz_;
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {
@@ -151,20 +188,45 @@ void FineLevel::presmooth(std::span<const double> b, std::span<double> x) const 
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
     for (int i = 0; i < nx_; ++i) {
       const std::size_t c = base + static_cast<std::size_t>(i);
+      const float bc = static_cast<float>(r[c]);
+      b_[c] = bc;
       // Red cells from x = 0 see only zero neighbours: x = b / d exactly.
-      x[c] = ((i + j + k) & 1) == 0 ? b[c] * inv_diag_[c] : 0.0;
+      x_[c] = ((i + j + k) & 1) == 0 ? bc * inv_diag_[c] : 0.0f;
     }
   }
-  sweep(1, b, x);
+  sweep(1);
 }
 
-void FineLevel::postsmooth(std::span<const double> b, std::span<double> x) const {
-  sweep(1, b, x);
-  sweep(0, b, x);
+void FineLevel::postsmooth(std::span<double> z) {
+  sweep(1);
+  // The last red half-sweep writes z directly: red cells from their (final) black neighbours,
+  // black cells copied. x is only read here, so every cell's sum is formed (a loop without
+  // strides) and the colour picks which value z takes.
+  const int rows = ny_ * nz_;
+  const int last = nx_ - 1;
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
+  for (int row = 0; row < rows; ++row) {
+    const int j = row % ny_, k = row / ny_;
+    const RowStencil r = row_stencil(x_, j, k);
+    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
+    const float* x = r.x;
+    const float* b = b_.data() + base;
+    const float* inv = inv_diag_.data() + base;
+    double* out = z.data() + base;
+    const int red = (j + k) & 1;  // i of the first red cell
+    auto pick = [&](int i, float s) { out[i] = (i & 1) == red ? (b[i] + s) * inv[i] : x[i]; };
+    if (last == 0) {
+      pick(0, r.sum<false, false>(0));
+      continue;
+    }
+    pick(0, r.sum<false, true>(0));
+    for (int i = 1; i < last; ++i) pick(i, r.sum<true, true>(i));
+    pick(last, r.sum<true, false>(last));
+  }
 }
 
-void FineLevel::restrict_residual(std::span<const double> b, std::span<const double> x,
-                                  std::span<float> rc) {
+void FineLevel::restrict_residual(std::span<float> rc) {
+  const std::span<const float> b = b_, x = x_;
   std::fill(rc.begin(), rc.end(), 0.0f);
   // Most aggregates lie inside 2 x 2 (x 2) blocks, so a thread that owns whole rows of blocks
   // owns them; those that span two rows (crosses_) are added after the rows, one cell at a time.
@@ -174,24 +236,34 @@ void FineLevel::restrict_residual(std::span<const double> b, std::span<const dou
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int br = 0; br < block_rows; ++br) {
     const int j0 = 2 * (br % by), k0 = 2 * (br / by);
+    std::vector<float> res(static_cast<std::size_t>(nx_));
     for (int k = k0; k < std::min(k0 + 2, nz_); ++k) {
       for (int j = j0; j < std::min(j0 + 2, ny_); ++j) {
         const std::size_t base = (static_cast<std::size_t>(k) * static_cast<std::size_t>(ny_) +
                                   static_cast<std::size_t>(j)) *
                                  static_cast<std::size_t>(nx_);
+        // Flux form, b - sum g (x_c - x_n), exact for a constant x (see mg_levels.cpp
+        // multiply); the Dirichlet part is added below. First the row's residuals (a loop
+        // without branches), then their sums into the aggregates.
+        const RowStencil st = row_stencil(x, j, k);
+        const float* bb = b.data() + base;
+        const int last = nx_ - 1;
+        if (last == 0) {
+          res[0] = bb[0] + st.flux<false, false>(0);
+        } else {
+          res[0] = bb[0] + st.flux<false, true>(0);
+          for (int i = 1; i < last; ++i) res[i] = bb[i] + st.flux<true, true>(i);
+          res[last] = bb[last] + st.flux<true, false>(last);
+        }
         for (int i = 0; i < nx_; ++i) {
           const std::size_t c = base + static_cast<std::size_t>(i);
           if (inv_diag_[c] == 0.0f) continue;
-          // Flux form, b - sum g (x_c - x_n), exact for a constant x (see mg_levels.cpp
-          // multiply); the Dirichlet part is added below.
-          const double xc = x[c];
-          auto difference = [&](std::size_t d) { return x[d] - xc; };
-          const double r = b[c] + neighbour_sum(c, i, j, k, difference);
+          const float r = res[i];
           const Index a = aggregate_[c];
           if (a != kNoAggregate) {
-            if (!crosses_[a]) rc[a] += static_cast<float>(r);
+            if (!crosses_[a]) rc[a] += r;
           } else if (keep) {
-            r_[c] = static_cast<float>(r);
+            r_[c] = r;
           }
         }
       }
@@ -202,13 +274,13 @@ void FineLevel::restrict_residual(std::span<const double> b, std::span<const dou
     const std::size_t c = cell;
     const int i = static_cast<int>(c % sx), j = static_cast<int>(c / sx % ny_),
               k = static_cast<int>(c / layer_);
-    const double xc = x[c];
+    const float xc = x[c];
     auto difference = [&](std::size_t d) { return x[d] - xc; };
-    rc[aggregate_[c]] += static_cast<float>(b[c] + neighbour_sum(c, i, j, k, difference));
+    rc[aggregate_[c]] += b[c] + neighbour_sum(c, i, j, k, difference);
   }
   for (const auto& [c, e] : extra_) {
     const Index a = aggregate_[c];
-    const float r = -e * static_cast<float>(x[c]);
+    const float r = -e * x[c];
     if (a != kNoAggregate) {
       rc[a] += r;
     } else {
@@ -236,11 +308,12 @@ void FineLevel::restrict_residual(std::span<const double> b, std::span<const dou
   }
 }
 
-void FineLevel::prolong_add(std::span<const float> e, std::span<double> x) const {
+void FineLevel::prolong_add(std::span<const float> e) {
   const int rows = ny_ * nz_;
+  const std::span<float> x = x_;
   auto correction = [&](std::size_t d) {
     const Index a = aggregate_[d];
-    return a == kNoAggregate ? 0.0 : static_cast<double>(e[a]);
+    return a == kNoAggregate ? 0.0f : e[a];
   };
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {

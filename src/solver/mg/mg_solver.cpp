@@ -93,14 +93,14 @@ class AggregationMultigrid final : public Preconditioner {
   }
 
   void apply(std::span<const double> r, std::span<double> z) override {
-    fine_.presmooth(r, z);
+    fine_.presmooth(r);
     if (!levels_.empty()) {
       mg::Level& c = levels_.front();
-      fine_.restrict_residual(r, z, c.rhs);
+      fine_.restrict_residual(c.rhs);
       coarse_solve(0);
-      fine_.prolong_add(c.sol, z);
+      fine_.prolong_add(c.sol);
     }
-    fine_.postsmooth(r, z);
+    fine_.postsmooth(z);
   }
 
  private:

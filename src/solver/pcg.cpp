@@ -76,17 +76,17 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
   for (int it = 1; it <= max_iterations; ++it) {
     check_stop(control, it);
     if (threads != nullptr) threads->refresh();
-    apply(a, p, q);
-    const double pq = dot(p, q);
+    const double pq = apply_dot(a, p, q);
     if (!(pq > 0.0)) break;  // breakdown: p has no energy left (converged to rounding)
     const double alpha = rz / pq;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-    for (std::size_t k = 0; k < n; ++k) {
-      x[k] += a.unknown[k] ? alpha * p[k] : 0.0;
-      r[k] -= alpha * q[k];
-    }
+    // The update and ||r|| in one pass (norm_unknowns' order, so its bits).
+    r_norm = std::sqrt(
+        ordered_sums<1>(n, n > kParallelMin, [&](std::size_t k, std::array<double, 1>& acc) {
+          x[k] += a.unknown[k] ? alpha * p[k] : 0.0;
+          r[k] -= alpha * q[k];
+          if (a.unknown[k]) acc[0] += r[k] * r[k];
+        })[0]);
     report.iterations = it;
-    r_norm = norm_unknowns(a, r);
     if (control.progress) control.progress(it, b_norm > 0 ? r_norm / b_norm : r_norm);
     if (r_norm <= target) {
       // Confirm with the true residual; rounding in the recurrence can drift from it.

@@ -35,6 +35,10 @@ SolveReport run_pcg(const StencilSystem& a, std::span<const double> b, std::span
 
 double dot(std::span<const double> a, std::span<const double> b);
 
+/// y = A x (as `apply`) and returns x.y from the same pass, summed in dot's order (the same
+/// bits as apply followed by dot).
+double apply_dot(const StencilSystem& a, std::span<const double> x, std::span<double> y);
+
 /// Runs run_pcg with the preconditioner M built from A, on the thread count SolveThreads
 /// decides.
 template <class M>

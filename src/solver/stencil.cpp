@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ghpf/solver/stencil.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "solver/ordered_sum.hpp"
 #include "solver/parallel_threshold.hpp"
+#include "solver/pcg.hpp"
 
 namespace ghpf {
 
@@ -82,5 +84,49 @@ double norm_unknowns(const StencilSystem& a, std::span<const double> v) {
                                            })[0];
   return std::sqrt(s);
 }
+
+namespace detail {
+
+double apply_dot(const StencilSystem& a, std::span<const double> x, std::span<double> y) {
+  const std::size_t n = a.size();
+  const bool up = a.has_up();
+  const std::size_t nx = static_cast<std::size_t>(a.nx), ny = static_cast<std::size_t>(a.ny);
+  // The cells of [begin, end) in index order, their grid coordinates stepped along; the sum of
+  // x.y over them in the same order as dot(x, y) (ordered_sums), so the same bits.
+  auto range = [&](std::size_t begin, std::size_t end, double& acc) {
+    if (begin >= end) return;
+    std::size_t i = begin % nx, row = begin / nx;
+    int j = static_cast<int>(row % ny), k = static_cast<int>(row / ny);
+    for (std::size_t c = begin; c < end; ++c) {
+      const double v = a.unknown[c] ? row_product(a, x, c, static_cast<int>(i), j, k, up) : 0.0;
+      y[c] = v;
+      acc += x[c] * v;
+      if (++i == nx) {
+        i = 0;
+        if (++j == a.ny) {
+          j = 0;
+          ++k;
+        }
+      }
+    }
+  };
+  if (!(n > kParallelMin)) {
+    double acc = 0.0;
+    range(0, n, acc);
+    return acc;
+  }
+  std::array<double, kSumBlocks> partial{};
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < kSumBlocks; ++b) {
+    double acc = 0.0;
+    range(n * b / kSumBlocks, n * (b + 1) / kSumBlocks, acc);
+    partial[b] = acc;
+  }
+  double total = 0.0;
+  for (const double p : partial) total += p;
+  return total;
+}
+
+}  // namespace detail
 
 }  // namespace ghpf

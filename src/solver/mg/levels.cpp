@@ -62,6 +62,16 @@ void drop_negligible(Level& l) {
   l.val.resize(out);
 }
 
+// The blocks of rows of the hybrid Gauss-Seidel on a level above kParallelMin rows: a constant,
+// not the thread count, so that the smoother (and with it V) is the same for every thread
+// count and for a build without OpenMP; each thread sweeps whole blocks. Eight keep the Jacobi
+// couplings between blocks a small share of a level's rows and feed up to eight cores.
+constexpr std::size_t kRowBlocks = 8;
+
+bool blocked(const Level& l) {
+  return l.n > kParallelMin;
+}
+
 double row_diagonal(const Level& l, std::size_t i) {
   double d = l.extra[i];
   for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) d -= l.val[k];
@@ -94,6 +104,29 @@ void Level::prepare() {
     inv_diag[i] = static_cast<float>(1.0 / d);
   }
   for (auto* v : {&rhs, &sol, &r, &c1, &v1, &c2, &v2, &rt}) v->assign(n, 0.0f);
+  // The rows of a blocked level coupled to another row block take the Jacobi path of the
+  // sweeps; the others run without a test per coupling. `frozen` lists the rows whose x
+  // another block reads (the columns of those couplings), the only ones the sweep copies.
+  crosses.clear();
+  frozen_rows.clear();
+  if (blocked(*this)) {
+    crosses.assign(n, 0);
+    std::vector<std::uint8_t> read(n, 0);
+    for (std::size_t t = 0; t < kRowBlocks; ++t) {
+      const std::size_t begin = n * t / kRowBlocks, end = n * (t + 1) / kRowBlocks;
+      for (std::size_t i = begin; i < end; ++i) {
+        for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+          if (col[k] < begin || col[k] >= end) {
+            crosses[i] = 1;
+            read[col[k]] = 1;
+          }
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (read[i]) frozen_rows.push_back(static_cast<Index>(i));
+    }
+  }
 }
 
 std::size_t aggregate(Level& l, bool similar_scale) {
@@ -158,7 +191,7 @@ void gauss_seidel_rows(const Level& l, std::span<const float> b, std::span<float
   for (std::size_t step = begin; step < end; ++step) {
     const std::size_t i = forward ? step : begin + end - 1 - step;
     float s = b[i];
-    if constexpr (kBlocked) {
+    if (kBlocked && l.crosses[i]) {
       for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) {
         const Index j = l.col[k];
         s -= l.val[k] * (j >= begin && j < end ? x[j] : outside[j]);
@@ -190,39 +223,28 @@ void forward_from_zero_rows(const Level& l, std::span<const float> b, std::span<
                             std::span<float> r, std::size_t begin, std::size_t end,
                             std::vector<Index>& border) {
   for (std::size_t i = begin; i < end; ++i) {
-    const std::uint32_t lo = l.row[i], mid = l.lower_end[i], hi = l.row[i + 1];
+    const std::uint32_t lo = l.row[i], mid = l.lower_end[i];
     float s = b[i];
-    bool crosses = false;
-    if constexpr (kBlocked) {
+    const bool crosses = kBlocked && l.crosses[i];
+    if (crosses) {
       for (std::uint32_t k = lo; k < mid; ++k) {
-        if (l.col[k] >= begin) {
-          s -= l.val[k] * x[l.col[k]];
-        } else {
-          crosses = true;
-        }
+        if (l.col[k] >= begin) s -= l.val[k] * x[l.col[k]];
       }
-      for (std::uint32_t k = mid; k < hi; ++k) crosses |= l.col[k] >= end;
     } else {
       for (std::uint32_t k = lo; k < mid; ++k) s -= l.val[k] * x[l.col[k]];
     }
     const float xi = s * l.inv_diag[i];
     x[i] = xi;
     r[i] = 0.0f;
-    for (std::uint32_t k = lo; k < mid; ++k) {
-      if (!kBlocked || l.col[k] >= begin) r[l.col[k]] -= l.val[k] * xi;
+    if (crosses) {
+      for (std::uint32_t k = lo; k < mid; ++k) {
+        if (l.col[k] >= begin) r[l.col[k]] -= l.val[k] * xi;
+      }
+      border.push_back(static_cast<Index>(i));
+    } else {
+      for (std::uint32_t k = lo; k < mid; ++k) r[l.col[k]] -= l.val[k] * xi;
     }
-    if (kBlocked && crosses) border.push_back(static_cast<Index>(i));
   }
-}
-
-// The blocks of rows of the hybrid Gauss-Seidel on a level above kParallelMin rows: a constant,
-// not the thread count, so that the smoother (and with it V) is the same for every thread
-// count and for a build without OpenMP; each thread sweeps whole blocks. Eight keep the Jacobi
-// couplings between blocks a small share of a level's rows and feed up to eight cores.
-constexpr std::size_t kRowBlocks = 8;
-
-bool blocked(const Level& l) {
-  return l.n > kParallelMin;
 }
 
 }  // namespace
@@ -236,8 +258,9 @@ void gauss_seidel(Level& l, std::span<const float> b, std::span<float> x, bool f
   // Hybrid Gauss-Seidel (as hypre's default relaxation): Gauss-Seidel inside each block of
   // rows, Jacobi across the block borders. The forward and the backward sweep stay each other's
   // adjoint, so the K-cycle remains a symmetric preconditioner.
+  // Only rows coupled across a block border are read from another block.
   l.frozen.resize(n);
-  std::copy(x.begin(), x.end(), l.frozen.begin());
+  for (const Index i : l.frozen_rows) l.frozen[i] = x[i];
 #pragma omp parallel for schedule(static)
   for (std::size_t t = 0; t < kRowBlocks; ++t) {
     gauss_seidel_rows<true>(l, b, x, l.frozen, n * t / kRowBlocks, n * (t + 1) / kRowBlocks,

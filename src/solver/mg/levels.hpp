@@ -48,6 +48,8 @@ struct Level {
   LargeVector<float> rhs, sol, r, c1, v1, c2, v2, rt;
   LargeVector<float> frozen;               ///< x before a threaded Gauss-Seidel sweep
   std::vector<std::vector<Index>> border;  ///< per thread: rows coupled across its row block
+  LargeVector<std::uint8_t> crosses;       ///< blocked levels: row coupled to another row block
+  LargeVector<Index> frozen_rows;          ///< blocked levels: rows another row block reads
 
   /// Drops the couplings negligible to both their rows, sets diag and inv_diag from the rest
   /// and extra, and sizes the vectors.

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ghpf/solver/stencil.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "solver/ordered_sum.hpp"
 #include "solver/parallel_threshold.hpp"
@@ -27,53 +30,78 @@ double StencilSystem::diagonal(std::size_t c) const {
 
 namespace {
 
-// One row of A x: the 5-point (7-point) flux balance of eq. (10) in finite-volume form. Faces
-// on the last column/row/layer are 0 by contract, so only the lower neighbours need a guard.
-inline double row_product(const StencilSystem& a, std::span<const double> x, std::size_t c, int i,
-                          int j, int k, bool up) {
-  const std::size_t n = static_cast<std::size_t>(a.nx);
-  const double xc = x[c];
-  double y = a.diag_extra[c] * xc;
-  y += a.east[c] * (xc - (i + 1 < a.nx ? x[c + 1] : xc));
-  y += a.north[c] * (xc - (j + 1 < a.ny ? x[c + n] : xc));
-  if (i > 0) y += a.east[c - 1] * (xc - x[c - 1]);
-  if (j > 0) y += a.north[c - n] * (xc - x[c - n]);
-  if (up) {
-    const std::size_t s = a.layer();
-    y += a.up[c] * (xc - (k + 1 < a.nz ? x[c + s] : xc));
-    if (k > 0) y += a.up[c - s] * (xc - x[c - s]);
+// The products (A x)_c of the cells [i0, i1) of grid row `row` (j = row % ny, k = row / ny),
+// passed to out(c, y) in order: the 5-point (7-point) flux balance of eq. (10) in
+// finite-volume form, 0 off the unknowns. A missing neighbour (the map's edge) is this cell's
+// own x, so its term is exactly 0 and the row's inner cells need no test; `zeros` (nx zero
+// faces) stands for the missing lower row or layer. The terms are added in the order east,
+// north, west, south (up, down).
+template <class Out>
+void row_products(const StencilSystem& a, std::span<const double> x, const double* zeros, int row,
+                  int i0, int i1, Out&& out) {
+  const int nx = a.nx;
+  const std::size_t sx = static_cast<std::size_t>(nx);
+  const int j = row % a.ny, k = row / a.ny;
+  const std::size_t base = static_cast<std::size_t>(row) * sx;
+  const double* xr = x.data() + base;
+  const double* ge = a.east.data() + base;
+  const double* gn = a.north.data() + base;
+  const double* ex = a.diag_extra.data() + base;
+  const std::uint8_t* un = a.unknown.data() + base;
+  const double* xn = j + 1 < a.ny ? xr + sx : xr;
+  const double* xs = j > 0 ? xr - sx : xr;
+  const double* gs = j > 0 ? gn - sx : zeros;
+  const bool up = a.has_up();
+  const std::size_t layer = a.layer();
+  const double* gu = up ? a.up.data() + base : zeros;
+  const double* xu = up && k + 1 < a.nz ? xr + layer : xr;
+  const double* xd = up && k > 0 ? xr - layer : xr;
+  const double* gd = up && k > 0 ? gu - layer : zeros;
+  auto cell = [&](int i, double xw, double gw, double xe) {
+    const double xc = xr[i];
+    double y = ex[i] * xc;
+    y += ge[i] * (xc - xe);
+    y += gn[i] * (xc - xn[i]);
+    y += gw * (xc - xw);
+    y += gs[i] * (xc - xs[i]);
+    if (up) {
+      y += gu[i] * (xc - xu[i]);
+      y += gd[i] * (xc - xd[i]);
+    }
+    return un[i] ? y : 0.0;
+  };
+  int i = i0;
+  if (i == 0 && i < i1) {
+    out(base, cell(0, xr[0], 0.0, nx > 1 ? xr[1] : xr[0]));
+    ++i;
   }
-  return y;
+  const int inner_end = std::min(i1, nx - 1);
+  for (; i < inner_end; ++i) {
+    out(base + static_cast<std::size_t>(i), cell(i, xr[i - 1], ge[i - 1], xr[i + 1]));
+  }
+  if (i < i1) {  // i == nx - 1 > 0
+    out(base + static_cast<std::size_t>(i), cell(i, xr[i - 1], ge[i - 1], xr[i]));
+  }
 }
 
-// Calls f(c, i, j, k) for every cell, rows (j, k) split across threads.
-template <class F>
-void for_each_cell(const StencilSystem& a, F&& f) {
+// Calls row_products over every row, rows split across threads.
+template <class Out>
+void for_each_row(const StencilSystem& a, std::span<const double> x, Out&& out) {
   const int rows = a.ny * a.nz;
+  const std::vector<double> zeros(static_cast<std::size_t>(a.nx), 0.0);
 #pragma omp parallel for schedule(static) if (a.size() > detail::kParallelMin)
-  for (int row = 0; row < rows; ++row) {
-    const int j = row % a.ny;
-    const int k = row / a.ny;
-    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(a.nx);
-    for (int i = 0; i < a.nx; ++i) f(base + static_cast<std::size_t>(i), i, j, k);
-  }
+  for (int row = 0; row < rows; ++row) row_products(a, x, zeros.data(), row, 0, a.nx, out);
 }
 
 }  // namespace
 
 void apply(const StencilSystem& a, std::span<const double> x, std::span<double> y) {
-  const bool up = a.has_up();
-  for_each_cell(a, [&](std::size_t c, int i, int j, int k) {
-    y[c] = a.unknown[c] ? row_product(a, x, c, i, j, k, up) : 0.0;
-  });
+  for_each_row(a, x, [&](std::size_t c, double v) { y[c] = v; });
 }
 
 void residual(const StencilSystem& a, std::span<const double> b, std::span<const double> x,
               std::span<double> r) {
-  const bool up = a.has_up();
-  for_each_cell(a, [&](std::size_t c, int i, int j, int k) {
-    r[c] = a.unknown[c] ? b[c] - row_product(a, x, c, i, j, k, up) : 0.0;
-  });
+  for_each_row(a, x, [&](std::size_t c, double v) { r[c] = a.unknown[c] ? b[c] - v : 0.0; });
 }
 
 double norm_unknowns(const StencilSystem& a, std::span<const double> v) {
@@ -89,25 +117,19 @@ namespace detail {
 
 double apply_dot(const StencilSystem& a, std::span<const double> x, std::span<double> y) {
   const std::size_t n = a.size();
-  const bool up = a.has_up();
-  const std::size_t nx = static_cast<std::size_t>(a.nx), ny = static_cast<std::size_t>(a.ny);
-  // The cells of [begin, end) in index order, their grid coordinates stepped along; the sum of
-  // x.y over them in the same order as dot(x, y) (ordered_sums), so the same bits.
+  const std::size_t nx = static_cast<std::size_t>(a.nx);
+  const std::vector<double> zeros(nx, 0.0);
+  // The cells of [begin, end) in index order, row piece by row piece; the sum of x.y over them
+  // in the same order as dot(x, y) (ordered_sums), so the same bits.
   auto range = [&](std::size_t begin, std::size_t end, double& acc) {
-    if (begin >= end) return;
-    std::size_t i = begin % nx, row = begin / nx;
-    int j = static_cast<int>(row % ny), k = static_cast<int>(row / ny);
-    for (std::size_t c = begin; c < end; ++c) {
-      const double v = a.unknown[c] ? row_product(a, x, c, static_cast<int>(i), j, k, up) : 0.0;
-      y[c] = v;
-      acc += x[c] * v;
-      if (++i == nx) {
-        i = 0;
-        if (++j == a.ny) {
-          j = 0;
-          ++k;
-        }
-      }
+    for (std::size_t c = begin; c < end;) {
+      const std::size_t row = c / nx, row_end = std::min(end, (row + 1) * nx);
+      row_products(a, x, zeros.data(), static_cast<int>(row), static_cast<int>(c - row * nx),
+                   static_cast<int>(row_end - row * nx), [&](std::size_t d, double v) {
+                     y[d] = v;
+                     acc += x[d] * v;
+                   });
+      c = row_end;
     }
   };
   if (!(n > kParallelMin)) {

@@ -172,7 +172,7 @@ void FineLevel::sweep(int colour) {
     // Cells off the unknowns have inv = 0 (and zero faces), so they stay 0 without a branch.
     int i = (colour + j + k) & 1;
     if (i == 0) {
-      x[0] = (b[0] + r.sum<false, true>(0)) * inv[0];
+      x[0] = (b[0] + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) * inv[0];
       i = 2;
     }
     for (; i < last; i += 2) x[i] = (b[i] + r.sum<true, true>(i)) * inv[i];
@@ -199,9 +199,8 @@ void FineLevel::presmooth(std::span<const double> r) {
 
 void FineLevel::postsmooth(std::span<double> z) {
   sweep(1);
-  // The last red half-sweep writes z directly: red cells from their (final) black neighbours,
-  // black cells copied. x is only read here, so every cell's sum is formed (a loop without
-  // strides) and the colour picks which value z takes.
+  // The last red half-sweep, then z = x row by row while the row is in cache (a strided loop
+  // and a plain conversion: fewer instructions than one loop that picks by colour).
   const int rows = ny_ * nz_;
   const int last = nx_ - 1;
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
@@ -209,19 +208,18 @@ void FineLevel::postsmooth(std::span<double> z) {
     const int j = row % ny_, k = row / ny_;
     const RowStencil r = row_stencil(x_, j, k);
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
-    const float* x = r.x;
+    float* x = x_.data() + base;
     const float* b = b_.data() + base;
     const float* inv = inv_diag_.data() + base;
-    double* out = z.data() + base;
-    const int red = (j + k) & 1;  // i of the first red cell
-    auto pick = [&](int i, float s) { out[i] = (i & 1) == red ? (b[i] + s) * inv[i] : x[i]; };
-    if (last == 0) {
-      pick(0, r.sum<false, false>(0));
-      continue;
+    int i = (j + k) & 1;
+    if (i == 0) {
+      x[0] = (b[0] + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) * inv[0];
+      i = 2;
     }
-    pick(0, r.sum<false, true>(0));
-    for (int i = 1; i < last; ++i) pick(i, r.sum<true, true>(i));
-    pick(last, r.sum<true, false>(last));
+    for (; i < last; i += 2) x[i] = (b[i] + r.sum<true, true>(i)) * inv[i];
+    if (i == last) x[i] = (b[i] + r.sum<true, false>(i)) * inv[i];
+    double* out = z.data() + base;
+    for (int c = 0; c < nx_; ++c) out[c] = x[c];
   }
 }
 

@@ -89,5 +89,36 @@ TEST(Determinism, BitIdenticalForEveryThreadCount) {
 #endif
 }
 
+// 384 x 384 (147456 cells): level 1 has more than 32768 nodes, so its Gauss-Seidel is the
+// hybrid one over fixed row blocks (the rows coupled across a block border take the Jacobi
+// path); V must still be the same bits for every thread count.
+TEST(Determinism, BitIdenticalForEveryThreadCountWithBlockedCoarseLevels) {
+#if !defined(_OPENMP)
+  GTEST_SKIP() << "built without OpenMP";
+#else
+  FitnessMap p = testing::obstacle_map(384, 384, 29, 0.25);
+  for (int j = 0; j < 6; ++j) {
+    for (int i = 0; i < 6; ++i) {
+      p(2 + i, 2 + j) = 1.0;
+      p(376 + i, 376 + j) = 1.0;
+    }
+  }
+  auto plan_at = [&](int threads) {
+    PlanOptions options;
+    options.potential.solver_params.threads = threads;
+    return plan(p, {4.5, 4.5}, {379.5, 379.5}, options);
+  };
+  const PlanResult one = plan_at(1);
+  ASSERT_TRUE(one.potential.report.converged);
+  for (const int threads : {2, 3}) {
+    const PlanResult other = plan_at(threads);
+    EXPECT_EQ(other.potential.report.threads, threads);
+    EXPECT_TRUE(same_bits(other.potential.v.storage(), one.potential.v.storage()))
+        << "V differs between 1 and " << threads << " threads";
+    EXPECT_TRUE(same_points(other.path.points, one.path.points)) << threads;
+  }
+#endif
+}
+
 }  // namespace
 }  // namespace ghpf

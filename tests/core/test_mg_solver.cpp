@@ -65,5 +65,26 @@ TEST(Multigrid, WeakObstacleVolumeConvergesInFewIterations) {
   for (const double v : pot.v.storage()) ASSERT_TRUE(v >= 0.0 && v <= 1.0) << v;
 }
 
+// A one-column and a one-row map: the finest level's row stencils without a west or east
+// neighbour, and with neither (nx = 1). Uniform P between start and goal at the two ends: V is
+// exactly linear.
+TEST(Multigrid, OneCellWideStripsAreLinear) {
+  for (const bool column : {true, false}) {
+    const int n = 50;
+    const FitnessMap p = column ? testing::uniform_map(1, n) : testing::uniform_map(n, 1);
+    const CellIndex start{0, 0};
+    const CellIndex goal = column ? CellIndex{0, n - 1} : CellIndex{n - 1, 0};
+    PotentialOptions o;
+    o.solver = "mg";
+    o.solver_params.rel_tol = 1e-12;
+    const Potential pot = solve_potential(p, start, goal, o);
+    ASSERT_TRUE(pot.report.converged) << column;
+    for (int k = 0; k < n; ++k) {
+      const double v = column ? pot.v(0, k) : pot.v(k, 0);
+      EXPECT_NEAR(v, 1.0 - static_cast<double>(k) / (n - 1), 1e-9) << column << " " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ghpf

@@ -53,6 +53,25 @@ struct GridGraph {
   }
 };
 
+// b + sum g_n (x_n - x_i) for the inner cells 1 .. last - 1 of a row, the terms in
+// RowStencil::flux's order (so the same bits). Only `out` is written, and no input aliases it:
+// restrict lets the loop vectorise, which it did not through the RowStencil's ten pointers.
+void inner_residuals(const float* __restrict x, const float* __restrict e,
+                     const float* __restrict xs, const float* __restrict gs,
+                     const float* __restrict xn, const float* __restrict gn,
+                     const float* __restrict xd, const float* __restrict gd,
+                     const float* __restrict xu, const float* __restrict gu,
+                     const float* __restrict b, float* __restrict out, int last) {
+  for (int i = 1; i < last; ++i) {
+    const float xi = x[i];
+    float s = 0.0f;
+    s += e[i - 1] * (x[i - 1] - xi);
+    s += e[i] * (x[i + 1] - xi);
+    out[i] = b[i] + (s + gs[i] * (xs[i] - xi) + gn[i] * (xn[i] - xi) + gd[i] * (xd[i] - xi) +
+                     gu[i] * (xu[i] - xi));
+  }
+}
+
 }  // namespace
 
 FineLevel::FineLevel(const StencilSystem& s) : nx_(s.nx), ny_(s.ny), nz_(s.nz), layer_(s.layer()) {
@@ -250,7 +269,8 @@ void FineLevel::restrict_residual(std::span<float> rc) {
           res[0] = bb[0] + st.flux<false, false>(0);
         } else {
           res[0] = bb[0] + st.flux<false, true>(0);
-          for (int i = 1; i < last; ++i) res[i] = bb[i] + st.flux<true, true>(i);
+          inner_residuals(st.x, st.e, st.xs, st.gs, st.xn, st.gn, st.xd, st.gd, st.xu, st.gu, bb,
+                          res.data(), last);
           res[last] = bb[last] + st.flux<true, false>(last);
         }
         for (int i = 0; i < nx_; ++i) {

@@ -9,6 +9,16 @@
 #include "solver/mg/galerkin.hpp"
 #include "solver/parallel_threshold.hpp"
 
+// A half-sweep writes the cells of one colour and reads only the other's, so its strided loop
+// has no dependence between iterations; the compiler cannot see that through x's pointer.
+#if defined(__clang__)
+#define GHPF_IVDEP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define GHPF_IVDEP _Pragma("GCC ivdep")
+#else
+#define GHPF_IVDEP
+#endif
+
 namespace ghpf::detail::mg {
 
 namespace {
@@ -194,6 +204,7 @@ void FineLevel::sweep(int colour) {
       x[0] = (b[0] + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) * inv[0];
       i = 2;
     }
+    GHPF_IVDEP
     for (; i < last; i += 2) x[i] = (b[i] + r.sum<true, true>(i)) * inv[i];
     if (i == last) x[i] = (b[i] + r.sum<true, false>(i)) * inv[i];
   }
@@ -235,6 +246,7 @@ void FineLevel::postsmooth(std::span<double> z) {
       x[0] = (b[0] + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) * inv[0];
       i = 2;
     }
+    GHPF_IVDEP
     for (; i < last; i += 2) x[i] = (b[i] + r.sum<true, true>(i)) * inv[i];
     if (i == last) x[i] = (b[i] + r.sum<true, false>(i)) * inv[i];
     double* out = z.data() + base;

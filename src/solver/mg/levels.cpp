@@ -170,8 +170,17 @@ std::array<double, 3> multiply_dot(const Level& l, std::span<const float> x, std
   const bool with_w = !w.empty();
   return ordered_sums<3>(n, n > kParallelMin, [&](std::size_t i, std::array<double, 3>& acc) {
     const float xi = x[i];
-    float s = l.extra[i] * xi;
-    for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) s -= l.val[k] * (xi - x[l.col[k]]);
+    // Two partial sums, as in the Gauss-Seidel sweep: the row's products do not wait on one
+    // another.
+    float s = l.extra[i] * xi, t = 0.0f;
+    std::uint32_t k = l.row[i];
+    const std::uint32_t hi = l.row[i + 1];
+    for (; k + 1 < hi; k += 2) {
+      s -= l.val[k] * (xi - x[l.col[k]]);
+      t -= l.val[k + 1] * (xi - x[l.col[k + 1]]);
+    }
+    if (k < hi) s -= l.val[k] * (xi - x[l.col[k]]);
+    s += t;
     y[i] = s;
     acc[0] += static_cast<double>(xi) * s;
     acc[1] += static_cast<double>(xi) * u[i];

@@ -216,13 +216,17 @@ void FineLevel::presmooth(std::span<const double> r) {
   for (int row = 0; row < rows; ++row) {
     const int j = row % ny_, k = row / ny_;
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
+    const double* rr = r.data() + base;
+    float* b = b_.data() + base;
+    float* x = x_.data() + base;
+    const float* inv = inv_diag_.data() + base;
     for (int i = 0; i < nx_; ++i) {
-      const std::size_t c = base + static_cast<std::size_t>(i);
-      const float bc = static_cast<float>(r[c]);
-      b_[c] = bc;
-      // Red cells from x = 0 see only zero neighbours: x = b / d exactly.
-      x_[c] = ((i + j + k) & 1) == 0 ? bc * inv_diag_[c] : 0.0f;
+      b[i] = static_cast<float>(rr[i]);
+      x[i] = 0.0f;
     }
+    // Red cells from x = 0 see only zero neighbours: x = b / d exactly.
+    GHPF_IVDEP
+    for (int i = (j + k) & 1; i < nx_; i += 2) x[i] = b[i] * inv[i];
   }
   sweep(1);
 }

@@ -71,14 +71,14 @@ void inner_residuals(const float* __restrict x, const float* __restrict e,
                      const float* __restrict xn, const float* __restrict gn,
                      const float* __restrict xd, const float* __restrict gd,
                      const float* __restrict xu, const float* __restrict gu,
-                     const float* __restrict b, float* __restrict out, int last) {
+                     const double* __restrict b, float* __restrict out, int last) {
   for (int i = 1; i < last; ++i) {
     const float xi = x[i];
     float s = 0.0f;
     s += e[i - 1] * (x[i - 1] - xi);
     s += e[i] * (x[i + 1] - xi);
-    out[i] = b[i] + (s + gs[i] * (xs[i] - xi) + gn[i] * (xn[i] - xi) + gd[i] * (xd[i] - xi) +
-                     gu[i] * (xu[i] - xi));
+    out[i] = static_cast<float>(b[i]) + (s + gs[i] * (xs[i] - xi) + gn[i] * (xn[i] - xi) +
+                                         gd[i] * (xd[i] - xi) + gu[i] * (xu[i] - xi));
   }
 }
 
@@ -136,7 +136,6 @@ FineLevel::FineLevel(const StencilSystem& s) : nx_(s.nx), ny_(s.ny), nz_(s.nz), 
     }
   }
   r_.assign(eliminated_.empty() ? 0 : n, 0.0f);
-  b_.resize(n);
   x_.resize(n);
   zeros_.assign(static_cast<std::size_t>(nx_), 0.0f);
 }
@@ -196,37 +195,36 @@ void FineLevel::sweep(int colour) {
     const RowStencil r = row_stencil(x_, j, k);
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
     float* x = x_.data() + base;
-    const float* b = b_.data() + base;
+    const double* b = b_ + base;
     const float* inv = inv_diag_.data() + base;
     // Cells off the unknowns have inv = 0 (and zero faces), so they stay 0 without a branch.
     int i = (colour + j + k) & 1;
     if (i == 0) {
-      x[0] = (b[0] + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) * inv[0];
+      x[0] =
+          (static_cast<float>(b[0]) + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) *
+          inv[0];
       i = 2;
     }
     GHPF_IVDEP
-    for (; i < last; i += 2) x[i] = (b[i] + r.sum<true, true>(i)) * inv[i];
-    if (i == last) x[i] = (b[i] + r.sum<true, false>(i)) * inv[i];
+    for (; i < last; i += 2) x[i] = (static_cast<float>(b[i]) + r.sum<true, true>(i)) * inv[i];
+    if (i == last) x[i] = (static_cast<float>(b[i]) + r.sum<true, false>(i)) * inv[i];
   }
 }
 
 void FineLevel::presmooth(std::span<const double> r) {
+  b_ = r.data();
   const int rows = ny_ * nz_;
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {
     const int j = row % ny_, k = row / ny_;
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
     const double* rr = r.data() + base;
-    float* b = b_.data() + base;
     float* x = x_.data() + base;
     const float* inv = inv_diag_.data() + base;
-    for (int i = 0; i < nx_; ++i) {
-      b[i] = static_cast<float>(rr[i]);
-      x[i] = 0.0f;
-    }
+    for (int i = 0; i < nx_; ++i) x[i] = 0.0f;
     // Red cells from x = 0 see only zero neighbours: x = b / d exactly.
     GHPF_IVDEP
-    for (int i = (j + k) & 1; i < nx_; i += 2) x[i] = b[i] * inv[i];
+    for (int i = (j + k) & 1; i < nx_; i += 2) x[i] = static_cast<float>(rr[i]) * inv[i];
   }
   sweep(1);
 }
@@ -243,23 +241,26 @@ void FineLevel::postsmooth(std::span<double> z) {
     const RowStencil r = row_stencil(x_, j, k);
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
     float* x = x_.data() + base;
-    const float* b = b_.data() + base;
+    const double* b = b_ + base;
     const float* inv = inv_diag_.data() + base;
     int i = (j + k) & 1;
     if (i == 0) {
-      x[0] = (b[0] + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) * inv[0];
+      x[0] =
+          (static_cast<float>(b[0]) + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) *
+          inv[0];
       i = 2;
     }
     GHPF_IVDEP
-    for (; i < last; i += 2) x[i] = (b[i] + r.sum<true, true>(i)) * inv[i];
-    if (i == last) x[i] = (b[i] + r.sum<true, false>(i)) * inv[i];
+    for (; i < last; i += 2) x[i] = (static_cast<float>(b[i]) + r.sum<true, true>(i)) * inv[i];
+    if (i == last) x[i] = (static_cast<float>(b[i]) + r.sum<true, false>(i)) * inv[i];
     double* out = z.data() + base;
     for (int c = 0; c < nx_; ++c) out[c] = x[c];
   }
 }
 
 void FineLevel::restrict_residual(std::span<float> rc) {
-  const std::span<const float> b = b_, x = x_;
+  const double* b = b_;
+  const std::span<const float> x = x_;
   std::fill(rc.begin(), rc.end(), 0.0f);
   // Most aggregates lie inside 2 x 2 (x 2) blocks, so a thread that owns whole rows of blocks
   // owns them; those that span two rows (crosses_) are added after the rows, one cell at a time.
@@ -279,15 +280,15 @@ void FineLevel::restrict_residual(std::span<float> rc) {
         // multiply); the Dirichlet part is added below. First the row's residuals (a loop
         // without branches), then their sums into the aggregates.
         const RowStencil st = row_stencil(x, j, k);
-        const float* bb = b.data() + base;
+        const double* bb = b + base;
         const int last = nx_ - 1;
         if (last == 0) {
-          res[0] = bb[0] + st.flux<false, false>(0);
+          res[0] = static_cast<float>(bb[0]) + st.flux<false, false>(0);
         } else {
-          res[0] = bb[0] + st.flux<false, true>(0);
+          res[0] = static_cast<float>(bb[0]) + st.flux<false, true>(0);
           inner_residuals(st.x, st.e, st.xs, st.gs, st.xn, st.gn, st.xd, st.gd, st.xu, st.gu, bb,
                           res.data(), last);
-          res[last] = bb[last] + st.flux<true, false>(last);
+          res[last] = static_cast<float>(bb[last]) + st.flux<true, false>(last);
         }
         for (int i = 0; i < nx_; ++i) {
           const std::size_t c = base + static_cast<std::size_t>(i);
@@ -310,7 +311,7 @@ void FineLevel::restrict_residual(std::span<float> rc) {
               k = static_cast<int>(c / layer_);
     const float xc = x[c];
     auto difference = [&](std::size_t d) { return x[d] - xc; };
-    rc[aggregate_[c]] += b[c] + neighbour_sum(c, i, j, k, difference);
+    rc[aggregate_[c]] += static_cast<float>(b[c]) + neighbour_sum(c, i, j, k, difference);
   }
   for (const auto& [c, e] : extra_) {
     const Index a = aggregate_[c];

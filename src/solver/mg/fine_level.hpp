@@ -26,11 +26,13 @@ class FineLevel {
   Level coarse_level(const StencilSystem& s) const;
 
   // One application of the finest level's part of the cycle for z = B r, in single precision
-  // on the level's own b and x (mixed precision: the outer CG in double sees only r and z):
+  // on the level's own x, b = float(r) read from r as it goes (mixed precision: the outer CG in
+  // double sees only r and z; r must stay unchanged until postsmooth):
   // presmooth(r), restrict_residual(rc), the coarse correction e, prolong_add(e),
   // postsmooth(z).
 
   /// b = float(r); x = forward red-black Gauss-Seidel from x = 0 for A x = b (red, then black).
+  /// Keeps a pointer to r for the calls up to postsmooth.
   void presmooth(std::span<const double> r);
   /// rc = P^T (b - A x) (rc has aggregate_count() entries).
   void restrict_residual(std::span<float> rc);
@@ -76,7 +78,8 @@ class FineLevel {
   std::size_t layer_ = 0;
   LargeVector<float> east_, north_, up_, inv_diag_;  // inv_diag_ = 0 off the unknowns
   LargeVector<Index> aggregate_;                     // kNoAggregate: eliminated or not an unknown
-  LargeVector<float> b_, x_;                         // the cycle's right-hand side and iterate
+  LargeVector<float> x_;                             // the cycle's iterate
+  const double* b_ = nullptr;                        // its right-hand side: the r of presmooth
   std::vector<float> zeros_;                         // nx zero faces (missing neighbour rows)
   std::vector<Index> eliminated_;                    // cells without an aggregate, unknowns
   std::vector<float> r_;                             // residual at the eliminated cells

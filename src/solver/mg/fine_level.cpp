@@ -9,6 +9,16 @@
 #include "solver/mg/galerkin.hpp"
 #include "solver/parallel_threshold.hpp"
 
+// A half-sweep writes the cells of one colour and reads only the other's, so its strided loop
+// has no dependence between iterations; the compiler cannot see that through x's pointer.
+#if defined(__clang__)
+#define GHPF_IVDEP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define GHPF_IVDEP _Pragma("GCC ivdep")
+#else
+#define GHPF_IVDEP
+#endif
+
 namespace ghpf::detail::mg {
 
 namespace {
@@ -52,6 +62,25 @@ struct GridGraph {
             static_cast<std::int32_t>(c32 / layer)};
   }
 };
+
+// b + sum g_n (x_n - x_i) for the inner cells 1 .. last - 1 of a row, the terms in
+// RowStencil::flux's order (so the same bits). Only `out` is written, and no input aliases it:
+// restrict lets the loop vectorise, which it did not through the RowStencil's ten pointers.
+void inner_residuals(const float* __restrict x, const float* __restrict e,
+                     const float* __restrict xs, const float* __restrict gs,
+                     const float* __restrict xn, const float* __restrict gn,
+                     const float* __restrict xd, const float* __restrict gd,
+                     const float* __restrict xu, const float* __restrict gu,
+                     const double* __restrict b, float* __restrict out, int last) {
+  for (int i = 1; i < last; ++i) {
+    const float xi = x[i];
+    float s = 0.0f;
+    s += e[i - 1] * (x[i - 1] - xi);
+    s += e[i] * (x[i + 1] - xi);
+    out[i] = static_cast<float>(b[i]) + (s + gs[i] * (xs[i] - xi) + gn[i] * (xn[i] - xi) +
+                                         gd[i] * (xd[i] - xi) + gu[i] * (xu[i] - xi));
+  }
+}
 
 }  // namespace
 
@@ -107,6 +136,8 @@ FineLevel::FineLevel(const StencilSystem& s) : nx_(s.nx), ny_(s.ny), nz_(s.nz), 
     }
   }
   r_.assign(eliminated_.empty() ? 0 : n, 0.0f);
+  x_.resize(n);
+  zeros_.assign(static_cast<std::size_t>(nx_), 0.0f);
 }
 
 Level FineLevel::coarse_level(const StencilSystem& s) const {
@@ -114,9 +145,9 @@ Level FineLevel::coarse_level(const StencilSystem& s) const {
 }
 
 template <class V>
-double FineLevel::neighbour_sum(std::size_t c, int i, int j, int k, const V& x) const {
+float FineLevel::neighbour_sum(std::size_t c, int i, int j, int k, const V& x) const {
   const std::size_t sx = static_cast<std::size_t>(nx_);
-  double s = 0.0;
+  float s = 0.0f;
   if (i > 0) s += east_[c - 1] * x(c - 1);
   if (i + 1 < nx_) s += east_[c] * x(c + 1);
   if (j > 0) s += north_[c - sx] * x(c - sx);
@@ -128,43 +159,108 @@ double FineLevel::neighbour_sum(std::size_t c, int i, int j, int k, const V& x) 
   return s;
 }
 
-void FineLevel::sweep(int colour, std::span<const double> b, std::span<double> x) const {
+FineLevel::RowStencil FineLevel::row_stencil(std::span<const float> x, int j, int k) const {
+  const std::size_t sx = static_cast<std::size_t>(nx_);
+  const std::size_t base =
+      (static_cast<std::size_t>(k) * static_cast<std::size_t>(ny_) + static_cast<std::size_t>(j)) *
+      sx;
+  RowStencil r;
+  r.x = x.data() + base;
+  r.e = east_.data() + base;
+  // A missing neighbour row is read through zero faces from this row's own x: the same sum as
+  // the guarded one (adding 0 g x changes no bits of a finite sum), without the branches.
+  const float* zero = zeros_.data();
+  r.xs = j > 0 ? r.x - sx : r.x;
+  r.gs = j > 0 ? north_.data() + base - sx : zero;
+  r.xn = j + 1 < ny_ ? r.x + sx : r.x;
+  r.gn = j + 1 < ny_ ? north_.data() + base : zero;
+  if (!up_.empty()) {
+    r.xd = k > 0 ? r.x - layer_ : r.x;
+    r.gd = k > 0 ? up_.data() + base - layer_ : zero;
+    r.xu = k + 1 < nz_ ? r.x + layer_ : r.x;
+    r.gu = k + 1 < nz_ ? up_.data() + base : zero;
+  } else {
+    r.xd = r.xu = r.x;
+    r.gd = r.gu = zero;
+  }
+  return r;
+}
+
+void FineLevel::sweep(int colour) {
   const int rows = ny_ * nz_;
-  auto value = [&](std::size_t d) { return x[d]; };
+  const int last = nx_ - 1;
+#pragma omp parallel for schedule(static) if (cells() > kParallelMin)
+  for (int row = 0; row < rows; ++row) {
+    const int j = row % ny_, k = row / ny_;
+    const RowStencil r = row_stencil(x_, j, k);
+    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
+    float* x = x_.data() + base;
+    const double* b = b_ + base;
+    const float* inv = inv_diag_.data() + base;
+    // Cells off the unknowns have inv = 0 (and zero faces), so they stay 0 without a branch.
+    int i = (colour + j + k) & 1;
+    if (i == 0) {
+      x[0] =
+          (static_cast<float>(b[0]) + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) *
+          inv[0];
+      i = 2;
+    }
+    GHPF_IVDEP
+    for (; i < last; i += 2) x[i] = (static_cast<float>(b[i]) + r.sum<true, true>(i)) * inv[i];
+    if (i == last) x[i] = (static_cast<float>(b[i]) + r.sum<true, false>(i)) * inv[i];
+  }
+}
+
+void FineLevel::presmooth(std::span<const double> r) {
+  b_ = r.data();
+  const int rows = ny_ * nz_;
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {
     const int j = row % ny_, k = row / ny_;
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
-    for (int i = (colour + j + k) & 1; i < nx_; i += 2) {
-      const std::size_t c = base + static_cast<std::size_t>(i);
-      if (inv_diag_[c] == 0.0f) continue;
-      x[c] = (b[c] + neighbour_sum(c, i, j, k, value)) * inv_diag_[c];
-    }
+    const double* rr = r.data() + base;
+    float* x = x_.data() + base;
+    const float* inv = inv_diag_.data() + base;
+    for (int i = 0; i < nx_; ++i) x[i] = 0.0f;
+    // Red cells from x = 0 see only zero neighbours: x = b / d exactly.
+    GHPF_IVDEP
+    for (int i = (j + k) & 1; i < nx_; i += 2) x[i] = static_cast<float>(rr[i]) * inv[i];
   }
+  sweep(1);
 }
 
-void FineLevel::presmooth(std::span<const double> b, std::span<double> x) const {
+void FineLevel::postsmooth(std::span<double> z) {
+  sweep(1);
+  // The last red half-sweep, then z = x row by row while the row is in cache (a strided loop
+  // and a plain conversion: fewer instructions than one loop that picks by colour).
   const int rows = ny_ * nz_;
+  const int last = nx_ - 1;
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {
     const int j = row % ny_, k = row / ny_;
+    const RowStencil r = row_stencil(x_, j, k);
     const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(nx_);
-    for (int i = 0; i < nx_; ++i) {
-      const std::size_t c = base + static_cast<std::size_t>(i);
-      // Red cells from x = 0 see only zero neighbours: x = b / d exactly.
-      x[c] = ((i + j + k) & 1) == 0 ? b[c] * inv_diag_[c] : 0.0;
+    float* x = x_.data() + base;
+    const double* b = b_ + base;
+    const float* inv = inv_diag_.data() + base;
+    int i = (j + k) & 1;
+    if (i == 0) {
+      x[0] =
+          (static_cast<float>(b[0]) + (last > 0 ? r.sum<false, true>(0) : r.sum<false, false>(0))) *
+          inv[0];
+      i = 2;
     }
+    GHPF_IVDEP
+    for (; i < last; i += 2) x[i] = (static_cast<float>(b[i]) + r.sum<true, true>(i)) * inv[i];
+    if (i == last) x[i] = (static_cast<float>(b[i]) + r.sum<true, false>(i)) * inv[i];
+    double* out = z.data() + base;
+    for (int c = 0; c < nx_; ++c) out[c] = x[c];
   }
-  sweep(1, b, x);
 }
 
-void FineLevel::postsmooth(std::span<const double> b, std::span<double> x) const {
-  sweep(1, b, x);
-  sweep(0, b, x);
-}
-
-void FineLevel::restrict_residual(std::span<const double> b, std::span<const double> x,
-                                  std::span<float> rc) {
+void FineLevel::restrict_residual(std::span<float> rc) {
+  const double* b = b_;
+  const std::span<const float> x = x_;
   std::fill(rc.begin(), rc.end(), 0.0f);
   // Most aggregates lie inside 2 x 2 (x 2) blocks, so a thread that owns whole rows of blocks
   // owns them; those that span two rows (crosses_) are added after the rows, one cell at a time.
@@ -174,24 +270,35 @@ void FineLevel::restrict_residual(std::span<const double> b, std::span<const dou
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int br = 0; br < block_rows; ++br) {
     const int j0 = 2 * (br % by), k0 = 2 * (br / by);
+    std::vector<float> res(static_cast<std::size_t>(nx_));
     for (int k = k0; k < std::min(k0 + 2, nz_); ++k) {
       for (int j = j0; j < std::min(j0 + 2, ny_); ++j) {
         const std::size_t base = (static_cast<std::size_t>(k) * static_cast<std::size_t>(ny_) +
                                   static_cast<std::size_t>(j)) *
                                  static_cast<std::size_t>(nx_);
+        // Flux form, b - sum g (x_c - x_n), exact for a constant x (see mg_levels.cpp
+        // multiply); the Dirichlet part is added below. First the row's residuals (a loop
+        // without branches), then their sums into the aggregates.
+        const RowStencil st = row_stencil(x, j, k);
+        const double* bb = b + base;
+        const int last = nx_ - 1;
+        if (last == 0) {
+          res[0] = static_cast<float>(bb[0]) + st.flux<false, false>(0);
+        } else {
+          res[0] = static_cast<float>(bb[0]) + st.flux<false, true>(0);
+          inner_residuals(st.x, st.e, st.xs, st.gs, st.xn, st.gn, st.xd, st.gd, st.xu, st.gu, bb,
+                          res.data(), last);
+          res[last] = static_cast<float>(bb[last]) + st.flux<true, false>(last);
+        }
         for (int i = 0; i < nx_; ++i) {
           const std::size_t c = base + static_cast<std::size_t>(i);
           if (inv_diag_[c] == 0.0f) continue;
-          // Flux form, b - sum g (x_c - x_n), exact for a constant x (see mg_levels.cpp
-          // multiply); the Dirichlet part is added below.
-          const double xc = x[c];
-          auto difference = [&](std::size_t d) { return x[d] - xc; };
-          const double r = b[c] + neighbour_sum(c, i, j, k, difference);
+          const float r = res[i];
           const Index a = aggregate_[c];
           if (a != kNoAggregate) {
-            if (!crosses_[a]) rc[a] += static_cast<float>(r);
+            if (!crosses_[a]) rc[a] += r;
           } else if (keep) {
-            r_[c] = static_cast<float>(r);
+            r_[c] = r;
           }
         }
       }
@@ -202,13 +309,13 @@ void FineLevel::restrict_residual(std::span<const double> b, std::span<const dou
     const std::size_t c = cell;
     const int i = static_cast<int>(c % sx), j = static_cast<int>(c / sx % ny_),
               k = static_cast<int>(c / layer_);
-    const double xc = x[c];
+    const float xc = x[c];
     auto difference = [&](std::size_t d) { return x[d] - xc; };
-    rc[aggregate_[c]] += static_cast<float>(b[c] + neighbour_sum(c, i, j, k, difference));
+    rc[aggregate_[c]] += static_cast<float>(b[c]) + neighbour_sum(c, i, j, k, difference);
   }
   for (const auto& [c, e] : extra_) {
     const Index a = aggregate_[c];
-    const float r = -e * static_cast<float>(x[c]);
+    const float r = -e * x[c];
     if (a != kNoAggregate) {
       rc[a] += r;
     } else {
@@ -236,11 +343,12 @@ void FineLevel::restrict_residual(std::span<const double> b, std::span<const dou
   }
 }
 
-void FineLevel::prolong_add(std::span<const float> e, std::span<double> x) const {
+void FineLevel::prolong_add(std::span<const float> e) {
   const int rows = ny_ * nz_;
+  const std::span<float> x = x_;
   auto correction = [&](std::size_t d) {
     const Index a = aggregate_[d];
-    return a == kNoAggregate ? 0.0 : static_cast<double>(e[a]);
+    return a == kNoAggregate ? 0.0f : e[a];
   };
 #pragma omp parallel for schedule(static) if (cells() > kParallelMin)
   for (int row = 0; row < rows; ++row) {

@@ -62,6 +62,16 @@ void drop_negligible(Level& l) {
   l.val.resize(out);
 }
 
+// The blocks of rows of the hybrid Gauss-Seidel on a level above kParallelMin rows: a constant,
+// not the thread count, so that the smoother (and with it V) is the same for every thread
+// count and for a build without OpenMP; each thread sweeps whole blocks. Eight keep the Jacobi
+// couplings between blocks a small share of a level's rows and feed up to eight cores.
+constexpr std::size_t kRowBlocks = 8;
+
+bool blocked(const Level& l) {
+  return l.n > kParallelMin;
+}
+
 double row_diagonal(const Level& l, std::size_t i) {
   double d = l.extra[i];
   for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) d -= l.val[k];
@@ -94,6 +104,29 @@ void Level::prepare() {
     inv_diag[i] = static_cast<float>(1.0 / d);
   }
   for (auto* v : {&rhs, &sol, &r, &c1, &v1, &c2, &v2, &rt}) v->assign(n, 0.0f);
+  // The rows of a blocked level coupled to another row block take the Jacobi path of the
+  // sweeps; the others run without a test per coupling. `frozen` lists the rows whose x
+  // another block reads (the columns of those couplings), the only ones the sweep copies.
+  crosses.clear();
+  frozen_rows.clear();
+  if (blocked(*this)) {
+    crosses.assign(n, 0);
+    std::vector<std::uint8_t> read(n, 0);
+    for (std::size_t t = 0; t < kRowBlocks; ++t) {
+      const std::size_t begin = n * t / kRowBlocks, end = n * (t + 1) / kRowBlocks;
+      for (std::size_t i = begin; i < end; ++i) {
+        for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+          if (col[k] < begin || col[k] >= end) {
+            crosses[i] = 1;
+            read[col[k]] = 1;
+          }
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (read[i]) frozen_rows.push_back(static_cast<Index>(i));
+    }
+  }
 }
 
 std::size_t aggregate(Level& l, bool similar_scale) {
@@ -137,8 +170,17 @@ std::array<double, 3> multiply_dot(const Level& l, std::span<const float> x, std
   const bool with_w = !w.empty();
   return ordered_sums<3>(n, n > kParallelMin, [&](std::size_t i, std::array<double, 3>& acc) {
     const float xi = x[i];
-    float s = l.extra[i] * xi;
-    for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) s -= l.val[k] * (xi - x[l.col[k]]);
+    // Two partial sums, as in the Gauss-Seidel sweep: the row's products do not wait on one
+    // another.
+    float s = l.extra[i] * xi, t = 0.0f;
+    std::uint32_t k = l.row[i];
+    const std::uint32_t hi = l.row[i + 1];
+    for (; k + 1 < hi; k += 2) {
+      s -= l.val[k] * (xi - x[l.col[k]]);
+      t -= l.val[k + 1] * (xi - x[l.col[k + 1]]);
+    }
+    if (k < hi) s -= l.val[k] * (xi - x[l.col[k]]);
+    s += t;
     y[i] = s;
     acc[0] += static_cast<double>(xi) * s;
     acc[1] += static_cast<double>(xi) * u[i];
@@ -158,7 +200,7 @@ void gauss_seidel_rows(const Level& l, std::span<const float> b, std::span<float
   for (std::size_t step = begin; step < end; ++step) {
     const std::size_t i = forward ? step : begin + end - 1 - step;
     float s = b[i];
-    if constexpr (kBlocked) {
+    if (kBlocked && l.crosses[i]) {
       for (std::uint32_t k = l.row[i]; k < l.row[i + 1]; ++k) {
         const Index j = l.col[k];
         s -= l.val[k] * (j >= begin && j < end ? x[j] : outside[j]);
@@ -190,39 +232,28 @@ void forward_from_zero_rows(const Level& l, std::span<const float> b, std::span<
                             std::span<float> r, std::size_t begin, std::size_t end,
                             std::vector<Index>& border) {
   for (std::size_t i = begin; i < end; ++i) {
-    const std::uint32_t lo = l.row[i], mid = l.lower_end[i], hi = l.row[i + 1];
+    const std::uint32_t lo = l.row[i], mid = l.lower_end[i];
     float s = b[i];
-    bool crosses = false;
-    if constexpr (kBlocked) {
+    const bool crosses = kBlocked && l.crosses[i];
+    if (crosses) {
       for (std::uint32_t k = lo; k < mid; ++k) {
-        if (l.col[k] >= begin) {
-          s -= l.val[k] * x[l.col[k]];
-        } else {
-          crosses = true;
-        }
+        if (l.col[k] >= begin) s -= l.val[k] * x[l.col[k]];
       }
-      for (std::uint32_t k = mid; k < hi; ++k) crosses |= l.col[k] >= end;
     } else {
       for (std::uint32_t k = lo; k < mid; ++k) s -= l.val[k] * x[l.col[k]];
     }
     const float xi = s * l.inv_diag[i];
     x[i] = xi;
     r[i] = 0.0f;
-    for (std::uint32_t k = lo; k < mid; ++k) {
-      if (!kBlocked || l.col[k] >= begin) r[l.col[k]] -= l.val[k] * xi;
+    if (crosses) {
+      for (std::uint32_t k = lo; k < mid; ++k) {
+        if (l.col[k] >= begin) r[l.col[k]] -= l.val[k] * xi;
+      }
+      border.push_back(static_cast<Index>(i));
+    } else {
+      for (std::uint32_t k = lo; k < mid; ++k) r[l.col[k]] -= l.val[k] * xi;
     }
-    if (kBlocked && crosses) border.push_back(static_cast<Index>(i));
   }
-}
-
-// The blocks of rows of the hybrid Gauss-Seidel on a level above kParallelMin rows: a constant,
-// not the thread count, so that the smoother (and with it V) is the same for every thread
-// count and for a build without OpenMP; each thread sweeps whole blocks. Eight keep the Jacobi
-// couplings between blocks a small share of a level's rows and feed up to eight cores.
-constexpr std::size_t kRowBlocks = 8;
-
-bool blocked(const Level& l) {
-  return l.n > kParallelMin;
 }
 
 }  // namespace
@@ -236,8 +267,9 @@ void gauss_seidel(Level& l, std::span<const float> b, std::span<float> x, bool f
   // Hybrid Gauss-Seidel (as hypre's default relaxation): Gauss-Seidel inside each block of
   // rows, Jacobi across the block borders. The forward and the backward sweep stay each other's
   // adjoint, so the K-cycle remains a symmetric preconditioner.
+  // Only rows coupled across a block border are read from another block.
   l.frozen.resize(n);
-  std::copy(x.begin(), x.end(), l.frozen.begin());
+  for (const Index i : l.frozen_rows) l.frozen[i] = x[i];
 #pragma omp parallel for schedule(static)
   for (std::size_t t = 0; t < kRowBlocks; ++t) {
     gauss_seidel_rows<true>(l, b, x, l.frozen, n * t / kRowBlocks, n * (t + 1) / kRowBlocks,
@@ -319,38 +351,54 @@ void prolong_add(const Level& f, std::span<const float> e, std::span<float> x) {
 
 void DenseCholesky::factor(const Level& a) {
   m_ = a.n;
-  l_.assign(m_ * m_, 0.0);
+  std::vector<double> full(m_ * m_, 0.0);
   for (std::size_t i = 0; i < m_; ++i) {
-    l_[i * m_ + i] = a.diag[i];
-    for (std::uint32_t k = a.row[i]; k < a.row[i + 1]; ++k) l_[i * m_ + a.col[k]] += a.val[k];
+    full[i * m_ + i] = a.diag[i];
+    for (std::uint32_t k = a.row[i]; k < a.row[i + 1]; ++k) full[i * m_ + a.col[k]] += a.val[k];
   }
   for (std::size_t k = 0; k < m_; ++k) {
-    double d = l_[k * m_ + k];
-    for (std::size_t p = 0; p < k; ++p) d -= l_[k * m_ + p] * l_[k * m_ + p];
+    double d = full[k * m_ + k];
+    for (std::size_t p = 0; p < k; ++p) d -= full[k * m_ + p] * full[k * m_ + p];
     if (!(d > 0.0)) {
       throw Error(ErrorCode::kInternal, "mg: coarsest operator is not positive definite");
     }
     d = std::sqrt(d);
-    l_[k * m_ + k] = d;
+    full[k * m_ + k] = d;
     for (std::size_t r = k + 1; r < m_; ++r) {
-      double s = l_[r * m_ + k];
-      for (std::size_t p = 0; p < k; ++p) s -= l_[r * m_ + p] * l_[k * m_ + p];
-      l_[r * m_ + k] = s / d;
+      double s = full[r * m_ + k];
+      for (std::size_t p = 0; p < k; ++p) s -= full[r * m_ + p] * full[k * m_ + p];
+      full[r * m_ + k] = s / d;
     }
   }
+  packed_.resize(m_ * (m_ + 1) / 2);
+  for (std::size_t k = 0; k < m_; ++k) {
+    std::copy(&full[k * m_], &full[k * m_] + k + 1, &packed_[k * (k + 1) / 2]);
+  }
+  y_.assign(m_, 0.0);
 }
 
 void DenseCholesky::solve(std::span<const float> b, std::span<float> x) const {
-  std::vector<double> y(m_);
+  // Both substitutions walk the rows of the packed factor in memory order: forward L y = b by
+  // dot products with row k (in four partial sums: one chain of dependent additions was
+  // latency-bound), backward L^T x = y by subtracting row k times x_k (the K-cycle
+  // solves this level up to 2^l times per outer iteration; the column walk of L^T missed the
+  // cache on every entry).
+  std::vector<double>& y = y_;
   for (std::size_t k = 0; k < m_; ++k) {
-    double s = b[k];
-    for (std::size_t p = 0; p < k; ++p) s -= l_[k * m_ + p] * y[p];
-    y[k] = s / l_[k * m_ + k];
+    const double* row = &packed_[k * (k + 1) / 2];
+    std::array<double, 4> s{static_cast<double>(b[k]), 0.0, 0.0, 0.0};
+    std::size_t p = 0;
+    for (; p + 4 <= k; p += 4) {
+      for (std::size_t q = 0; q < 4; ++q) s[q] -= row[p + q] * y[p + q];
+    }
+    for (; p < k; ++p) s[0] -= row[p] * y[p];
+    y[k] = ((s[0] + s[1]) + (s[2] + s[3])) / row[k];
   }
   for (std::size_t k = m_; k-- > 0;) {
-    double s = y[k];
-    for (std::size_t r = k + 1; r < m_; ++r) s -= l_[r * m_ + k] * y[r];
-    y[k] = s / l_[k * m_ + k];
+    const double* row = &packed_[k * (k + 1) / 2];
+    const double yk = y[k] / row[k];
+    y[k] = yk;
+    for (std::size_t p = 0; p < k; ++p) y[p] -= row[p] * yk;
   }
   for (std::size_t k = 0; k < m_; ++k) x[k] = static_cast<float>(y[k]);
 }

@@ -160,6 +160,12 @@ void add_solver_options(CLI::App& command, SolverArgs& args) {
       ->capture_default_str()
       ->type_name("CELLS");
   command
+      .add_option("--risk-faces", args.risk_faces,
+                  "The risk objective's face conductances: mean (P^2, harmonic mean) or fitted "
+                  "(exponentially fitted to each face's cost: exact for any --epsilon)")
+      ->check(CLI::IsMember({"mean", "fitted"}))
+      ->capture_default_str();
+  command
       .add_option("--fan", args.fan,
                   "Best of the fan: also trace from K points a cell around the start and keep "
                   "the least-risk path (0 = the start's streamline)")
@@ -225,11 +231,14 @@ PlanOptions plan_options(const SolverArgs& a) {
   options.potential.solver_params.max_iterations = a.max_iterations;
   options.potential.objective = a.objective == "risk" ? Objective::kRisk : Objective::kHarmonic;
   options.potential.epsilon_cells = a.epsilon;
+  options.potential.risk_faces = a.risk_faces == "fitted" ? RiskFaces::kFitted : RiskFaces::kMean;
   options.trace.fan = a.fan;
   if (options.potential.objective == Objective::kRisk) {
     check_risk_options(options.potential);  // --gamma / --floor with risk: the usage error, once
   } else if (a.epsilon != 0.0) {
     throw Error(ErrorCode::kUsage, "--epsilon is the risk objective's: give --objective risk");
+  } else if (a.risk_faces != "mean") {
+    throw Error(ErrorCode::kUsage, "--risk-faces is the risk objective's: give --objective risk");
   }
   return options;
 }

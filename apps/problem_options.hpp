@@ -36,7 +36,7 @@ struct ProblemArgs {
   int scen_index = 0;
 };
 
-/// --gamma, --floor, --solver, --tol, --max-iter, --objective, --epsilon, --fan.
+/// --gamma, --floor, --solver, --tol, --max-iter, --objective, --epsilon, --risk-faces, --fan.
 struct SolverArgs {
   double gamma = 1.0;
   double floor = 0.0;
@@ -44,8 +44,9 @@ struct SolverArgs {
   double tolerance = 1e-10;
   int max_iterations = 0;
   std::string objective = "harmonic";  ///< harmonic (eq. 10) or risk (screened, low risk)
-  double epsilon = 0.0;  ///< the risk objective's screening length, cells; 0 = default
-  int fan = 0;           ///< --fan: streamlines a cell around the start, the least risk kept
+  double epsilon = 0.0;             ///< the risk objective's screening length, cells; 0 = default
+  std::string risk_faces = "mean";  ///< the risk objective's faces: mean or fitted
+  int fan = 0;  ///< --fan: streamlines a cell around the start, the least risk kept
 };
 
 /// `volumes`: also offer the 3D map kinds (movingai3d, vtk) that `ghpf plan` takes.

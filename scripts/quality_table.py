@@ -12,7 +12,11 @@ the planner. Every path is scored by the one evaluator (eq. 5 on the map's own P
 Families: MovingAI maps blurred (sigma 1.5 m, walls stay 0), Jacksboro (the demo problem),
 white noise, smooth terrain with forbidden holes, nav2 maps. Usage, from the repository root:
 
-    python3 scripts/quality_table.py [--count 6] [--work out/quality]
+    python3 scripts/quality_table.py [--count 6] [--work out/quality] [--variant LABEL=ARGS ...]
+
+--variant names a planner setting and its ghpf options, e.g.
+--variant "risk-fitted-1=--objective risk --risk-faces fitted --epsilon 1"; given at least once,
+the variants replace the default pair (harmonic, risk).
 """
 import argparse
 import json
@@ -23,7 +27,9 @@ import subprocess
 
 import numpy as np
 
-OBJECTIVES = ["harmonic", "risk"]
+# label -> the ghpf options of the planner setting; --variant replaces them.
+VARIANTS = {"harmonic": ["--objective", "harmonic"], "risk": ["--objective", "risk"]}
+OBJECTIVES = list(VARIANTS)
 M = "../shared/data/movingai"
 N2 = "../shared/data/nav2"
 
@@ -40,8 +46,8 @@ def bench_family(map_file, scen, count, work, objective):
     """Records (ghpf, least_risk) per problem of a blurred MovingAI map."""
     jsonl = os.path.join(work, f"{os.path.basename(map_file)}_{objective}.jsonl")
     if not (os.path.exists(jsonl) and os.path.getsize(jsonl) > 0):  # --work keeps the runs
-        run(["bench", "movingai", map_file, scen, "--count", str(count), "--blur", "1.5",
-         "--objective", objective, "--jsonl", jsonl])
+        run(["bench", "movingai", map_file, scen, "--count", str(count), "--blur", "1.5"] +
+            VARIANTS[objective] + ["--jsonl", jsonl])
     by_problem = {}
     with open(jsonl) as f:
         for line in f:
@@ -57,7 +63,7 @@ def compare_problem(args, objective, work, name):
         with open(cached) as f:
             doc = json.load(f)
     else:
-        doc = json.loads(run(["compare"] + args + ["--objective", objective, "--json"]))
+        doc = json.loads(run(["compare"] + args + VARIANTS[objective] + ["--json"]))
         with open(cached, "w") as f:
             json.dump(doc, f)
     rows = {r["planner"]: r for r in doc["planners"]}
@@ -139,7 +145,16 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--count", type=int, default=6, help="problems per MovingAI map")
     ap.add_argument("--work", default="out/quality")
+    ap.add_argument("--variant", action="append", default=[], metavar="LABEL=ARGS",
+                    help="a planner setting: a label and its ghpf options (repeatable)")
     a = ap.parse_args()
+    global OBJECTIVES
+    if a.variant:
+        VARIANTS.clear()
+        for v in a.variant:
+            label, _, opts = v.partition("=")
+            VARIANTS[label] = opts.split()
+        OBJECTIVES = list(VARIANTS)
     os.makedirs(a.work, exist_ok=True)
     families = []  # (name, {objective: [(ghpf, least_risk)]})
 

@@ -113,6 +113,10 @@ std::string_view objective_name(Objective objective) {
   return objective == Objective::kRisk ? "risk" : "harmonic";
 }
 
+std::string_view risk_faces_name(RiskFaces faces) {
+  return faces == RiskFaces::kFitted ? "fitted" : "mean";
+}
+
 template <int D>
 Fitness<D> conductivity(const Fitness<D>& p, double gamma, double floor) {
   detail::check_conductivity_options(gamma, floor);

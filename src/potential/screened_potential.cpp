@@ -322,6 +322,39 @@ std::size_t count_local_minima(const StencilSystem& faces, std::span<const doubl
   return bad;
 }
 
+double fitted_risk_conductance(double cost_cells, double epsilon_cells) {
+  // r q / (1 - q)^2 with q = e^{-c / eps} is r / (2 (cosh(c / eps) - 1)) without the overflow
+  // of cosh; -expm1 keeps 1 - q accurate where c / eps is small (sigma -> 1 / c^2 there).
+  const double x = cost_cells / epsilon_cells;
+  const double one_minus_q = -std::expm1(-x);
+  const double sigma = std::exp(-x) / (epsilon_cells * epsilon_cells * one_minus_q * one_minus_q);
+  return std::max(sigma, kMinFittedConductance);
+}
+
+template <int D>
+FaceConductances fitted_risk_faces(const Fitness<D>& p, double epsilon_cells) {
+  const Geometry<D>& g = p.geometry();
+  const std::size_t n = g.cell_count();
+  const std::vector<double>& s = p.storage();
+  FaceConductances f;
+  for (int axis = 0; axis < D; ++axis) {
+    std::vector<double>& faces = f.along(axis);
+    faces.assign(n, 0.0);
+    const std::size_t stride = g.stride(axis);
+    for (std::size_t c = 0; c < n; ++c) {
+      if (g.cell_of_index(c)[axis] + 1 >= g.extent(axis)) continue;  // the last slice: closed
+      const double a = s[c];
+      const double b = s[c + stride];
+      if (!(a > 0.0) || !(b > 0.0)) continue;  // no face into P = 0
+      faces[c] = fitted_risk_conductance(0.5 * (1.0 / a + 1.0 / b), epsilon_cells);
+    }
+  }
+  return f;
+}
+
+template FaceConductances fitted_risk_faces<2>(const Fitness<2>&, double);
+template FaceConductances fitted_risk_faces<3>(const Fitness<3>&, double);
+
 void check_risk_options(const PotentialOptions& options) {
   if (options.gamma != 1.0) {
     throw Error(ErrorCode::kUsage,
@@ -341,6 +374,9 @@ void check_risk_options(const PotentialOptions& options) {
   if (!(options.epsilon_cells == 0.0 ||
         (options.epsilon_cells > 0.0 && options.epsilon_cells <= 1000.0))) {
     throw Error(ErrorCode::kUsage, "epsilon must lie in (0, 1000] cells (0: the default)");
+  }
+  if (options.risk_faces != RiskFaces::kMean && options.risk_faces != RiskFaces::kFitted) {
+    throw Error(ErrorCode::kUsage, "risk_faces must be mean or fitted");
   }
 }
 
@@ -425,8 +461,11 @@ BasicPotential<D> solve_screened_potential(const Fitness<D>& p, Index<D> goal,
   for (int axis = 0; axis < D; ++axis) out.start[axis] = -1;
   out.goal = goal;
   out.setting = HpfSetting::kNeumann;
-  // sigma = P^2 (cost density 1/P: Varadhan's metric is sigma^{-1/2}), harmonic mean per face.
-  FaceConductances faces = face_conductances(conductivity(p, 2.0, 0.0));
+  // sigma = P^2 (cost density 1/P: Varadhan's metric is sigma^{-1/2}), harmonic mean per face,
+  // or the exponentially fitted faces of the same cost (RiskFaces).
+  FaceConductances faces = options.risk_faces == RiskFaces::kFitted
+                               ? fitted_risk_faces(p, screened_options(options).epsilon_cells)
+                               : face_conductances(conductivity(p, 2.0, 0.0));
   StencilSystem sys;
   sys.nx = g.nx;
   sys.ny = g.ny;

@@ -32,6 +32,13 @@ PotentialOptions risk_options(double eps_cells = 0.0) {
   return o;
 }
 
+// The fitted faces at the screening length docs/benchmarks.md measured best with them.
+PotentialOptions fitted_options(double eps_cells = 1.0) {
+  PotentialOptions o = risk_options(eps_cells);
+  o.risk_faces = RiskFaces::kFitted;
+  return o;
+}
+
 // Independent of the solver: every admissible non-goal cell has a 4-neighbour, admissible and
 // with both P > 0, whose v is strictly lower.
 std::size_t local_minima(const FitnessMap& p, const Potential& pot) {
@@ -96,8 +103,9 @@ FitnessMap comb_map(int nx, int ny, double value) {
   return p;
 }
 
-void expect_every_cell_reaches_goal(const FitnessMap& p, CellIndex goal, const char* what) {
-  const Potential pot = solve_screened_potential(p, goal, risk_options());
+void expect_every_cell_reaches_goal(const FitnessMap& p, CellIndex goal, const char* what,
+                                    const PotentialOptions& options = risk_options()) {
+  const Potential pot = solve_screened_potential(p, goal, options);
   EXPECT_EQ(local_minima(p, pot), 0u) << what;
   const PolicyField policy(pot);
   PathTracer tracer(pot, policy);
@@ -365,6 +373,279 @@ TEST(ScreenedPotential, VolumeHasNoLocalMinimumAndPlansThroughObstacles) {
   EXPECT_TRUE(r.path.reached_goal());
   EXPECT_EQ(r.potential.report.solver, "screened-lse");
   EXPECT_GT(r.metrics.min_fitness, 0.0);
+  EXPECT_GT(planned, 10u);
+}
+
+// ---- RiskFaces::kFitted: the exponentially fitted faces -----------------------------------
+
+namespace fitted {
+
+// A row of n cells of uniform P, goal at cell 0, solved to the fixed point.
+std::vector<double> row_solution(int n, double p_value, double eps, RiskFaces faces) {
+  const FitnessMap p = testing::uniform_map(n, 1, p_value);
+  const FaceConductances f = faces == RiskFaces::kFitted
+                                 ? fitted_risk_faces(p, eps)
+                                 : face_conductances(conductivity(p, 2.0, 0.0));
+  StencilSystem sys;
+  sys.nx = n;
+  sys.ny = 1;
+  sys.east = f.east;
+  sys.north = f.north;
+  ScreenedOptions o;
+  o.epsilon_cells = eps;
+  o.max_sweeps = 4000;
+  o.tolerance_cells = 1e-12;
+  const std::size_t goals[1] = {0};
+  return solve_screened(sys, goals, o).v;
+}
+
+}  // namespace fitted
+
+TEST(ScreenedPotentialFitted, ConductanceTendsToPSquaredAndNeverCloses) {
+  // c / eps -> 0: 1 / c^2 (= P^2 on uniform P); large c / eps: e^{-c / eps} / eps^2; far beyond
+  // the double range: kMinFittedConductance, still open.
+  EXPECT_NEAR(fitted_risk_conductance(1.0, 1000.0), 1.0, 1e-6);
+  EXPECT_NEAR(fitted_risk_conductance(2.0, 1000.0), 0.25, 1e-6);
+  EXPECT_NEAR(fitted_risk_conductance(20.0, 1.0) / std::exp(-20.0), 1.0, 1e-6);
+  EXPECT_EQ(fitted_risk_conductance(1e6, 1.0), kMinFittedConductance);
+  EXPECT_GT(fitted_risk_conductance(1e6, 1.0), 0.0);
+}
+
+TEST(ScreenedPotentialFitted, RowCostIsExactForAnyEpsilonWhereTheMeanFacesUnderCost) {
+  // Along a uniform row the fitted faces make v grow by exactly c = 1 / P per cell (up to the
+  // far end's reflection, negligible in the first half), for eps P far below a cell. The mean
+  // faces give eps arccosh(1 + 1 / (2 eps^2 P^2)) per cell: 0.66 of the cost at eps P = 1/5
+  // and 0.26 at 1/25 (notes, F2), so the second half of this test fails for them.
+  const int n = 200;
+  for (const double pv : {1.0, 0.3, 0.05}) {
+    for (const double eps : {0.5, 1.0, 3.5}) {
+      const std::vector<double> v = fitted::row_solution(n, pv, eps, RiskFaces::kFitted);
+      for (int k = 1; k <= n / 2; ++k) {
+        ASSERT_NEAR(v[k] / k, 1.0 / pv, 1e-6 / pv) << "P " << pv << " eps " << eps << " k " << k;
+      }
+      const std::vector<double> mean = fitted::row_solution(n, pv, eps, RiskFaces::kMean);
+      const double per_cell = eps * std::acosh(1.0 + 1.0 / (2.0 * eps * eps * pv * pv));
+      EXPECT_NEAR(mean[n / 2] / (n / 2), per_cell, 1e-6 * per_cell);
+      if (eps * pv <= 0.25) {
+        EXPECT_LT(mean[n / 2], 0.7 * v[n / 2]) << "P " << pv << " eps " << eps;
+      }
+    }
+  }
+}
+
+TEST(ScreenedPotentialFitted, NoLocalMinimumOnRandomMapsAtSmallEpsilon) {
+  for (const double eps : {0.5, 1.0, 3.5}) {
+    for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+      FitnessMap p = testing::obstacle_map(48, 36, seed, 0.3);
+      p(2, 2) = 1.0;
+      const Potential pot = solve_screened_potential(p, {2, 2}, fitted_options(eps));
+      EXPECT_EQ(local_minima(p, pot), 0u) << "seed " << seed << " eps " << eps;
+      for (std::size_t c = 0; c < p.size(); ++c) {
+        EXPECT_TRUE(std::isfinite(pot.v.storage()[c]));
+        if (p.storage()[c] == 0.0) {
+          EXPECT_EQ(pot.state.storage()[c], CellState::kForbidden);
+        }
+      }
+    }
+  }
+}
+
+TEST(ScreenedPotentialFitted, KernelKeepsTheMaximumPrincipleAfterAnyNumberOfSweeps) {
+  // Steep noise with walls, P down to 0.02 (faces of cost up to 50 cells, e^{-50} at eps = 1).
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const int n = 64;
+    FitnessMap p = testing::uniform_map(n, n);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (double& v : p.storage()) {
+      const double r = u(rng);
+      v = r < 0.2 ? 0.0 : 0.02 + 0.98 * u(rng) * u(rng);
+    }
+    p(1, 1) = 1.0;
+    const FaceConductances f = fitted_risk_faces(p, 1.0);
+    StencilSystem sys;
+    sys.nx = n;
+    sys.ny = n;
+    sys.east = f.east;
+    sys.north = f.north;
+    const std::size_t goals[1] = {p.geometry().index(1, 1)};
+    for (const int sweeps : {0, 1, 4, 16}) {
+      ScreenedOptions o;
+      o.epsilon_cells = 1.0;
+      o.max_sweeps = sweeps;
+      const ScreenedField field = solve_screened(sys, goals, o);
+      EXPECT_EQ(count_local_minima(sys, field.v, goals), 0u) << "seed " << seed;
+    }
+  }
+}
+
+TEST(ScreenedPotentialFitted, EveryAdmissibleCellReachesTheGoalOnRandomCombAndNoiseMaps) {
+  FitnessMap random = testing::obstacle_map(30, 22, 7, 0.25);
+  random(27, 19) = 1.0;
+  for (const double eps : {0.5, 1.0}) {
+    expect_every_cell_reaches_goal(random, {27, 19}, "random", fitted_options(eps));
+    expect_every_cell_reaches_goal(comb_map(31, 17, 0.6), {29, 8}, "comb", fitted_options(eps));
+    expect_every_cell_reaches_goal(testing::white_noise_map(26, 20, 3), {13, 10}, "noise",
+                                   fitted_options(eps));
+  }
+}
+
+TEST(ScreenedPotentialFitted, UniformDistanceConvergesToEuclidean) {
+  // v over the straight distance at three far cells of the unit square, n = 32, 64, 128. At
+  // eps = 1 cell the axis read-out carries only the point source's (eps / 2) ln(r / eps), which
+  // shrinks with h (measured 3.6, 0.8, 0.2 %); the diagonal keeps most of the 5-point stencil's
+  // grid bias, which h / eps = 1 does not shrink (worst of the three: 6.0, 3.9, 3.1 %). At eps
+  // = 3.5 cells: 3.1, 2.2, 1.3 %.
+  for (const double eps : {1.0, 3.5}) {
+    double previous = std::numeric_limits<double>::infinity();
+    double previous_along = previous;
+    for (const int n : {32, 64, 128}) {
+      const FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
+      const GridGeometry& g = p.geometry();
+      const CellIndex goal{n / 8, n / 8};
+      const Potential pot = solve_screened_potential(p, goal, fitted_options(eps));
+      const CellIndex along{7 * n / 8, n / 8};
+      const double err_along =
+          std::abs(pot.v[along] / norm(g.cell_center(along) - g.cell_center(goal)) - 1.0);
+      double worst = 0.0;
+      for (const CellIndex c :
+           {CellIndex{7 * n / 8, 7 * n / 8}, along, CellIndex{n / 2, 7 * n / 8}}) {
+        const double d = norm(g.cell_center(c) - g.cell_center(goal));
+        worst = std::max(worst, std::abs(pot.v[c] / d - 1.0));
+      }
+      EXPECT_LT(worst, previous) << "eps " << eps << " n " << n;
+      EXPECT_LT(err_along, previous_along) << "eps " << eps << " n " << n;
+      previous = worst;
+      previous_along = err_along;
+    }
+    EXPECT_LT(previous, eps == 1.0 ? 0.035 : 0.015) << "eps " << eps;
+    EXPECT_LT(previous_along, 0.005) << "eps " << eps;
+  }
+}
+
+TEST(ScreenedPotentialFitted, TwoSpeedHalfPlaneRefractsAsSnell) {
+  // As the mean faces' test, at eps = 1 cell. The risk holds (measured 1.0103 of the optimum),
+  // but the crossing does not sharpen: the 5-point stencil's grid bias at eps = h pulls the
+  // path's directions towards the axes and diagonals, and the path crosses 7 cells east of
+  // Snell's point (0.768 against 0.712; the risk is flat there). Bound: 9 cells.
+  const int n = 128;
+  FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
+  for (int j = n / 2; j < n; ++j) {
+    for (int i = 0; i < n; ++i) p(i, j) = 0.4;
+  }
+  const Vec2 start{0.15, 0.1};
+  const Vec2 goal{0.85, 0.9};
+  PlanOptions options;
+  options.potential = fitted_options();
+  const PlanResult r = plan(p, start, goal, options);
+  ASSERT_TRUE(r.path.reached_goal());
+  const auto risk_via = [&](double x) {
+    return std::hypot(x - start.x, 0.5 - start.y) / 1.0 +
+           std::hypot(goal.x - x, goal.y - 0.5) / 0.4;
+  };
+  double best_x = start.x;
+  for (double x = start.x; x <= goal.x; x += 1e-5) {
+    if (risk_via(x) < risk_via(best_x)) best_x = x;
+  }
+  const double optimum = risk_via(best_x);
+  EXPECT_LT(r.metrics.risk, 1.015 * optimum);
+  EXPECT_GT(r.metrics.risk, 0.99 * optimum);
+  double crossing = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k + 1 < r.path.points.size(); ++k) {
+    const Vec2 a = r.path.points[k];
+    const Vec2 b = r.path.points[k + 1];
+    if (a.y < 0.5 && b.y >= 0.5) {
+      crossing = a.x + (b.x - a.x) * (0.5 - a.y) / (b.y - a.y);
+      break;
+    }
+  }
+  EXPECT_NEAR(crossing, best_x, 9.0 / n);
+}
+
+TEST(ScreenedPotentialFitted, RiskWithinTwoPercentOfTheExactReferenceOnGradedMaps) {
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const int n = 96;
+    const FitnessMap p = graded_with_holes(n, seed);
+    const GridGeometry& g = p.geometry();
+    const CellIndex s{n / 16, n / 16};
+    const CellIndex t{n - 1 - n / 16, n - 1 - n / 16};
+    PlanOptions options;
+    options.potential = fitted_options();
+    const PlanResult r = plan(p, g.cell_center(s), g.cell_center(t), options);
+    ASSERT_TRUE(r.path.reached_goal());
+    const baselines::GridPath ref = baselines::least_risk(p, s, t);
+    EXPECT_LT(r.metrics.risk, 1.02 * ref.cost) << "seed " << seed;
+    EXPECT_GT(r.metrics.min_fitness, 0.0);
+  }
+}
+
+TEST(ScreenedPotentialFitted, UnderflowTrapStaysFiniteAndMonotone) {
+  // The comb of P = 0.02 at eps = 1: every face costs 50 cells (conductance e^{-50}), and v at
+  // the far end reads out the least risk of the way, about 49000 cells' worth (measured 1.034 x
+  // the 16-connected optimum), so u = e^{-v / eps} there is about e^{-51000}.
+  const FitnessMap p = comb_map(99, 40, 0.02);
+  const CellIndex goal{1, 1};
+  const CellIndex far{97, 38};
+  const Potential pot = solve_screened_potential(p, goal, fitted_options());
+  ASSERT_TRUE(std::isfinite(pot.v[far]));
+  const baselines::GridPath ref = baselines::least_risk(p, far, goal);
+  EXPECT_GT(pot.v[far] / p.geometry().resolution, 745.0 * 50);  // u(far) < (1e-323)^50
+  EXPECT_NEAR(pot.v[far] / ref.cost, 1.0, 0.05);
+  EXPECT_EQ(local_minima(p, pot), 0u);
+  const PolicyField policy(pot);
+  const TracedPath path =
+      trace_path(pot, policy, p.geometry().cell_center(far), p.geometry().cell_center(goal));
+  ASSERT_TRUE(path.reached_goal());
+  const PathMetrics m = evaluate_path(p, path.points);
+  EXPECT_GT(m.min_fitness, 0.0);
+  EXPECT_LT(m.risk, 1.05 * ref.cost);
+}
+
+TEST(ScreenedPotentialFitted, VolumeHasNoLocalMinimumAndPlansThroughObstacles) {
+  // The same code in 3D: the fitted faces along the three axes (7-point stencil).
+  FitnessVolume p = testing::obstacle_volume(14, 12, 10, 3, 0.25);
+  const VoxelIndex goal{12, 10, 8};
+  p[goal] = 1.0;
+  p[VoxelIndex{1, 1, 1}] = 1.0;
+  const VolumePotential pot = solve_screened_potential(p, goal, fitted_options());
+  const VolumeGeometry& g = p.geometry();
+  const VolumePotential mean = solve_screened_potential(p, goal, risk_options(1.0));
+  bool differs = false;
+  std::size_t bad = 0;
+  for (int k = 0; k < g.nz; ++k) {
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const CellState s = pot.state(i, j, k);
+        if (!is_admissible(s) || s == CellState::kSink) continue;
+        if (pot.v(i, j, k) != mean.v(i, j, k)) differs = true;
+        bool lower = false;
+        const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        for (const auto& o : d) {
+          const VoxelIndex nb{i + o[0], j + o[1], k + o[2]};
+          if (g.contains(nb) && is_admissible(pot.state[nb]) && pot.v[nb] < pot.v(i, j, k))
+            lower = true;
+        }
+        if (!lower) ++bad;
+      }
+    }
+  }
+  EXPECT_EQ(bad, 0u);
+  EXPECT_TRUE(differs);  // the option reaches the volume's solve
+  const VolumePolicy policy(pot);
+  std::size_t planned = 0;
+  for (int k = 0; k < g.nz; k += 2) {
+    for (int j = 0; j < g.ny; j += 2) {
+      for (int i = 0; i < g.nx; i += 2) {
+        if (!is_admissible(pot.state(i, j, k)) || VoxelIndex{i, j, k} == goal) continue;
+        const VolumePath path =
+            trace_path(pot, policy, g.cell_center({i, j, k}), g.cell_center(goal));
+        ASSERT_TRUE(path.reached_goal());
+        const PathMetrics m = evaluate_path(p, path.points);
+        EXPECT_GT(m.min_fitness, 0.0);
+        ++planned;
+      }
+    }
+  }
   EXPECT_GT(planned, 10u);
 }
 

@@ -44,6 +44,21 @@ enum class Objective : std::uint8_t {
 /// "harmonic" / "risk".
 std::string_view objective_name(Objective objective);
 
+/// The face conductances of the risk objective's screened operator (screened_potential.hpp).
+enum class RiskFaces : std::uint8_t {
+  /// sigma = P^2, the harmonic mean of the two cells' per face (the default). Exact while
+  /// eps P >> h; below that it under-costs the face (in 1D eps arccosh(1 + h^2 / (2 eps^2 P^2))
+  /// instead of h / P), which is why eps stays at 3.5 cells.
+  kMean = 0,
+  /// Exponentially fitted (Il'in / Allen-Southwell): sigma = (h^2 / eps^2) / (2 (cosh(c / eps)
+  /// - 1)) with c = h (1 / P_a + 1 / P_b) / 2 the evaluator's cost of the face, so that along a
+  /// row of cells v grows by exactly c per face whatever eps P is. Tends to P^2 where eps P >> h.
+  kFitted = 1,
+};
+
+/// "mean" / "fitted".
+std::string_view risk_faces_name(RiskFaces faces);
+
 struct PotentialOptions {
   /// Sharper paths: the conductivity is sigma = P^gamma, gamma in [1, kMaxGamma]. gamma > 1
   /// concentrates the current in high-P channels (the 1/P risk of eq. 5 penalises low P more than
@@ -63,6 +78,8 @@ struct PotentialOptions {
   Objective objective = Objective::kHarmonic;
   /// The screening length of kRisk, in cells; 0 = kDefaultRiskEpsilonCells (3.5).
   double epsilon_cells = 0.0;
+  /// The face conductances of kRisk (RiskFaces). Last, for the same reason as `setting`.
+  RiskFaces risk_faces = RiskFaces::kMean;
 };
 
 /// The largest gamma PotentialOptions accepts; beyond it P^gamma is 0 or 1 for any map that

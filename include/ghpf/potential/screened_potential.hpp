@@ -74,12 +74,32 @@ std::size_t count_local_minima(const StencilSystem& faces, std::span<const doubl
 /// connected to it kActive, other P > 0 cells kExcluded, P = 0 kForbidden; forbidden and excluded
 /// cells hold the largest finite v. options.epsilon_cells (0 = the default) sets eps; gamma,
 /// floor and setting must keep their defaults (Error kUsage), the solver name is not used.
+/// options.risk_faces picks the face conductances (P^2 harmonic mean, or fitted_risk_faces).
 /// Validates P (kInvalidMap) and the goal (kInvalidProblem); kNotConverged if the sweeps end with
 /// a local minimum left. The same code on a map (5-point stencil) and in a volume (7-point).
 template <int D>
 BasicPotential<D> solve_screened_potential(const Fitness<D>& p, Index<D> goal,
                                            const PotentialOptions& options = {},
                                            const SolveControl& control = {});
+
+/// The smallest conductance fitted_risk_conductance returns: a face of cost above about
+/// eps (ln(h^2 / eps^2) + 575) cells (P below about 1 / (575 eps) on both sides) is kept open
+/// at this conductance instead of underflowing to 0, so that it under-costs such a face but
+/// never cuts the cell off the goal.
+inline constexpr double kMinFittedConductance = 1e-250;
+
+/// The exponentially fitted conductance of a face of cost c (cells of risk) at screening length
+/// eps (cells), spacing 1: (1 / eps^2) / (2 (cosh(c / eps) - 1)), at least kMinFittedConductance.
+/// With it the screened equation on a uniform row of cells has the exact solution u = e^{-x c /
+/// eps}: v = -eps ln u grows by exactly c per face, for any eps. Tends to 1 / c^2 (= P^2 on
+/// uniform P) as c / eps -> 0.
+double fitted_risk_conductance(double cost_cells, double epsilon_cells);
+
+/// The faces of RiskFaces::kFitted in the FaceConductances layout: per face the fitted
+/// conductance of the evaluator's cost of the face, c = (1 / P_a + 1 / P_b) / 2 cells; 0 where
+/// either cell has P = 0 and on the grid's last slice. Generic over D.
+template <int D>
+FaceConductances fitted_risk_faces(const Fitness<D>& p, double epsilon_cells);
 
 /// Error(kUsage) unless options fit objective kRisk (gamma 1, floor 0, setting kNeumann,
 /// epsilon_cells 0 or in (0, 1000]).

@@ -293,8 +293,9 @@ def main():
                         runs[tol] = {"error": s.get("message", s["error"])}
                         continue
                     if objective == "risk" and s["solver"] != "screened-lse":
-                        # A volume plan on main solves the harmonic field whatever --objective
-                        # says (apps/volume_plan.cpp does not pass it on): not a risk row.
+                        # A guard: an older volume plan (apps/volume_plan.cpp) solved the
+                        # harmonic field whatever --objective said; today's plan pipeline passes
+                        # it on in 2D and 3D (test cli.volume_objective_risk).
                         runs[tol] = {"error": f"--objective risk not applied (solver {s['solver']})"}
                         continue
                     res = s["map"]["resolution"]

@@ -543,6 +543,19 @@ ghpf_cli_test(objective_risk EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objecti
   JSON_KEYS risk STDOUT "screened-lse")
 ghpf_cli_test(objective_risk_epsilon EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objective risk
   --epsilon 2 STDOUT "risk")
+# In a volume the plan solves the risk field too (docs/solver.md said it solved the harmonic one):
+# the screened kernel reports itself and V is metres of risk, not the harmonic V(start) = 1.
+ghpf_cli_test(volume_objective_risk EXIT 0 ARGS plan --map ${box} ${box_ends} --objective risk
+  --json --potential v.npy JSON_KEYS risk STDOUT "\"solver\":\"screened-lse\""
+  CREATES v.npy v.npy.json FILE_REGEX v.npy.json "risk potential v")
+ghpf_cli_test(objective_risk_fitted EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objective risk
+  --risk-faces fitted --epsilon 1 --json JSON_KEYS risk STDOUT "screened-lse")
+ghpf_cli_test(volume_objective_risk_fitted EXIT 0 ARGS plan --map ${box} ${box_ends}
+  --objective risk --risk-faces fitted --epsilon 1 --json JSON_KEYS risk STDOUT "screened-lse")
+ghpf_cli_test(usage_risk_faces_harmonic EXIT 2 ARGS plan --map ${yaml} ${ok_ends}
+  --risk-faces fitted STDERR "--risk-faces is the risk objective's")
+ghpf_cli_test(usage_risk_faces_value EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --objective risk
+  --risk-faces exact STDERR "--risk-faces")
 # Best of the fan (--fan K): plan, compare and bench take it; drift and the session refuse it.
 ghpf_cli_test(fan EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --fan 16 --json
   STDOUT "\"status\":\"reached" JSON_KEYS risk)

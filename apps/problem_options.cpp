@@ -162,8 +162,9 @@ void add_solver_options(CLI::App& command, SolverArgs& args) {
   command
       .add_option("--risk-faces", args.risk_faces,
                   "The risk objective's face conductances: mean (P^2, harmonic mean) or fitted "
-                  "(exponentially fitted to each face's cost: exact for any --epsilon)")
-      ->check(CLI::IsMember({"mean", "fitted"}))
+                  "(exponentially fitted to each face's cost: exact for any --epsilon) or "
+                  "fitted9 (fitted, 9-point stencil: maps only)")
+      ->check(CLI::IsMember({"mean", "fitted", "fitted9"}))
       ->capture_default_str();
   command
       .add_option("--fan", args.fan,
@@ -231,7 +232,9 @@ PlanOptions plan_options(const SolverArgs& a) {
   options.potential.solver_params.max_iterations = a.max_iterations;
   options.potential.objective = a.objective == "risk" ? Objective::kRisk : Objective::kHarmonic;
   options.potential.epsilon_cells = a.epsilon;
-  options.potential.risk_faces = a.risk_faces == "fitted" ? RiskFaces::kFitted : RiskFaces::kMean;
+  options.potential.risk_faces = a.risk_faces == "fitted9"  ? RiskFaces::kFitted9
+                                 : a.risk_faces == "fitted" ? RiskFaces::kFitted
+                                                            : RiskFaces::kMean;
   options.trace.fan = a.fan;
   if (options.potential.objective == Objective::kRisk) {
     check_risk_options(options.potential);  // --gamma / --floor with risk: the usage error, once

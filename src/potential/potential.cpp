@@ -114,7 +114,7 @@ std::string_view objective_name(Objective objective) {
 }
 
 std::string_view risk_faces_name(RiskFaces faces) {
-  return faces == RiskFaces::kFitted ? "fitted" : "mean";
+  return faces == RiskFaces::kFitted9 ? "fitted9" : faces == RiskFaces::kFitted ? "fitted" : "mean";
 }
 
 template <int D>

@@ -25,12 +25,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The face layout of a StencilSystem read as up to three axes with strides 1, nx, nx ny. The
 // last column / row / layer carries conductance 0, so reading the face "below" cell c at
 // c - stride needs only c >= stride: across a row or layer boundary it reads a zero face.
+// The 9-point stencil adds two diagonal directions after the face axes, strides nx + 1
+// (northeast) and nx - 1 (northwest), laid out the same way (0 where the far cell leaves the
+// grid, so a read across a row boundary again meets a zero). `faces` counts the face axes only:
+// the guarantee (a lower face neighbour) is about them, since the policy steers on faces.
 struct Axes {
   int count = 0;
-  std::size_t stride[3]{};
-  const double* face[3]{};
+  int faces = 0;
+  std::size_t stride[5]{};
+  const double* face[5]{};
   std::size_t n = 0;
 };
+
+Axes axes_of(const StencilSystem& s, const ScreenedOptions& o);
 
 Axes axes_of(const StencilSystem& s) {
   Axes a;
@@ -45,6 +52,23 @@ Axes axes_of(const StencilSystem& s) {
     a.face[2] = s.up.data();
     a.count = 3;
   }
+  a.faces = a.count;
+  return a;
+}
+
+Axes axes_of(const StencilSystem& s, const ScreenedOptions& o) {
+  Axes a = axes_of(s);
+  if (o.northeast.empty() && o.northwest.empty()) return a;
+  if (s.has_up() || s.nx < 2 || s.ny < 2 || o.northeast.size() != a.n ||
+      o.northwest.size() != a.n) {
+    throw Error(ErrorCode::kUsage,
+                "the 9-point stencil needs a map of at least 2 x 2 cells and one diagonal face "
+                "per cell in each direction");
+  }
+  a.stride[a.count] = static_cast<std::size_t>(s.nx) + 1;
+  a.face[a.count++] = o.northeast.data();
+  a.stride[a.count] = static_cast<std::size_t>(s.nx) - 1;
+  a.face[a.count++] = o.northwest.data();
   return a;
 }
 
@@ -61,7 +85,7 @@ double face_below(const Axes& a, int axis, std::size_t c) {
 // closed-form root that bounds it from above.
 double local_solve(const Axes& ax, std::size_t c, const std::vector<double>& v,
                    const std::vector<std::uint8_t>& accepted, double eps, double r) {
-  double sa[6], aa[6], so[6], ao[6];
+  double sa[10], aa[10], so[10], ao[10];
   int na = 0;
   int no = 0;
   double big_r = r;
@@ -124,7 +148,7 @@ double local_solve(const Axes& ax, std::size_t c, const std::vector<double>& v,
 // v_n / eps), shifted by the smallest neighbour so that no exponent overflows or underflows.
 double lse_update(const Axes& ax, std::size_t c, const std::vector<double>& v, double log_diag,
                   double eps) {
-  double s[6], w[6];
+  double s[10], w[10];
   int k = 0;
   double m = kInf;
   for (int axis = 0; axis < ax.count; ++axis) {
@@ -149,7 +173,7 @@ double lse_update(const Axes& ax, std::size_t c, const std::vector<double>& v, d
 
 // Whether cell c has a face neighbour (positive conductance) with a strictly lower v.
 bool has_lower_neighbour(const Axes& ax, std::size_t c, const std::vector<double>& v) {
-  for (int axis = 0; axis < ax.count; ++axis) {
+  for (int axis = 0; axis < ax.faces; ++axis) {
     const std::size_t st = ax.stride[axis];
     if (face_below(ax, axis, c) > 0.0 && v[c - st] < v[c]) return true;
     if (ax.face[axis][c] > 0.0 && v[c + st] < v[c]) return true;
@@ -187,7 +211,7 @@ std::size_t repair_minima(const Axes& ax, std::vector<double>& v,
     if (has_lower_neighbour(ax, c, v)) continue;
     v[c] = lse_update(ax, c, v, log_diag_of(ax, c, r, eps), eps);
     ++updates;
-    for (int axis = 0; axis < ax.count; ++axis) {
+    for (int axis = 0; axis < ax.faces; ++axis) {
       const std::size_t st = ax.stride[axis];
       for (int side = 0; side < 2; ++side) {
         const double sigma = side == 0 ? face_below(ax, axis, c) : ax.face[axis][c];
@@ -206,6 +230,54 @@ std::size_t repair_minima(const Axes& ax, std::vector<double>& v,
   return updates;
 }
 
+// The 9-point stencil's guarantee: an update is above its lowest neighbour, which may be a
+// diagonal one, so repair_minima's updates need not settle (measured: its budget spent on steep
+// noise). Instead, in Dijkstra order from the goals over the face graph, each cell keeps its v
+// if that is above the face neighbour that reached it first and is lifted just above it
+// otherwise: w_c = max(v_c, w_n + margin). Keys only grow along the order, so every non-goal
+// cell ends with a face neighbour strictly lower; cells already in order keep their v.
+// O(N log N). Returns the cells lifted.
+std::size_t lift_minima(const Axes& ax, std::vector<double>& v,
+                        const std::vector<std::uint8_t>& is_goal) {
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  std::vector<double> key(ax.n, kInf);
+  std::vector<std::uint8_t> done(ax.n, 0);
+  for (std::size_t c = 0; c < ax.n; ++c) {
+    if (is_goal[c]) {
+      key[c] = v[c];
+      heap.push({v[c], c});
+    }
+  }
+  std::size_t lifted = 0;
+  while (!heap.empty()) {
+    const auto [k, c] = heap.top();
+    heap.pop();
+    if (done[c] || k > key[c]) continue;
+    done[c] = 1;
+    if (k != v[c]) {
+      v[c] = k;
+      ++lifted;
+    }
+    const double above = k + 1e-9 * (1.0 + std::abs(k));
+    for (int axis = 0; axis < ax.faces; ++axis) {
+      const std::size_t st = ax.stride[axis];
+      for (int side = 0; side < 2; ++side) {
+        const double sigma = side == 0 ? face_below(ax, axis, c) : ax.face[axis][c];
+        if (!(sigma > 0.0)) continue;
+        const std::size_t d = side == 0 ? c - st : c + st;
+        if (done[d] || !std::isfinite(v[d])) continue;
+        const double kd = std::max(v[d], above);
+        if (kd < key[d]) {
+          key[d] = kd;
+          heap.push({kd, d});
+        }
+      }
+    }
+  }
+  return lifted;
+}
+
 void check_stop(const SolveControl& control) {
   if (control.stop.stop_requested()) {
     throw Error(ErrorCode::kCancelled, "screened solve: cancelled");
@@ -220,7 +292,7 @@ ScreenedField solve_screened(const StencilSystem& faces, std::span<const std::si
   if (!(eps > 0.0) || !std::isfinite(eps)) {
     throw Error(ErrorCode::kUsage, "the screening length epsilon must be positive");
   }
-  const Axes ax = axes_of(faces);
+  const Axes ax = axes_of(faces, options);
   const std::size_t n = ax.n;
   const double r = 1.0 / (eps * eps);  // h^2 / eps^2 with h = 1
   ScreenedField out;
@@ -295,7 +367,9 @@ ScreenedField solve_screened(const StencilSystem& faces, std::span<const std::si
     if (change <= options.tolerance_cells) break;
   }
   out.converged = out.last_change <= options.tolerance_cells;
-  out.repairs = repair_minima(ax, v, is_goal, eps, r, 64 * (order.size() + 1));
+  out.repairs = ax.faces == ax.count
+                    ? repair_minima(ax, v, is_goal, eps, r, 64 * (order.size() + 1))
+                    : lift_minima(ax, v, is_goal);
   if (order.empty()) {
     out.last_change = 0.0;
     out.converged = true;
@@ -331,6 +405,25 @@ double fitted_risk_conductance(double cost_cells, double epsilon_cells) {
   return std::max(sigma, kMinFittedConductance);
 }
 
+double fitted_diagonal_conductance(double cost_cells, double epsilon_cells) {
+  // sigma_d = sigma_row (A - 2B) / (C - 4B) with A = 4 sinh^2(x/2), B = 4 sinh^2(y/2),
+  // C - 4B = 16 sinh^4(y/2), x = c / eps, y = x / sqrt 2: the pair (sigma_axis, sigma_d) for
+  // which plane waves along an axis and along a diagonal both decay at exactly the cost
+  // (sigma_axis + 2 sigma_d = sigma_row; 2 sigma_axis B + sigma_d C = 1 / eps^2).
+  const double x = cost_cells / epsilon_cells;
+  const double y = x / std::sqrt(2.0);
+  const double row = fitted_risk_conductance(cost_cells, epsilon_cells);
+  double ratio = 0.0;
+  if (x > 40.0) {
+    ratio = std::exp(x - 2.0 * y) - 2.0 * std::exp(-y);  // the sinh by their exponentials
+  } else {
+    const double sx = std::sinh(0.5 * x);
+    const double sy = std::sinh(0.5 * y);
+    ratio = (4.0 * sx * sx - 8.0 * sy * sy) / (16.0 * sy * sy * sy * sy);
+  }
+  return std::max(row * ratio, kMinFittedConductance);
+}
+
 template <int D>
 FaceConductances fitted_risk_faces(const Fitness<D>& p, double epsilon_cells) {
   const Geometry<D>& g = p.geometry();
@@ -350,6 +443,59 @@ FaceConductances fitted_risk_faces(const Fitness<D>& p, double epsilon_cells) {
     }
   }
   return f;
+}
+
+NinePointFaces fitted_nine_point_faces(const FitnessMap& p, double epsilon_cells) {
+  const GridGeometry& g = p.geometry();
+  const std::size_t n = g.cell_count();
+  const std::size_t nx = static_cast<std::size_t>(g.nx);
+  const std::vector<double>& s = p.storage();
+  const auto cost = [&](std::size_t a, std::size_t b) { return 0.5 * (1.0 / s[a] + 1.0 / s[b]); };
+  NinePointFaces out;
+  out.northeast.assign(n, 0.0);
+  out.northwest.assign(n, 0.0);
+  // A diagonal is open where all four cells of its 2 x 2 block have P > 0 (no corner cutting,
+  // as least_risk); its cost is its two end cells' (the segment crosses only them).
+  for (int j = 0; j + 1 < g.ny; ++j) {
+    for (int i = 0; i + 1 < g.nx; ++i) {
+      const std::size_t c = g.index(i, j);
+      if (!(s[c] > 0.0 && s[c + 1] > 0.0 && s[c + nx] > 0.0 && s[c + nx + 1] > 0.0)) continue;
+      out.northeast[c] = fitted_diagonal_conductance(cost(c, c + nx + 1), epsilon_cells);
+      out.northwest[c + 1] = fitted_diagonal_conductance(cost(c + 1, c + nx), epsilon_cells);
+    }
+  }
+  // An axis face takes the row's fitted conductance less half of each open diagonal of the two
+  // blocks beside it, so that a plane wave along the axis sees exactly the row's conductance
+  // (sigma_axis + 2 sigma_diagonal on uniform P) and a one-cell corridor, whose blocks are all
+  // closed, is costed as a row. At least a third of the row's, should a steep P make the
+  // diagonals outweigh it: the stencil stays positive.
+  out.axis.east.assign(n, 0.0);
+  out.axis.north.assign(n, 0.0);
+  const auto ne = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < g.nx && j < g.ny ? out.northeast[g.index(i, j)] : 0.0;
+  };
+  const auto nw = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < g.nx && j < g.ny ? out.northwest[g.index(i, j)] : 0.0;
+  };
+  const auto axis_face = [&](double row, double beside) {
+    return std::max(std::max(row - 0.5 * beside, row / 3.0), kMinFittedConductance);
+  };
+  for (int j = 0; j < g.ny; ++j) {
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t c = g.index(i, j);
+      if (!(s[c] > 0.0)) continue;
+      if (i + 1 < g.nx && s[c + 1] > 0.0) {
+        const double row = fitted_risk_conductance(cost(c, c + 1), epsilon_cells);
+        out.axis.east[c] =
+            axis_face(row, ne(i, j) + nw(i + 1, j) + ne(i, j - 1) + nw(i + 1, j - 1));
+      }
+      if (j + 1 < g.ny && s[c + nx] > 0.0) {
+        const double row = fitted_risk_conductance(cost(c, c + nx), epsilon_cells);
+        out.axis.north[c] = axis_face(row, ne(i, j) + nw(i + 1, j) + ne(i - 1, j) + nw(i, j));
+      }
+    }
+  }
+  return out;
 }
 
 template FaceConductances fitted_risk_faces<2>(const Fitness<2>&, double);
@@ -375,8 +521,9 @@ void check_risk_options(const PotentialOptions& options) {
         (options.epsilon_cells > 0.0 && options.epsilon_cells <= 1000.0))) {
     throw Error(ErrorCode::kUsage, "epsilon must lie in (0, 1000] cells (0: the default)");
   }
-  if (options.risk_faces != RiskFaces::kMean && options.risk_faces != RiskFaces::kFitted) {
-    throw Error(ErrorCode::kUsage, "risk_faces must be mean or fitted");
+  if (options.risk_faces != RiskFaces::kMean && options.risk_faces != RiskFaces::kFitted &&
+      options.risk_faces != RiskFaces::kFitted9) {
+    throw Error(ErrorCode::kUsage, "risk_faces must be mean, fitted or fitted9");
   }
 }
 
@@ -396,11 +543,14 @@ ScreenedOptions screened_options(const PotentialOptions& options) {
 // v in the cells that are not admissible.
 template <class States>
 void finish(const StencilSystem& sys, std::size_t goal, const std::vector<double>& p,
-            double resolution, const PotentialOptions& options, const SolveControl& control,
-            std::vector<double>& v_out, States& state, std::size_t& forbidden,
-            std::size_t& excluded, std::size_t& unknowns, SolveReport& report) {
+            double resolution, const PotentialOptions& options, const NinePointFaces& nine,
+            const SolveControl& control, std::vector<double>& v_out, States& state,
+            std::size_t& forbidden, std::size_t& excluded, std::size_t& unknowns,
+            SolveReport& report) {
   const auto t0 = std::chrono::steady_clock::now();
   ScreenedOptions so = screened_options(options);
+  so.northeast = nine.northeast;
+  so.northwest = nine.northwest;
   const std::size_t goals[1] = {goal};
   ScreenedField f = solve_screened(sys, goals, so, control);
   // The discrete maximum principle holds at the fixed point with a margin of eps ln(1 + r/S_c)
@@ -463,9 +613,23 @@ BasicPotential<D> solve_screened_potential(const Fitness<D>& p, Index<D> goal,
   out.setting = HpfSetting::kNeumann;
   // sigma = P^2 (cost density 1/P: Varadhan's metric is sigma^{-1/2}), harmonic mean per face,
   // or the exponentially fitted faces of the same cost (RiskFaces).
-  FaceConductances faces = options.risk_faces == RiskFaces::kFitted
-                               ? fitted_risk_faces(p, screened_options(options).epsilon_cells)
-                               : face_conductances(conductivity(p, 2.0, 0.0));
+  const double eps = screened_options(options).epsilon_cells;
+  NinePointFaces nine;
+  FaceConductances faces;
+  if (options.risk_faces == RiskFaces::kFitted9) {
+    if constexpr (D == 3) {
+      throw Error(ErrorCode::kUsage,
+                  "risk faces fitted9 (the 9-point stencil) are 2D only; a volume takes mean or "
+                  "fitted (7-point)");
+    } else {
+      nine = fitted_nine_point_faces(p, eps);
+      faces = std::move(nine.axis);
+    }
+  } else if (options.risk_faces == RiskFaces::kFitted) {
+    faces = fitted_risk_faces(p, eps);
+  } else {
+    faces = face_conductances(conductivity(p, 2.0, 0.0));
+  }
   StencilSystem sys;
   sys.nx = g.nx;
   sys.ny = g.ny;
@@ -478,8 +642,8 @@ BasicPotential<D> solve_screened_potential(const Fitness<D>& p, Index<D> goal,
   sys.up = std::move(faces.up);
   out.state = Field<CellState, D>(g, CellState::kForbidden);
   Field<double, D> v(g, 0.0);
-  finish(sys, g.index(goal), p.storage(), g.resolution, options, control, v.storage(), out.state,
-         out.forbidden_cells, out.excluded_cells, out.unknowns, out.report);
+  finish(sys, g.index(goal), p.storage(), g.resolution, options, nine, control, v.storage(),
+         out.state, out.forbidden_cells, out.excluded_cells, out.unknowns, out.report);
   out.v = std::move(v);
   return out;
 }

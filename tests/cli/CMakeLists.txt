@@ -552,6 +552,10 @@ ghpf_cli_test(objective_risk_fitted EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --
   --risk-faces fitted --epsilon 1 --json JSON_KEYS risk STDOUT "screened-lse")
 ghpf_cli_test(volume_objective_risk_fitted EXIT 0 ARGS plan --map ${box} ${box_ends}
   --objective risk --risk-faces fitted --epsilon 1 --json JSON_KEYS risk STDOUT "screened-lse")
+ghpf_cli_test(objective_risk_fitted9 EXIT 0 ARGS plan --map ${yaml} ${ok_ends} --objective risk
+  --risk-faces fitted9 --epsilon 0.5 --json JSON_KEYS risk STDOUT "screened-lse")
+ghpf_cli_test(usage_risk_fitted9_volume EXIT 2 ARGS plan --map ${box} ${box_ends}
+  --objective risk --risk-faces fitted9 STDERR "2D only")
 ghpf_cli_test(usage_risk_faces_harmonic EXIT 2 ARGS plan --map ${yaml} ${ok_ends}
   --risk-faces fitted STDERR "--risk-faces is the risk objective's")
 ghpf_cli_test(usage_risk_faces_value EXIT 2 ARGS plan --map ${yaml} ${ok_ends} --objective risk

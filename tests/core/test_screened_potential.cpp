@@ -649,5 +649,218 @@ TEST(ScreenedPotentialFitted, VolumeHasNoLocalMinimumAndPlansThroughObstacles) {
   EXPECT_GT(planned, 10u);
 }
 
+// ---- RiskFaces::kFitted9: the fitted faces on the 9-point stencil (maps) --------------------
+
+PotentialOptions fitted9_options(double eps_cells = 0.5) {
+  PotentialOptions o = risk_options(eps_cells);
+  o.risk_faces = RiskFaces::kFitted9;
+  return o;
+}
+
+// The grid bias of the read-out on uniform P: the spread max - min of v / d over the cells of
+// a ring 0.3-0.45 of the side from the goal at the centre (every direction; the point source's
+// radial term is nearly the same all round the ring).
+double ring_spread(int n, const PotentialOptions& options) {
+  const FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
+  const GridGeometry& g = p.geometry();
+  const CellIndex goal{n / 2, n / 2};
+  const Potential pot = solve_screened_potential(p, goal, options);
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = 0.0;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double d = norm(g.cell_center({i, j}) - g.cell_center(goal));
+      if (d < 0.3 || d > 0.45) continue;
+      lo = std::min(lo, pot.v(i, j) / d);
+      hi = std::max(hi, pot.v(i, j) / d);
+    }
+  }
+  return hi - lo;
+}
+
+TEST(ScreenedPotentialFitted9, WeightsTendToTheIsotropicNinePointStencil) {
+  // c / eps -> 0: diagonal P^2 / 6 and axis P^2 - 2 P^2 / 6 = 2 P^2 / 3; large c / eps: the
+  // diagonal decays as e^{-sqrt 2 c / eps}, the cost of the longer move.
+  const double eps = 1000.0;
+  EXPECT_NEAR(fitted_diagonal_conductance(1.0, eps), 1.0 / 6.0, 1e-4);
+  EXPECT_NEAR(fitted_risk_conductance(1.0, eps) - 2.0 * fitted_diagonal_conductance(1.0, eps),
+              2.0 / 3.0, 1e-4);
+  EXPECT_NEAR(fitted_diagonal_conductance(2.0, eps), 1.0 / 24.0, 1e-4);
+  const double big = fitted_diagonal_conductance(30.0, 1.0);
+  EXPECT_NEAR(std::log(big), -std::sqrt(2.0) * 30.0, 1e-3 * 30.0);
+  EXPECT_GT(fitted_diagonal_conductance(1e6, 1.0), 0.0);
+  for (const double x : {0.01, 0.3, 1.0, 3.0, 10.0, 39.9, 40.1, 100.0}) {
+    const double d = fitted_diagonal_conductance(x, 1.0);
+    EXPECT_GT(d, 0.0) << x;
+    EXPECT_LT(2.0 * d, fitted_risk_conductance(x, 1.0)) << x;  // the axis stays positive
+  }
+}
+
+TEST(ScreenedPotentialFitted9, RemovesMostOfTheGridBiasAtSmallEpsilon) {
+  // The ring spread of v / d at 96^2 (ring_spread), 9-point against 5-point fitted faces at
+  // the same eps: measured 0.015 against 0.086 at eps = 0.5 cells, 0.029 against 0.055 at 1.
+  for (const double eps : {0.5, 1.0}) {
+    const double five = ring_spread(96, fitted_options(eps));
+    const double nine = ring_spread(96, fitted9_options(eps));
+    EXPECT_LT(nine, 0.6 * five) << "eps " << eps;
+    EXPECT_LT(nine, 0.035) << "eps " << eps;
+  }
+}
+
+TEST(ScreenedPotentialFitted9, NoLocalMinimumOnRandomAndNoiseMaps) {
+  // The guarantee is about face neighbours; a 9-point update is only above its lowest
+  // neighbour, which may be a diagonal one, so these maps need the lift (counted).
+  for (const double eps : {0.5, 1.0}) {
+    for (std::uint32_t seed = 1; seed <= 6; ++seed) {
+      FitnessMap p = testing::obstacle_map(48, 36, seed, 0.3);
+      p(2, 2) = 1.0;
+      const Potential pot = solve_screened_potential(p, {2, 2}, fitted9_options(eps));
+      EXPECT_EQ(local_minima(p, pot), 0u) << "seed " << seed << " eps " << eps;
+      for (std::size_t c = 0; c < p.size(); ++c) {
+        EXPECT_TRUE(std::isfinite(pot.v.storage()[c]));
+        if (p.storage()[c] == 0.0) {
+          EXPECT_EQ(pot.state.storage()[c], CellState::kForbidden);
+        }
+      }
+    }
+  }
+  std::size_t repairs = 0;
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const int n = 64;
+    FitnessMap p = testing::uniform_map(n, n);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (double& v : p.storage()) {
+      const double r = u(rng);
+      v = r < 0.2 ? 0.0 : 0.02 + 0.98 * u(rng) * u(rng);
+    }
+    p(1, 1) = 1.0;
+    const NinePointFaces f = fitted_nine_point_faces(p, 0.5);
+    StencilSystem sys;
+    sys.nx = n;
+    sys.ny = n;
+    sys.east = f.axis.east;
+    sys.north = f.axis.north;
+    const std::size_t goals[1] = {p.geometry().index(1, 1)};
+    for (const int sweeps : {0, 1, 4, 16}) {
+      ScreenedOptions o;
+      o.epsilon_cells = 0.5;
+      o.max_sweeps = sweeps;
+      o.northeast = f.northeast;
+      o.northwest = f.northwest;
+      const ScreenedField field = solve_screened(sys, goals, o);
+      EXPECT_EQ(count_local_minima(sys, field.v, goals), 0u) << "seed " << seed;
+      repairs += field.repairs;
+    }
+  }
+  EXPECT_GT(repairs, 0u);  // measured: 3693 cells lifted over the 16 fields
+}
+
+TEST(ScreenedPotentialFitted9, EveryAdmissibleCellReachesTheGoalOnRandomCombAndNoiseMaps) {
+  FitnessMap random = testing::obstacle_map(30, 22, 7, 0.25);
+  random(27, 19) = 1.0;
+  for (const double eps : {0.5, 1.0}) {
+    expect_every_cell_reaches_goal(random, {27, 19}, "random", fitted9_options(eps));
+    expect_every_cell_reaches_goal(comb_map(31, 17, 0.6), {29, 8}, "comb", fitted9_options(eps));
+    expect_every_cell_reaches_goal(testing::white_noise_map(26, 20, 3), {13, 10}, "noise",
+                                   fitted9_options(eps));
+  }
+}
+
+TEST(ScreenedPotentialFitted9, OneCellCorridorIsCostedAsARow) {
+  // A one-cell corridor has every 2 x 2 block closed, so its axis faces keep the row's fitted
+  // conductance and v grows by exactly 1 / P per cell, as with the 5-point fitted faces.
+  FitnessMap p = testing::uniform_map(120, 3, 0.0);
+  for (int i = 0; i < 120; ++i) p(i, 1) = 0.25;
+  const Potential pot = solve_screened_potential(p, {0, 1}, fitted9_options(0.5));
+  const double h = p.geometry().resolution;
+  for (int i = 1; i <= 60; ++i) {
+    ASSERT_NEAR((pot.v[CellIndex{i, 1}]) / (h * i), 4.0, 1e-6) << i;
+  }
+}
+
+TEST(ScreenedPotentialFitted9, SnellRiskAndGradedMapsAndUnderflow) {
+  // At eps = 0.5 cells. Snell: measured risk 1.0008 x the optimum and the crossing 0.8 cell
+  // from Snell's point (the 5-point fitted faces at eps = 1: 7 cells); bound 4 cells. Graded
+  // maps: 0.992-0.999 of the 16-connected optimum (the path is any-angle); bound 1.02.
+  {
+    const int n = 128;
+    FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
+    for (int j = n / 2; j < n; ++j) {
+      for (int i = 0; i < n; ++i) p(i, j) = 0.4;
+    }
+    const Vec2 start{0.15, 0.1};
+    const Vec2 goal{0.85, 0.9};
+    PlanOptions options;
+    options.potential = fitted9_options();
+    const PlanResult r = plan(p, start, goal, options);
+    ASSERT_TRUE(r.path.reached_goal());
+    const auto risk_via = [&](double x) {
+      return std::hypot(x - start.x, 0.5 - start.y) / 1.0 +
+             std::hypot(goal.x - x, goal.y - 0.5) / 0.4;
+    };
+    double best_x = start.x;
+    for (double x = start.x; x <= goal.x; x += 1e-5) {
+      if (risk_via(x) < risk_via(best_x)) best_x = x;
+    }
+    double crossing = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t k = 0; k + 1 < r.path.points.size(); ++k) {
+      const Vec2 a = r.path.points[k];
+      const Vec2 b = r.path.points[k + 1];
+      if (a.y < 0.5 && b.y >= 0.5) {
+        crossing = a.x + (b.x - a.x) * (0.5 - a.y) / (b.y - a.y);
+        break;
+      }
+    }
+    EXPECT_LT(r.metrics.risk, 1.015 * risk_via(best_x));
+    EXPECT_NEAR(crossing, best_x, 4.0 / n);
+  }
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const int n = 96;
+    const FitnessMap p = graded_with_holes(n, seed);
+    const GridGeometry& g = p.geometry();
+    const CellIndex s{n / 16, n / 16};
+    const CellIndex t{n - 1 - n / 16, n - 1 - n / 16};
+    PlanOptions options;
+    options.potential = fitted9_options();
+    const PlanResult r = plan(p, g.cell_center(s), g.cell_center(t), options);
+    ASSERT_TRUE(r.path.reached_goal());
+    const baselines::GridPath ref = baselines::least_risk(p, s, t);
+    EXPECT_LT(r.metrics.risk, 1.02 * ref.cost) << "seed " << seed;
+    EXPECT_GT(r.metrics.min_fitness, 0.0);
+  }
+  {
+    const FitnessMap p = comb_map(99, 40, 0.02);
+    const CellIndex goal{1, 1};
+    const CellIndex far{97, 38};
+    const Potential pot = solve_screened_potential(p, goal, fitted9_options());
+    ASSERT_TRUE(std::isfinite(pot.v[far]));
+    const baselines::GridPath ref = baselines::least_risk(p, far, goal);
+    EXPECT_NEAR(pot.v[far] / ref.cost, 1.0, 0.05);
+    EXPECT_EQ(local_minima(p, pot), 0u);
+    const PolicyField policy(pot);
+    const TracedPath path =
+        trace_path(pot, policy, p.geometry().cell_center(far), p.geometry().cell_center(goal));
+    ASSERT_TRUE(path.reached_goal());
+    const PathMetrics m = evaluate_path(p, path.points);
+    EXPECT_GT(m.min_fitness, 0.0);
+    EXPECT_LT(m.risk, 1.05 * ref.cost);
+  }
+}
+
+TEST(ScreenedPotentialFitted9, VolumesRefuseIt) {
+  const FitnessVolume p = testing::obstacle_volume(8, 8, 8, 3, 0.0);
+  EXPECT_THROW(
+      {
+        try {
+          solve_screened_potential(p, VoxelIndex{6, 6, 6}, fitted9_options());
+        } catch (const Error& e) {
+          EXPECT_EQ(e.code(), ErrorCode::kUsage);
+          throw;
+        }
+      },
+      Error);
+}
+
 }  // namespace
 }  // namespace ghpf

@@ -54,9 +54,14 @@ enum class RiskFaces : std::uint8_t {
   /// - 1)) with c = h (1 / P_a + 1 / P_b) / 2 the evaluator's cost of the face, so that along a
   /// row of cells v grows by exactly c per face whatever eps P is. Tends to P^2 where eps P >> h.
   kFitted = 1,
+  /// kFitted on the 9-point stencil (maps only; volumes: Error kUsage): diagonal couplings
+  /// fitted with the axis faces so that plane waves along the axes and the diagonals both decay
+  /// at exactly the cost (fitted_diagonal_conductance), which removes most of the 5-point
+  /// stencil's grid bias at small eps.
+  kFitted9 = 2,
 };
 
-/// "mean" / "fitted".
+/// "mean" / "fitted" / "fitted9".
 std::string_view risk_faces_name(RiskFaces faces);
 
 struct PotentialOptions {

@@ -30,6 +30,14 @@ struct ScreenedOptions {
   /// change measurably after a few (docs/benchmarks.md). The discrete maximum principle is
   /// checked on the field returned, whatever the count.
   int max_sweeps = 16;
+  /// The 9-point stencil (2D only; both empty: 5-point, or 7-point in a volume): conductances
+  /// of the diagonal couplings in the face layout, northeast[c] joining cell (i, j) with
+  /// (i + 1, j + 1), northwest[c] joining (i, j) with (i - 1, j + 1), 0 where the far cell leaves
+  /// the grid. They enter the cells' equations as any face does; the guarantee stays about the
+  /// face neighbours (a cell whose update leaves it below every face neighbour is lifted just
+  /// above the lowest). The spans must outlive the call.
+  std::span<const double> northeast;
+  std::span<const double> northwest;
 };
 
 /// What the kernel returns: v = -eps ln u per cell in cells of risk (0 at the goals, infinity
@@ -100,6 +108,29 @@ double fitted_risk_conductance(double cost_cells, double epsilon_cells);
 /// either cell has P = 0 and on the grid's last slice. Generic over D.
 template <int D>
 FaceConductances fitted_risk_faces(const Fitness<D>& p, double epsilon_cells);
+
+/// The diagonal coupling of RiskFaces::kFitted9 for a diagonal of cost c per unit length (cells
+/// of risk per cell of length; the move itself costs sqrt 2 c), with the axis faces taking
+/// fitted_risk_conductance(c) less twice this on uniform P: then plane waves along the axes and
+/// along the diagonals both decay at exactly the cost, for any eps. Tends to the isotropic
+/// 9-point weights (2/3 and 1/6 of P^2) as c / eps -> 0 and to e^{-sqrt 2 c / eps} / eps^2 as
+/// c / eps grows. At least kMinFittedConductance.
+double fitted_diagonal_conductance(double cost_cells, double epsilon_cells);
+
+/// The faces of RiskFaces::kFitted9 on a map: `axis` in the FaceConductances layout, the
+/// diagonals in ScreenedOptions' northeast / northwest layout.
+struct NinePointFaces {
+  FaceConductances axis;
+  std::vector<double> northeast;
+  std::vector<double> northwest;
+};
+
+/// A diagonal is open where the four cells of its 2 x 2 block all have P > 0 (no corner
+/// cutting), with the cost (1 / P_a + 1 / P_b) / 2 of its two end cells. An axis face takes
+/// fitted_risk_conductance of its cost less half of each open diagonal of the two blocks beside
+/// it (so that a one-cell corridor, whose blocks are closed, is costed as a row), at least a
+/// third of it (a positive stencil where P is steep).
+NinePointFaces fitted_nine_point_faces(const FitnessMap& p, double epsilon_cells);
 
 /// Error(kUsage) unless options fit objective kRisk (gamma 1, floor 0, setting kNeumann,
 /// epsilon_cells 0 or in (0, 1000]).

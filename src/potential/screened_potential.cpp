@@ -239,6 +239,11 @@ std::size_t repair_minima(const Axes& ax, std::vector<double>& v,
 // O(N log N). Returns the cells lifted.
 std::size_t lift_minima(const Axes& ax, std::vector<double>& v,
                         const std::vector<std::uint8_t>& is_goal) {
+  bool any = false;  // most fields need no lift: skip the ordered pass then (O(N) to check)
+  for (std::size_t c = 0; c < ax.n && !any; ++c) {
+    any = !is_goal[c] && std::isfinite(v[c]) && !has_lower_neighbour(ax, c, v);
+  }
+  if (!any) return 0;
   using Entry = std::pair<double, std::size_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
   std::vector<double> key(ax.n, kInf);

@@ -49,7 +49,8 @@ struct ScreenedField {
   bool converged = false;    ///< last_change <= tolerance_cells
   std::size_t reached = 0;   ///< cells with a finite v, goals included
   /// Single-cell updates after the sweeps that gave back a lower neighbour to cells a partly
-  /// converged iterate had left without one (the discrete maximum principle).
+  /// converged iterate had left without one (the discrete maximum principle); on the 9-point
+  /// stencil, the cells the lift pass raised above a face neighbour.
   std::size_t repairs = 0;
 };
 
@@ -84,7 +85,8 @@ std::size_t count_local_minima(const StencilSystem& faces, std::span<const doubl
 /// floor and setting must keep their defaults (Error kUsage), the solver name is not used.
 /// options.risk_faces picks the face conductances (P^2 harmonic mean, or fitted_risk_faces).
 /// Validates P (kInvalidMap) and the goal (kInvalidProblem); kNotConverged if the sweeps end with
-/// a local minimum left. The same code on a map (5-point stencil) and in a volume (7-point).
+/// a local minimum left. The same code on a map (5-point stencil, or 9-point with kFitted9) and
+/// in a volume (7-point).
 template <int D>
 BasicPotential<D> solve_screened_potential(const Fitness<D>& p, Index<D> goal,
                                            const PotentialOptions& options = {},

@@ -339,6 +339,7 @@ def solve(
     progress: Progress = None,
     objective: str = "harmonic",  # or 'risk': screened, V = least risk to the goal (start-free)
     epsilon: float = 0.0,  # cells; the risk objective's screening length, 0 = 3.5
+    risk_faces: str = "mean",  # or 'fitted', 'fitted9' (9-point): the risk objective's faces
 ) -> Potential:
     """div(P grad V) = 0, V(start) = 1, V(goal) = 0 (eq. 10); start/goal (x, y) metres."""
 
@@ -364,6 +365,7 @@ def plan(
     objective: str = "harmonic",  # or 'risk'
     epsilon: float = 0.0,  # cells, 0 = 3.5
     fan: int = 0,  # best of the fan: extra streamlines a cell around the start
+    risk_faces: str = "mean",  # as in solve
 ) -> PlanResult:
     """Solve, trace (eq. 11) and score (eq. 5) as `ghpf plan`."""
 

@@ -56,6 +56,22 @@ void set_objective(PotentialOptions& options, const std::string& objective, doub
   }
 }
 
+void set_risk_faces(PotentialOptions& options, const std::string& risk_faces) {
+  if (risk_faces == "fitted") {
+    options.risk_faces = RiskFaces::kFitted;
+  } else if (risk_faces == "fitted9") {
+    options.risk_faces = RiskFaces::kFitted9;
+  } else if (risk_faces == "mean") {
+    options.risk_faces = RiskFaces::kMean;
+  } else {
+    throw Error(ErrorCode::kUsage,
+                "risk_faces: unknown '" + risk_faces + "' (mean, fitted, fitted9)");
+  }
+  if (options.objective != Objective::kRisk && options.risk_faces != RiskFaces::kMean) {
+    throw Error(ErrorCode::kUsage, "risk_faces is the risk objective's: give objective='risk'");
+  }
+}
+
 HpfSetting setting_from(const std::string& name) {
   if (const auto setting = parse_hpf_setting(name)) return *setting;
   std::string names;

@@ -23,6 +23,11 @@ PotentialOptions potential_options(double floor, const std::string& solver, doub
 /// objective does not take (check_risk_options).
 void set_objective(PotentialOptions& options, const std::string& objective, double epsilon);
 
+/// Sets options.risk_faces from 'mean' / 'fitted' / 'fitted9' (the risk objective's face
+/// conductances, `ghpf plan --risk-faces`), after set_objective: Error(kUsage) naming the keyword
+/// for anything else, or for a value other than 'mean' with the harmonic objective.
+void set_risk_faces(PotentialOptions& options, const std::string& risk_faces);
+
 /// The HPF setting of a name (neumann, neumann-inflow, dirichlet, biharmonic), or Error(kUsage)
 /// naming the `setting` keyword.
 HpfSetting setting_from(const std::string& name);

@@ -25,12 +25,12 @@ Potential solve(const py::handle& p, const py::handle& start, const py::handle& 
                 std::optional<double> resolution, std::optional<Pair> origin,
                 const std::string& setting, double gamma, double floor, const std::string& solver,
                 double tol, double abs_tol, int max_iter, py::object progress,
-                const std::string& objective, double epsilon) {
+                const std::string& objective, double epsilon, const std::string& risk_faces) {
   const FitnessArg map(p, resolution, origin);
-  return solve_grid(
-      map.map(), start, goal,
-      solve_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, objective, epsilon),
-      std::move(progress));
+  PotentialOptions options =
+      solve_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, objective, epsilon);
+  set_risk_faces(options, risk_faces);
+  return solve_grid(map.map(), start, goal, options, std::move(progress));
 }
 
 PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handle& goal,
@@ -39,11 +39,12 @@ PlanResult plan_py(const py::handle& p, const py::handle& start, const py::handl
                    const std::string& solver, double tol, double abs_tol, int max_iter,
                    py::object progress, double step_cells, double min_step_cells,
                    double stall_cells, double goal_radius_cells, const std::string& objective,
-                   double epsilon, int fan) {
+                   double epsilon, int fan, const std::string& risk_faces) {
   const FitnessArg map(p, resolution, origin);
   PlanOptions options =
       plan_options(setting, gamma, floor, solver, tol, abs_tol, max_iter, step_cells,
                    min_step_cells, stall_cells, goal_radius_cells, objective, epsilon);
+  set_risk_faces(options.potential, risk_faces);
   options.trace.fan = fan;
   return plan_grid(map.map(), start, goal, options, std::move(progress));
 }
@@ -101,6 +102,7 @@ void bind_solve(py::module_& m) {
         py::arg("max_iter") = pd.solver_params.max_iterations, py::arg("progress") = py::none(),
         py::arg("objective") = std::string(objective_name(pd.objective)),
         py::arg("epsilon") = pd.epsilon_cells,
+        py::arg("risk_faces") = std::string(risk_faces_name(pd.risk_faces)),
         R"(Solves div(P grad V) = 0 with V = 1 at the start cell, V = 0 at the goal cell and no
 flux through the map edge (eq. 10). Returns a Potential (numpy.asarray(it) is V).
 
@@ -124,6 +126,9 @@ objective: 'harmonic' (the above, the default) or 'risk': the screened field u -
   whose paths approach the least risk of eq. 5; start-free (start may be None), needs gamma 1,
   floor 0, setting 'neumann'; solver and tol are not used.
 epsilon: the risk objective's screening length eps in cells (0 = 3.5).
+risk_faces: the risk objective's face conductances (`ghpf plan --risk-faces`): 'mean' (P^2, the
+  default), 'fitted' (exponentially fitted, exact for any epsilon) or 'fitted9' (fitted, 9-point
+  stencil); docs/benchmarks.md measured objective='risk', risk_faces='fitted9', epsilon=0.5 best.
 The GIL is released during the solve; Ctrl-C stops it with KeyboardInterrupt.
 Raises UsageError, InvalidMapError, InvalidProblemError, NoPathError, NotConvergedError.)");
   m.def("plan", &plan_py, py::arg("p"), py::arg("start"), py::arg("goal"), py::kw_only(),
@@ -137,6 +142,7 @@ Raises UsageError, InvalidMapError, InvalidProblemError, NoPathError, NotConverg
         py::arg("goal_radius_cells") = td.goal_radius_cells,
         py::arg("objective") = std::string(objective_name(pd.objective)),
         py::arg("epsilon") = pd.epsilon_cells, py::arg("fan") = 0,
+        py::arg("risk_faces") = std::string(risk_faces_name(pd.risk_faces)),
         R"(Plans as `ghpf plan` does: solve (see solve, same options, setting included; a start
 is needed for the path in every setting), trace dx/ds = u/|u| from start to goal (eq. 11), score
 the path (eq. 5). Returns a PlanResult with .path, an (N, 2)
@@ -144,7 +150,7 @@ array of world metres, .metrics, .report and .potential.
 
 Trace options, in cells: step_cells (RK4 step), min_step_cells (smallest step before the
 descent fallback), stall_cells (arc length without descent that counts as a stall),
-goal_radius_cells (stop this close to the goal). objective, epsilon: as in solve.
+goal_radius_cells (stop this close to the goal). objective, epsilon, risk_faces: as in solve.
 fan: best of the fan (`ghpf plan --fan`): also trace from this many points a cell around the
 start and keep the path of least risk (eq. 5); 0 = the start's streamline, at most 1024.)");
   m.def("trace", &trace_py<2>, py::arg("potential"), py::arg("start"), py::arg("goal"),

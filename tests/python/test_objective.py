@@ -78,3 +78,24 @@ def test_best_of_the_fan_never_raises_the_risk():
     assert vol.reached_goal
     with pytest.raises(ghpf.UsageError, match="fan"):
         ghpf.plan(p, start, goal, fan=5000)
+
+
+def test_risk_faces_reach_the_solve_and_are_refused_without_risk():
+    # risk_faces= is `ghpf plan --risk-faces`: each value solves another field (the test could
+    # fail if the keyword were dropped), every one a plan that reaches the goal.
+    p = graded()
+    s, g = (2.5, 3.5), (33.5, 20.5)
+    fields = {}
+    for faces in ("mean", "fitted", "fitted9"):
+        r = ghpf.plan(p, s, g, objective="risk", epsilon=0.5, risk_faces=faces)
+        assert r.trace.reached_goal
+        assert r.metrics.min_fitness > 0.0
+        fields[faces] = np.asarray(r.potential)
+        v = np.asarray(ghpf.solve(p, None, g, objective="risk", epsilon=0.5, risk_faces=faces))
+        np.testing.assert_array_equal(v, fields[faces])
+    assert not np.array_equal(fields["mean"], fields["fitted"])
+    assert not np.array_equal(fields["fitted"], fields["fitted9"])
+    with pytest.raises(ghpf.UsageError, match="risk_faces is the risk objective's"):
+        ghpf.plan(p, s, g, risk_faces="fitted")
+    with pytest.raises(ghpf.UsageError, match="risk_faces: unknown"):
+        ghpf.plan(p, s, g, objective="risk", risk_faces="exact")

@@ -30,6 +30,14 @@ struct ScreenedOptions {
   /// change measurably after a few (docs/benchmarks.md). The discrete maximum principle is
   /// checked on the field returned, whatever the count.
   int max_sweeps = 16;
+  /// The 9-point stencil (2D only; both empty: 5-point, or 7-point in a volume): conductances
+  /// of the diagonal couplings in the face layout, northeast[c] joining cell (i, j) with
+  /// (i + 1, j + 1), northwest[c] joining (i, j) with (i - 1, j + 1), 0 where the far cell leaves
+  /// the grid. They enter the cells' equations as any face does; the guarantee stays about the
+  /// face neighbours (a cell whose update leaves it below every face neighbour is lifted just
+  /// above the lowest). The spans must outlive the call.
+  std::span<const double> northeast;
+  std::span<const double> northwest;
 };
 
 /// What the kernel returns: v = -eps ln u per cell in cells of risk (0 at the goals, infinity
@@ -41,7 +49,8 @@ struct ScreenedField {
   bool converged = false;    ///< last_change <= tolerance_cells
   std::size_t reached = 0;   ///< cells with a finite v, goals included
   /// Single-cell updates after the sweeps that gave back a lower neighbour to cells a partly
-  /// converged iterate had left without one (the discrete maximum principle).
+  /// converged iterate had left without one (the discrete maximum principle); on the 9-point
+  /// stencil, the cells the lift pass raised above a face neighbour.
   std::size_t repairs = 0;
 };
 
@@ -74,12 +83,56 @@ std::size_t count_local_minima(const StencilSystem& faces, std::span<const doubl
 /// connected to it kActive, other P > 0 cells kExcluded, P = 0 kForbidden; forbidden and excluded
 /// cells hold the largest finite v. options.epsilon_cells (0 = the default) sets eps; gamma,
 /// floor and setting must keep their defaults (Error kUsage), the solver name is not used.
+/// options.risk_faces picks the face conductances (P^2 harmonic mean, or fitted_risk_faces).
 /// Validates P (kInvalidMap) and the goal (kInvalidProblem); kNotConverged if the sweeps end with
-/// a local minimum left. The same code on a map (5-point stencil) and in a volume (7-point).
+/// a local minimum left. The same code on a map (5-point stencil, or 9-point with kFitted9) and
+/// in a volume (7-point).
 template <int D>
 BasicPotential<D> solve_screened_potential(const Fitness<D>& p, Index<D> goal,
                                            const PotentialOptions& options = {},
                                            const SolveControl& control = {});
+
+/// The smallest conductance fitted_risk_conductance returns: a face of cost above about
+/// eps (ln(h^2 / eps^2) + 575) cells (P below about 1 / (575 eps) on both sides) is kept open
+/// at this conductance instead of underflowing to 0, so that it under-costs such a face but
+/// never cuts the cell off the goal.
+inline constexpr double kMinFittedConductance = 1e-250;
+
+/// The exponentially fitted conductance of a face of cost c (cells of risk) at screening length
+/// eps (cells), spacing 1: (1 / eps^2) / (2 (cosh(c / eps) - 1)), at least kMinFittedConductance.
+/// With it the screened equation on a uniform row of cells has the exact solution u = e^{-x c /
+/// eps}: v = -eps ln u grows by exactly c per face, for any eps. Tends to 1 / c^2 (= P^2 on
+/// uniform P) as c / eps -> 0.
+double fitted_risk_conductance(double cost_cells, double epsilon_cells);
+
+/// The faces of RiskFaces::kFitted in the FaceConductances layout: per face the fitted
+/// conductance of the evaluator's cost of the face, c = (1 / P_a + 1 / P_b) / 2 cells; 0 where
+/// either cell has P = 0 and on the grid's last slice. Generic over D.
+template <int D>
+FaceConductances fitted_risk_faces(const Fitness<D>& p, double epsilon_cells);
+
+/// The diagonal coupling of RiskFaces::kFitted9 for a diagonal of cost c per unit length (cells
+/// of risk per cell of length; the move itself costs sqrt 2 c), with the axis faces taking
+/// fitted_risk_conductance(c) less twice this on uniform P: then plane waves along the axes and
+/// along the diagonals both decay at exactly the cost, for any eps. Tends to the isotropic
+/// 9-point weights (2/3 and 1/6 of P^2) as c / eps -> 0 and to e^{-sqrt 2 c / eps} / eps^2 as
+/// c / eps grows. At least kMinFittedConductance.
+double fitted_diagonal_conductance(double cost_cells, double epsilon_cells);
+
+/// The faces of RiskFaces::kFitted9 on a map: `axis` in the FaceConductances layout, the
+/// diagonals in ScreenedOptions' northeast / northwest layout.
+struct NinePointFaces {
+  FaceConductances axis;
+  std::vector<double> northeast;
+  std::vector<double> northwest;
+};
+
+/// A diagonal is open where the four cells of its 2 x 2 block all have P > 0 (no corner
+/// cutting), with the cost (1 / P_a + 1 / P_b) / 2 of its two end cells. An axis face takes
+/// fitted_risk_conductance of its cost less half of each open diagonal of the two blocks beside
+/// it (so that a one-cell corridor, whose blocks are closed, is costed as a row), at least a
+/// third of it (a positive stencil where P is steep).
+NinePointFaces fitted_nine_point_faces(const FitnessMap& p, double epsilon_cells);
 
 /// Error(kUsage) unless options fit objective kRisk (gamma 1, floor 0, setting kNeumann,
 /// epsilon_cells 0 or in (0, 1000]).

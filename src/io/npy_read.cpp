@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "ghpf/io/npy.hpp"
@@ -49,6 +50,28 @@ class NpyFile {
     std::vector<double> values(count);
     for (std::size_t k = 0; k < count; ++k) values[k] = decode(raw.data() + k * header_.item_size);
     return values;
+  }
+
+  /// Items [first, first + count) of the data, in C order: a block of whole rows (or slabs)
+  /// when first and count are multiples of the row length. Only those bytes are read.
+  std::vector<double> read_values(std::size_t first, std::size_t count) {
+    std::vector<unsigned char> raw(count * header_.item_size);
+    in_.seekg(static_cast<std::streamoff>(data_offset_ + first * header_.item_size));
+    in_.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
+    if (!in_ || static_cast<std::size_t>(in_.gcount()) != raw.size()) {
+      detail::fail(ErrorCode::kIo, path_, "read failed (I/O error)");
+    }
+    std::vector<double> values(count);
+    for (std::size_t k = 0; k < count; ++k) values[k] = decode(raw.data() + k * header_.item_size);
+    return values;
+  }
+
+  std::string shape_text() const {
+    std::string s = "(";
+    for (std::size_t k = 0; k < header_.shape.size(); ++k) {
+      s += (k ? ", " : "") + std::to_string(header_.shape[k]);
+    }
+    return s + ")";
   }
 
  private:
@@ -104,14 +127,6 @@ class NpyFile {
               ": shape " + shape_text() + " needs " + std::to_string(want) +
               " bytes, the file has " + std::to_string(have));
     }
-  }
-
-  std::string shape_text() const {
-    std::string s = "(";
-    for (std::size_t k = 0; k < header_.shape.size(); ++k) {
-      s += (k ? ", " : "") + std::to_string(header_.shape[k]);
-    }
-    return s + ")";
   }
 
   // Little-endian bytes to a value, whatever the host's byte order.
@@ -197,5 +212,67 @@ FitnessVolume read_npy_fitness_volume(const fs::path& path) {
 std::size_t npy_dimensions(const fs::path& path) {
   return NpyFile(path, false).header().shape.size();
 }
+
+std::vector<std::size_t> npy_shape(const fs::path& path) {
+  return NpyFile(path).header().shape;
+}
+
+template <int D>
+FitnessBlock<D> read_npy_fitness_block(const fs::path& path, int first, int count) {
+  NpyFile file(path);
+  const auto& shape = file.header().shape;
+  if (shape.size() != static_cast<std::size_t>(D)) {
+    detail::fail(ErrorCode::kFormat, path,
+                 std::string(D == 2 ? "a fitness map must be a 2-D (ny, nx) array"
+                                    : "a fitness volume must be a 3-D (nz, ny, nx) array") +
+                     ", this one has " + std::to_string(shape.size()) + " dimensions");
+  }
+  FitnessBlock<D> out;
+  Geometry<D>& g = out.whole;
+  for (const std::size_t e : shape) {
+    if (e == 0 || e > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+      detail::fail(ErrorCode::kFormat, path, "shape " + file.shape_text() + " is not a grid");
+    }
+  }
+  // (ny, nx) or (nz, ny, nx): the last axis of the array is x.
+  g.nx = static_cast<int>(shape[D - 1]);
+  g.ny = static_cast<int>(shape[D - 2]);
+  if constexpr (D == 3) g.nz = static_cast<int>(shape[0]);
+  if constexpr (D == 2) {
+    if (const auto placement = detail::read_grid_sidecar(path, shape)) {
+      g.resolution = placement->resolution;
+      g.origin = placement->origin;
+    }
+  } else {
+    if (const auto placement = detail::read_volume_sidecar(path, shape)) {
+      g.resolution = placement->resolution;
+      g.origin = placement->origin;
+    }
+  }
+  const int rows = g.extent(D - 1);
+  if (first < 0 || count < 1 || first > rows - count) {
+    detail::fail(ErrorCode::kInternal, path,
+                 "block [" + std::to_string(first) + ", " + std::to_string(first + count) +
+                     ") is outside the " + std::to_string(rows) + " rows");
+  }
+  // The memory limit is the block's: the whole grid is what no one process needs to hold.
+  Geometry<D> b = g;
+  if constexpr (D == 2) {
+    b.ny = count;
+    check_grid_size(b.nx, b.ny, path.string());
+  } else {
+    b.nz = count;
+    check_volume_size(b.nx, b.ny, b.nz, path.string());
+  }
+  b.origin[D - 1] = g.origin[D - 1] + first * g.resolution;
+  const std::size_t per_row = g.cell_count() / static_cast<std::size_t>(rows);
+  out.first = first;
+  out.block = Fitness<D>(b, file.read_values(static_cast<std::size_t>(first) * per_row,
+                                             static_cast<std::size_t>(count) * per_row));
+  return out;
+}
+
+template FitnessBlock<2> read_npy_fitness_block<2>(const fs::path&, int, int);
+template FitnessBlock<3> read_npy_fitness_block<3>(const fs::path&, int, int);
 
 }  // namespace ghpf::io

@@ -49,6 +49,25 @@ FitnessVolume read_npy_fitness_volume(const std::filesystem::path& path);
 /// The number of dimensions of an .npy array, from its header alone.
 std::size_t npy_dimensions(const std::filesystem::path& path);
 
+/// The shape of a .npy file from its header (the data's size checked against it).
+std::vector<std::size_t> npy_shape(const std::filesystem::path& path);
+
+/// A band of a fitness map (rows, y) or volume (slabs, z) read from a 2-D (ny, nx) or 3-D
+/// (nz, ny, nx) .npy: the whole grid's geometry (with the sidecar's placement) and the block of
+/// `count` rows from row `first`, a grid of its own whose origin is shifted to its first row.
+template <int D>
+struct FitnessBlock {
+  Geometry<D> whole;
+  int first = 0;
+  Fitness<D> block;
+};
+
+/// Reads rows [first, first + count) only (a seek past the header, then count rows' bytes), so
+/// no process need hold the whole map (ghpf/distributed.hpp). The same errors as
+/// read_npy_fitness / read_npy_fitness_volume, the size limit applied to the block.
+template <int D>
+FitnessBlock<D> read_npy_fitness_block(const std::filesystem::path& path, int first, int count);
+
 /// Writes the sidecar of a volume field: origin [x, y, z], layout a[k][j][i].
 void write_volume_sidecar(const std::filesystem::path& npy, const VolumeGeometry& geometry,
                           const std::vector<std::size_t>& shape, const std::string& quantity,

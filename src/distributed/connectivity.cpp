@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: Apache-2.0
+// The cells connected to the start across bands: the single-process breadth-first search of
+// potential.cpp (reachable), run on each band + halo and continued through the halo exchange.
+#include <deque>
+#include <vector>
+
+#include "distributed/band_detail.hpp"
+
+namespace ghpf::distributed::detail {
+
+namespace {
+
+// Grows `seen` from the cells in `queue` through faces > 0 on the local grid. Every local path
+// is a path of the whole grid (a face inside band + halo has its true conductance), so only true
+// reachability is ever marked.
+template <int D>
+void grow(const Geometry<D>& g, const FaceConductances& f, std::deque<std::size_t>& queue,
+          std::vector<std::uint8_t>& seen) {
+  while (!queue.empty()) {
+    const std::size_t c = queue.front();
+    queue.pop_front();
+    const Index<D> cell = g.cell_of_index(c);
+    for (int axis = 0; axis < D; ++axis) {
+      const std::vector<double>& faces = f.along(axis);
+      const std::size_t s = g.stride(axis);
+      if (faces[c] > 0.0 && !seen[c + s]) {
+        seen[c + s] = 1;
+        queue.push_back(c + s);
+      }
+      if (cell[axis] > 0 && faces[c - s] > 0.0 && !seen[c - s]) {
+        seen[c - s] = 1;
+        queue.push_back(c - s);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+template <int D>
+std::vector<std::uint8_t> reachable_across(MPI_Comm comm, const Band& band, const Geometry<D>& g,
+                                           const FaceConductances& faces, long long start_local,
+                                           int& rounds) {
+  std::vector<std::uint8_t> seen(g.cell_count(), 0);
+  std::deque<std::size_t> queue;
+  if (start_local >= 0) {
+    seen[static_cast<std::size_t>(start_local)] = 1;
+    queue.push_back(static_cast<std::size_t>(start_local));
+  }
+  const std::size_t row = row_cells(g);
+  const std::size_t below_end = static_cast<std::size_t>(band.halo_below) * row;
+  const std::size_t above_begin = static_cast<std::size_t>(band.halo_below + band.count) * row;
+  std::vector<std::uint8_t> before(seen.size());
+  rounds = 0;
+  // At the fixed point the halo flags are the neighbours' owned flags, which hold the whole
+  // grid's reachability: the flags are closed under every face, across bands too. A path that
+  // crosses band boundaries k times needs about k rounds.
+  for (;;) {
+    grow(g, faces, queue, seen);
+    std::copy(seen.begin(), seen.end(), before.begin());
+    exchange_halo(comm, band, row, std::span<std::uint8_t>(seen));
+    ++rounds;
+    int changed = 0;
+    for (std::size_t c = 0; c < below_end; ++c) {
+      seen[c] |= before[c];  // a flag found here through the band stays
+      if (seen[c] && !before[c]) {
+        queue.push_back(c);
+        changed = 1;
+      }
+    }
+    for (std::size_t c = above_begin; c < seen.size(); ++c) {
+      seen[c] |= before[c];
+      if (seen[c] && !before[c]) {
+        queue.push_back(c);
+        changed = 1;
+      }
+    }
+    int any = 0;
+    MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, comm);
+    if (!any) break;
+  }
+  return seen;
+}
+
+template std::vector<std::uint8_t> reachable_across<2>(MPI_Comm, const Band&, const Geometry<2>&,
+                                                       const FaceConductances&, long long, int&);
+template std::vector<std::uint8_t> reachable_across<3>(MPI_Comm, const Band&, const Geometry<3>&,
+                                                       const FaceConductances&, long long, int&);
+
+}  // namespace ghpf::distributed::detail

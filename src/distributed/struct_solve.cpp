@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: Apache-2.0
+// hypre-pfmg across ranks: hypre's PCG with a PFMG V-cycle on the Struct interface, each rank
+// one box, its owned rows. Cells that are not unknowns are identity rows with zero right-hand
+// side, as in the single-process backend (src/solver/hypre/pfmg_solver.cpp).
+#include <HYPRE_struct_ls.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <vector>
+
+#include "distributed/band_detail.hpp"
+#include "solver/hypre/hypre_runtime.hpp"
+
+namespace ghpf::distributed::detail {
+
+namespace {
+
+using ghpf::detail::check_hypre;
+using ghpf::detail::check_hypre_solve;
+
+constexpr int kMaxEntries = 7;
+constexpr std::array<std::array<HYPRE_Int, 3>, kMaxEntries> kOffsets{
+    {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
+constexpr int kDefaultMaxIterations = 1000;
+
+struct StructObjects {
+  HYPRE_StructGrid grid = nullptr;
+  HYPRE_StructStencil stencil = nullptr;
+  HYPRE_StructMatrix matrix = nullptr;
+  HYPRE_StructVector b = nullptr;
+  HYPRE_StructVector x = nullptr;
+  HYPRE_StructSolver pcg = nullptr;
+  HYPRE_StructSolver pfmg = nullptr;
+  StructObjects() = default;
+  StructObjects(const StructObjects&) = delete;
+  StructObjects& operator=(const StructObjects&) = delete;
+  ~StructObjects() {
+    if (pcg) HYPRE_StructPCGDestroy(pcg);
+    if (pfmg) HYPRE_StructPFMGDestroy(pfmg);
+    if (x) HYPRE_StructVectorDestroy(x);
+    if (b) HYPRE_StructVectorDestroy(b);
+    if (matrix) HYPRE_StructMatrixDestroy(matrix);
+    if (stencil) HYPRE_StructStencilDestroy(stencil);
+    if (grid) HYPRE_StructGridDestroy(grid);
+    HYPRE_ClearAllErrors();
+  }
+};
+
+}  // namespace
+
+SolveReport solve_pfmg(MPI_Comm comm, const Band& band, const StencilSystem& a,
+                       std::span<const double> b, std::span<double> x, const SolverParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int dim = a.nz > 1 || a.has_up() ? 3 : 2;
+  const int entries = 2 * dim + 1;
+  const int band_axis = dim - 1;
+  // The owned box in whole-grid coordinates; the local grid's band axis starts local_first()
+  // rows lower.
+  HYPRE_Int lower[3] = {0, 0, 0};
+  HYPRE_Int upper[3] = {a.nx - 1, a.ny - 1, a.nz - 1};
+  lower[band_axis] = band.first;
+  upper[band_axis] = band.first + band.count - 1;
+  StructObjects h;
+  check_hypre(HYPRE_StructGridCreate(comm, dim, &h.grid), "StructGridCreate");
+  check_hypre(HYPRE_StructGridSetExtents(h.grid, lower, upper), "StructGridSetExtents");
+  check_hypre(HYPRE_StructGridAssemble(h.grid), "StructGridAssemble");
+  check_hypre(HYPRE_StructStencilCreate(dim, entries, &h.stencil), "StructStencilCreate");
+  for (int e = 0; e < entries; ++e) {
+    HYPRE_Int offset[3] = {kOffsets[e][0], kOffsets[e][1], kOffsets[e][2]};
+    check_hypre(HYPRE_StructStencilSetElement(h.stencil, e, offset), "StructStencilSetElement");
+  }
+  check_hypre(HYPRE_StructMatrixCreate(comm, h.grid, h.stencil, &h.matrix), "StructMatrixCreate");
+  check_hypre(HYPRE_StructMatrixInitialize(h.matrix), "StructMatrixInitialize");
+  check_hypre(HYPRE_StructVectorCreate(comm, h.grid, &h.b), "StructVectorCreate");
+  check_hypre(HYPRE_StructVectorCreate(comm, h.grid, &h.x), "StructVectorCreate");
+  check_hypre(HYPRE_StructVectorInitialize(h.b), "StructVectorInitialize");
+  check_hypre(HYPRE_StructVectorInitialize(h.x), "StructVectorInitialize");
+
+  HYPRE_Int entry_index[kMaxEntries] = {0, 1, 2, 3, 4, 5, 6};
+  const auto e_count = static_cast<std::size_t>(entries);
+  const std::size_t n = static_cast<std::size_t>(a.nx);
+  const std::size_t s = a.layer();
+  std::vector<double> values(e_count * n), b_row(n), x_row(n);
+  // Each owned grid row of cells (fixed j, k), in local coordinates.
+  auto for_each_owned_row = [&](auto&& f) {
+    const int k_lo = dim == 3 ? band.halo_below : 0;
+    const int k_hi = dim == 3 ? band.halo_below + band.count : 1;
+    const int j_lo = dim == 2 ? band.halo_below : 0;
+    const int j_hi = dim == 2 ? band.halo_below + band.count : a.ny;
+    for (int k = k_lo; k < k_hi; ++k) {
+      for (int j = j_lo; j < j_hi; ++j) {
+        HYPRE_Int lo[3] = {0, j, k};
+        HYPRE_Int hi[3] = {a.nx - 1, j, k};
+        lo[band_axis] += band.local_first();
+        hi[band_axis] += band.local_first();
+        f(j, k, lo, hi);
+      }
+    }
+  };
+  for_each_owned_row([&](int j, int k, HYPRE_Int* lo, HYPRE_Int* hi) {
+    const std::size_t base = (static_cast<std::size_t>(k) * a.ny + j) * n;
+    for (int i = 0; i < a.nx; ++i) {
+      const std::size_t c = base + static_cast<std::size_t>(i);
+      double* v = &values[e_count * static_cast<std::size_t>(i)];
+      std::fill(v, v + entries, 0.0);
+      if (!a.unknown[c]) {
+        v[0] = 1.0;
+        b_row[i] = x_row[i] = 0.0;
+        continue;
+      }
+      v[0] = a.diagonal(c);
+      v[1] = i > 0 ? -a.east[c - 1] : 0.0;
+      v[2] = -a.east[c];
+      v[3] = j > 0 ? -a.north[c - n] : 0.0;
+      v[4] = -a.north[c];
+      if (dim == 3) {
+        v[5] = k > 0 ? -a.up[c - s] : 0.0;
+        v[6] = -a.up[c];
+      }
+      b_row[i] = b[c];
+      x_row[i] = x[c];
+    }
+    check_hypre(
+        HYPRE_StructMatrixSetBoxValues(h.matrix, lo, hi, entries, entry_index, values.data()),
+        "StructMatrixSetBoxValues");
+    check_hypre(HYPRE_StructVectorSetBoxValues(h.b, lo, hi, b_row.data()),
+                "StructVectorSetBoxValues");
+    check_hypre(HYPRE_StructVectorSetBoxValues(h.x, lo, hi, x_row.data()),
+                "StructVectorSetBoxValues");
+  });
+  check_hypre(HYPRE_StructMatrixAssemble(h.matrix), "StructMatrixAssemble");
+  check_hypre(HYPRE_StructVectorAssemble(h.b), "StructVectorAssemble");
+  check_hypre(HYPRE_StructVectorAssemble(h.x), "StructVectorAssemble");
+
+  // The single-process PFMG settings, on record there.
+  check_hypre(HYPRE_StructPFMGCreate(comm, &h.pfmg), "StructPFMGCreate");
+  HYPRE_StructPFMGSetMaxIter(h.pfmg, 1);
+  HYPRE_StructPFMGSetTol(h.pfmg, 0.0);
+  HYPRE_StructPFMGSetZeroGuess(h.pfmg);
+  HYPRE_StructPFMGSetRAPType(h.pfmg, 0);
+  HYPRE_StructPFMGSetRelaxType(h.pfmg, 1);
+  HYPRE_StructPFMGSetNumPreRelax(h.pfmg, 1);
+  HYPRE_StructPFMGSetNumPostRelax(h.pfmg, 1);
+  HYPRE_StructPFMGSetSkipRelax(h.pfmg, 1);
+  check_hypre(HYPRE_StructPCGCreate(comm, &h.pcg), "StructPCGCreate");
+  HYPRE_StructPCGSetTol(h.pcg, params.rel_tol);
+  HYPRE_StructPCGSetAbsoluteTol(h.pcg, params.abs_tol);
+  HYPRE_StructPCGSetMaxIter(
+      h.pcg, params.max_iterations > 0 ? params.max_iterations : kDefaultMaxIterations);
+  HYPRE_StructPCGSetTwoNorm(h.pcg, 1);
+  HYPRE_PCGSetRecomputeResidual(reinterpret_cast<HYPRE_Solver>(h.pcg), 1);
+  HYPRE_StructPCGSetPrecond(h.pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, h.pfmg);
+  check_hypre(HYPRE_StructPCGSetup(h.pcg, h.matrix, h.b, h.x), "StructPCGSetup");
+  const auto t1 = std::chrono::steady_clock::now();
+  check_hypre_solve(HYPRE_StructPCGSolve(h.pcg, h.matrix, h.b, h.x), "StructPCGSolve");
+  HYPRE_Int iterations = 0;
+  HYPRE_StructPCGGetNumIterations(h.pcg, &iterations);
+  for_each_owned_row([&](int j, int k, HYPRE_Int* lo, HYPRE_Int* hi) {
+    check_hypre(HYPRE_StructVectorGetBoxValues(h.x, lo, hi, x_row.data()),
+                "StructVectorGetBoxValues");
+    const std::size_t base = (static_cast<std::size_t>(k) * a.ny + j) * n;
+    for (int i = 0; i < a.nx; ++i) {
+      if (a.unknown[base + i]) x[base + i] = x_row[i];
+    }
+  });
+  const auto t2 = std::chrono::steady_clock::now();
+
+  SolveReport report;
+  report.solver = "hypre-pfmg";
+  report.iterations = iterations;
+  report.setup_seconds = std::chrono::duration<double>(t1 - t0).count();
+  report.solve_seconds = std::chrono::duration<double>(t2 - t1).count();
+  return report;
+}
+
+}  // namespace ghpf::distributed::detail

@@ -28,6 +28,7 @@ add_executable(ghpf
   map_show.cpp
   map_terrain.cpp
   plan_command.cpp
+  plan_distributed.cpp
   plan_outputs.cpp
   plan_pipeline.cpp
   plan_report.cpp
@@ -44,3 +45,7 @@ target_link_libraries(ghpf PRIVATE
   ghpf::core ghpf::io ghpf::render ghpf::maptools
   CLI11::CLI11 nlohmann_json::nlohmann_json
   ghpf_build_flags)
+# `mpirun -np N ghpf plan`: the distributed pipeline, where MPI and hypre are (docs/distributed.md).
+if(TARGET ghpf_distributed)
+  target_link_libraries(ghpf PRIVATE ghpf::distributed)
+endif()

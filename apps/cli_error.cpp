@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cli_error.hpp"
 
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -18,9 +19,20 @@ std::string one_line(std::string_view message) {
   return line;
 }
 
+// Under mpirun every rank fails alike (ghpf/distributed.hpp agrees on the error): rank 0 alone
+// says so, and the others only exit with the code. From the launcher's environment, so that it
+// holds before MPI is initialised (a command-line error) too.
+bool is_quiet_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"}) {
+    if (const char* v = std::getenv(name)) return std::atoi(v) != 0;
+  }
+  return false;
+}
+
 }  // namespace
 
 int report_error(ErrorCode code, std::string_view message, bool json) {
+  if (is_quiet_rank()) return exit_code(code);
   const std::string line = one_line(message);
   std::cerr << "ghpf: error: " << line << '\n' << std::flush;
   if (json) {

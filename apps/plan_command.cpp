@@ -5,6 +5,7 @@
 
 #include "ghpf/io/volume_loader.hpp"
 #include "ghpf/potential/hpf_setting.hpp"
+#include "plan_distributed.hpp"
 #include "plan_pipeline.hpp"
 
 namespace ghpf::cli {
@@ -71,6 +72,8 @@ void PlanCommand::add_output_options() {
 // ---- the run --------------------------------------------------------------------------------
 
 int PlanCommand::run(std::stop_token stop) const {
+  // Under mpirun with several ranks: the distributed pipeline; one process is unchanged.
+  if (launched_as_ranks()) return run_plan_distributed(args_);
   // Volumes (.3dmap, .vtk, a 3-D .npy) take the same options in three dimensions.
   if (io::is_volume_map(args_.map, args_.map_format)) return run_plan<3>(args_, std::move(stop));
   return run_plan<2>(args_, std::move(stop));

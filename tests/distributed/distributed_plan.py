@@ -1,0 +1,256 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
+"""End-to-end tests of `mpirun -np K ghpf plan` against the single-process solve.
+
+Usage: distributed_plan.py GHPF MPIRUN WORKDIR CASE
+
+Each case writes its maps (pure Python: no NumPy needed), runs the single-process plan, then
+the distributed plan on 1..4 ranks (GHPF_DISTRIBUTED=1 makes one rank take the distributed
+pipeline too), and compares V (max |dV| <= 1e-7, the solves stop at a relative residual of
+1e-10) and the path (every vertex within 0.1 cell of the other polyline). The failure cases
+check that every rank exits with the same code and stderr holds exactly one line.
+"""
+import json
+import math
+import os
+import shutil
+import struct
+import subprocess
+import sys
+
+GHPF, MPIRUN, WORK, CASE = sys.argv[1:5]
+RANKS = (1, 2, 3, 4)
+V_TOL = 1e-7
+PATH_TOL_CELLS = 0.1
+
+
+def write_npy(path, rows, shape):
+    """float64 C-order .npy of a flat list."""
+    header = "{'descr': '<f8', 'fortran_order': False, 'shape': (%s), }" % (
+        ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else ""))
+    pad = 64 - (10 + len(header) + 1) % 64
+    header += " " * (pad % 64) + "\n"
+    with open(path, "wb") as f:
+        f.write(b"\x93NUMPY\x01\x00" + struct.pack("<H", len(header)) + header.encode())
+        f.write(struct.pack("<%dd" % len(rows), *rows))
+
+
+def read_npy(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    assert data[:6] == b"\x93NUMPY", path
+    n = struct.unpack("<H", data[8:10])[0]
+    body = data[10 + n:]
+    return list(struct.unpack("<%dd" % (len(body) // 8), body))
+
+
+def fail(message):
+    print("FAIL: " + message)
+    sys.exit(1)
+
+
+def run(args, ranks=None, env_extra=None):
+    env = dict(os.environ)
+    env.update(env_extra or {})
+    if ranks is None:
+        cmd = [GHPF] + args
+    else:
+        env["GHPF_DISTRIBUTED"] = "1"
+        # Each rank records its own exit code; mpirun's own is then 0 unless a rank hung/died.
+        wrapper = 'rc=0; "$@" || rc=$?; echo $rc > "rc.${OMPI_COMM_WORLD_RANK:-0}"'
+        cmd = [MPIRUN, "--oversubscribe", "-np", str(ranks), "sh", "-c", wrapper, "sh",
+               GHPF] + args
+        for k in range(ranks):
+            if os.path.exists("rc.%d" % k):
+                os.remove("rc.%d" % k)
+    p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=50)
+    codes = None
+    if ranks is not None:
+        codes = []
+        for k in range(ranks):
+            with open("rc.%d" % k) as f:
+                codes.append(int(f.read()))
+    return p, codes
+
+
+def polyline_distance(points, line):
+    """Largest distance from a vertex of `points` to the polyline `line`."""
+    worst = 0.0
+    for p in points:
+        best = math.inf
+        for a, b in zip(line, line[1:]):
+            ab = [y - x for x, y in zip(a, b)]
+            ap = [y - x for x, y in zip(a, p)]
+            den = sum(c * c for c in ab)
+            t = 0.0 if den == 0 else max(0.0, min(1.0, sum(x * y for x, y in zip(ap, ab)) / den))
+            q = [x + t * c for x, c in zip(a, ab)]
+            best = min(best, math.dist(p, q))
+        worst = max(worst, best)
+    return worst
+
+
+def path_points(file):
+    with open(file) as f:
+        doc = json.load(f)
+    return [[pose["pose"]["position"][k] for k in ("x", "y", "z")] for pose in doc["poses"]]
+
+
+def compare(name, map_file, start, goal, solver, resolution=1.0, extra=None):
+    extra = extra or []
+    common = ["plan", "--map", map_file, "--start", start, "--goal", goal, "--solver", solver,
+              "--json"] + extra
+    p, _ = run(common + ["--potential", name + "_v.npy", "--path", name + "_p.json"])
+    if p.returncode != 0:
+        fail("single-process plan failed: " + p.stderr)
+    single = json.loads(p.stdout)
+    v_ref = read_npy(name + "_v.npy")
+    path_ref = path_points(name + "_p.json")
+    for k in RANKS:
+        out = "%s_%d" % (name, k)
+        p, codes = run(common + ["--potential", out + "_v.npy", "--path", out + "_p.json"], k)
+        if codes != [0] * k or p.returncode != 0:
+            fail("%s on %d ranks: exit codes %s: %s" % (name, k, codes, p.stderr))
+        if p.stderr.strip():
+            fail("%s on %d ranks wrote to stderr: %s" % (name, k, p.stderr))
+        lines = [l for l in p.stdout.splitlines() if l.strip()]
+        if len(lines) != 1:
+            fail("%s on %d ranks: %d summary lines, want 1" % (name, k, len(lines)))
+        summary = json.loads(lines[0])
+        if summary["ranks"] != k or len(summary["per_rank"]) != k:
+            fail("%s: summary ranks %s" % (name, summary["ranks"]))
+        for key in ("unknowns", "excluded_cells", "forbidden_cells"):
+            if summary[key] != single[key]:
+                fail("%s on %d ranks: %s %s != %s" % (name, k, key, summary[key], single[key]))
+        if not summary["converged"]:
+            fail("%s on %d ranks did not converge" % (name, k))
+        v = read_npy(out + "_v.npy")
+        if len(v) != len(v_ref):
+            fail("%s on %d ranks: V has %d values, want %d" % (name, k, len(v), len(v_ref)))
+        dv = max(abs(a - b) for a, b in zip(v, v_ref))
+        if dv > V_TOL:
+            fail("%s on %d ranks: max |dV| = %g > %g" % (name, k, dv, V_TOL))
+        with open(out + "_v.npy.json") as f, open(name + "_v.npy.json") as g:
+            if f.read() != g.read():
+                fail("%s on %d ranks: the sidecar differs" % (name, k))
+        path = path_points(out + "_p.json")
+        d = max(polyline_distance(path, path_ref), polyline_distance(path_ref, path)) / resolution
+        if d > PATH_TOL_CELLS:
+            fail("%s on %d ranks: the path is %.3g cells off" % (name, k, d))
+        if k == 1 and solver == "hypre-boomeramg":
+            # One rank numbers the unknowns as the single-process solver does: the same matrix,
+            # the same iterations, the same bytes.
+            with open(out + "_v.npy", "rb") as f, open(name + "_v.npy", "rb") as g:
+                if f.read() != g.read():
+                    fail("%s on 1 rank: V is not the single-process bytes" % name)
+        print("%s: %d ranks: max |dV| %.2g, path within %.2g cells, %d iterations"
+              % (name, k, dv, d, summary["iterations"]))
+
+
+def expect_failure(name, args, code, ranks=(2, 4), message=None):
+    for k in ranks:
+        p, codes = run(args, k)
+        if codes != [code] * k:
+            fail("%s on %d ranks: exit codes %s, want %d on every rank (stderr: %s)"
+                 % (name, k, codes, code, p.stderr))
+        lines = p.stderr.splitlines()
+        if len(lines) != 1 or not lines[0].startswith("ghpf: error: "):
+            fail("%s on %d ranks: stderr must be one error line, got %r" % (name, k, p.stderr))
+        if message and message not in lines[0]:
+            fail("%s: %r not in %r" % (name, message, lines[0]))
+        print("%s: %d ranks: exit %d on all, one line: %s" % (name, k, code, lines[0]))
+
+
+def obstacle_map(nx=24, ny=40):
+    """Obstacles, a wall through the band boundary of 2 and 4 ranks (row 20) with a one-cell gap,
+    and a pocket sealed by a ring of P = 0 (excluded cells)."""
+    p = []
+    for j in range(ny):
+        for i in range(nx):
+            v = 0.3 + 0.7 * ((i * 7 + j * 13) % 11) / 10.0
+            if j == 20 and i != 17:
+                v = 0.0  # the wall; its one-cell gap at i = 17
+            if 8 <= j <= 11 and 4 <= i <= 9:
+                v = 0.0
+            if 27 <= j <= 33 and 1 <= i <= 7:
+                v = 0.0 if (j in (27, 33) or i in (1, 7)) else 0.9  # sealed pocket
+            p.append(v)
+    return p, (ny, nx)
+
+
+def corridor_map(nx=16, ny=40):
+    """A one-cell corridor (i = 8) along y from row 6 to 33 between walls, across every band
+    boundary of 2, 3 and 4 ranks."""
+    p = []
+    for j in range(ny):
+        for i in range(nx):
+            inside = 6 <= j <= 33
+            p.append((1.0 if i == 8 else 0.0) if inside else 0.8)
+    return p, (ny, nx)
+
+
+def volume_map(nx=8, ny=7, nz=16):
+    """A volume with a slab wall at z = 8 (a band boundary of 2 and 4 ranks), one hole."""
+    p = []
+    for k in range(nz):
+        for j in range(ny):
+            for i in range(nx):
+                v = 0.4 + 0.6 * ((i + 2 * j + 3 * k) % 5) / 4.0
+                if k == 8 and not (i == 5 and j == 2):
+                    v = 0.0
+                p.append(v)
+    return p, (nz, ny, nx)
+
+
+def main():
+    os.makedirs(WORK, exist_ok=True)
+    os.chdir(WORK)
+    if CASE == "obstacles":
+        data, shape = obstacle_map()
+        write_npy("obstacles.npy", data, shape)
+        # Start in rank 0's band, goal in the last; with 4 ranks the start row 10 is the first
+        # row of rank 1 and the goal row 30 the first of rank 3: boundaries through both.
+        compare("obstacles", "obstacles.npy", "2.5,10.5", "20.5,30.5", "hypre-boomeramg")
+    elif CASE == "pfmg":
+        data, shape = obstacle_map()
+        write_npy("obstacles.npy", data, shape)
+        compare("pfmg", "obstacles.npy", "2.5,13.5", "20.5,27.5", "hypre-pfmg")
+    elif CASE == "corridor":
+        data, shape = corridor_map()
+        write_npy("corridor.npy", data, shape)
+        compare("corridor", "corridor.npy", "3.5,1.5", "12.5,38.5", "hypre-boomeramg",
+                extra=["--gamma", "2"])
+    elif CASE == "volume":
+        data, shape = volume_map()
+        write_npy("volume.npy", data, shape)
+        compare("volume", "volume.npy", "1.5,1.5,1.5", "6.5,5.5,14.5", "hypre-boomeramg")
+    elif CASE == "errors":
+        data, shape = obstacle_map()
+        write_npy("obstacles.npy", data, shape)
+        base = ["plan", "--map", "obstacles.npy", "--solver", "hypre-boomeramg"]
+        # The goal inside the sealed pocket (rank 2 or 3 of 4): no path, known only after the
+        # connected-component pass.
+        expect_failure("no_path", base + ["--start", "2.5,2.5", "--goal", "4.5,30.5"], 7,
+                       message="not connected")
+        # The start in a forbidden cell of the last band: only its owner sees P = 0.
+        expect_failure("start_forbidden", base + ["--start", "5.5,20.5", "--goal", "2.5,2.5"],
+                       6, message="forbidden")
+        expect_failure("start_outside", base + ["--start", "2.5,99", "--goal", "2.5,2.5"], 6)
+        bad = list(data)
+        bad[35 * shape[1] + 3] = float("nan")  # in the last band only
+        write_npy("nan.npy", bad, shape)
+        expect_failure("nan_map", ["plan", "--map", "nan.npy", "--solver", "hypre-boomeramg",
+                                   "--start", "2.5,2.5", "--goal", "20.5,30.5"], 5,
+                       message="cell (3, 35) is NaN")
+        expect_failure("missing_map", ["plan", "--map", "nope.npy", "--solver",
+                                       "hypre-boomeramg", "--start", "1,1", "--goal", "2,2"], 3)
+        expect_failure("png_refused", base + ["--start", "2.5,2.5", "--goal", "20.5,30.5",
+                                              "--png", "x.png"], 2, message="--png")
+        expect_failure("mg_refused", ["plan", "--map", "obstacles.npy", "--start", "2.5,2.5",
+                                      "--goal", "20.5,30.5"], 2, message="--solver mg")
+        expect_failure("bad_option", base + ["--no-such-option"], 2, ranks=(2,))
+    else:
+        fail("unknown case " + CASE)
+
+
+if __name__ == "__main__":
+    main()

@@ -62,12 +62,15 @@ void write_potential_npy(const std::filesystem::path& path, const BandPotential<
   // leaves the old file, as write_file_atomically does.
   const std::filesystem::path part = path.string() + ".part";
   MPI_File file = MPI_FILE_NULL;
+  std::string failure;
+  // Every outcome is agreed below, so a rank that failed alone never leaves the others waiting.
   int status =
       MPI_File_open(comm, part.c_str(), MPI_MODE_CREATE | MPI_MODE_WRONLY, MPI_INFO_NULL, &file);
-  if (status != MPI_SUCCESS) {
-    throw Error(ErrorCode::kIo, path.string() + ": cannot write: " + mpi_error_text(status));
-  }
-  std::string failure;
+  collectively(comm, [&] {
+    if (status != MPI_SUCCESS) {
+      throw Error(ErrorCode::kIo, path.string() + ": cannot write: " + mpi_error_text(status));
+    }
+  });
   status = MPI_File_set_size(file, 0);  // collective: no bytes of an older, longer file remain
   if (status != MPI_SUCCESS) failure = mpi_error_text(status);
   if (failure.empty() && rank == 0) {
@@ -84,9 +87,17 @@ void write_potential_npy(const std::filesystem::path& path, const BandPotential<
     if (status != MPI_SUCCESS) failure = mpi_error_text(status);
   }
   MPI_File_close(&file);
-  collectively(comm, [&] {
-    if (!failure.empty()) throw Error(ErrorCode::kIo, path.string() + ": write failed: " + failure);
-  });
+  try {
+    collectively(comm, [&] {
+      if (!failure.empty()) {
+        throw Error(ErrorCode::kIo, path.string() + ": write failed: " + failure);
+      }
+    });
+  } catch (const Error&) {
+    std::error_code ignored;
+    if (rank == 0) std::filesystem::remove(part, ignored);
+    throw;
+  }
   collectively(comm, [&] {
     if (rank != 0) return;
     std::error_code ec;

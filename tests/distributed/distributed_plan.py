@@ -248,6 +248,13 @@ def main():
         expect_failure("mg_refused", ["plan", "--map", "obstacles.npy", "--start", "2.5,2.5",
                                       "--goal", "20.5,30.5"], 2, message="--solver mg")
         expect_failure("bad_option", base + ["--no-such-option"], 2, ranks=(2,))
+        write_npy("three_rows.npy", [1.0] * 15, (3, 5))
+        expect_failure("too_many_ranks", ["plan", "--map", "three_rows.npy", "--solver",
+                                          "hypre-pfmg", "--start", "0.5,0.5", "--goal",
+                                          "4.5,2.5"], 2, ranks=(2,), message="too many")
+        expect_failure("unwritable_potential", base + ["--start", "2.5,2.5", "--goal",
+                                                       "20.5,30.5", "--potential",
+                                                       "/proc/V.npy"], 3, ranks=(2,))
     else:
         fail("unknown case " + CASE)
 

@@ -223,6 +223,7 @@ def main():
         data, shape = volume_map()
         write_npy("volume.npy", data, shape)
         compare("volume", "volume.npy", "1.5,1.5,1.5", "6.5,5.5,14.5", "hypre-boomeramg")
+        compare("volume_pfmg", "volume.npy", "1.5,1.5,1.5", "6.5,5.5,14.5", "hypre-pfmg")
     elif CASE == "errors":
         data, shape = obstacle_map()
         write_npy("obstacles.npy", data, shape)

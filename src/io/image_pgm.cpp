@@ -1,16 +1,23 @@
 // SPDX-License-Identifier: Apache-2.0
 // PGM (Netpbm greyscale): P2 (text) and P5 (binary), maxval 1..65535, '#' comments in the header.
+#include <array>
+#include <cerrno>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <limits>
 #include <string>
+#include <vector>
 
+#include "ghpf/io/image.hpp"
+#include "ghpf/io/npy.hpp"
 #include "ghpf/limits.hpp"
 #include "image_codecs.hpp"
 #include "io_error.hpp"
 #include "text_parse.hpp"
 
 namespace ghpf::io::detail {
-namespace {
 
 bool is_netpbm_space(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
@@ -73,6 +80,8 @@ void check_sample(std::uint32_t value, std::uint32_t maxval, std::size_t index, 
              std::to_string(maxval));
   }
 }
+
+namespace {
 
 // Checks the raster's length against the header before anything is allocated.
 void check_binary_length(std::string_view bytes, std::size_t pos, std::int64_t width,
@@ -190,3 +199,136 @@ std::string encode_pgm(int width, int height, const std::uint8_t* gray) {
 }
 
 }  // namespace ghpf::io::detail
+
+// ---- a band of rows of a binary PGM, for the distributed plan ---------------------------------
+
+namespace ghpf::io {
+
+namespace {
+
+struct PgmLayout {
+  int width = 0;
+  int height = 0;
+  std::uint32_t maxval = 0;
+  std::size_t data_offset = 0;
+  std::size_t bytes_per_sample = 1;
+};
+
+// The header of a binary PGM from the file's first bytes, and the raster's length checked
+// against the file's size (decode_pgm's checks, without reading the raster).
+PgmLayout read_pgm_layout(const std::filesystem::path& file, std::ifstream& in) {
+  detail::require_regular_file(file);
+  in.open(file, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    detail::fail(ErrorCode::kIo, file, std::string("cannot open: ") + std::strerror(err));
+  }
+  // A header is a few numbers and comments; 64 KiB holds any sane one.
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  in.clear();
+  if (!detail::looks_like_pgm(head)) {
+    detail::fail(ErrorCode::kFormat, file, "not a PGM file (no P2/P5 magic)");
+  }
+  if (head[1] == '2') {
+    detail::fail(ErrorCode::kUsage, file,
+                 "a text (P2) PGM cannot be read by rows across MPI ranks: convert it to a "
+                 "binary (P5) PGM or .npy");
+  }
+  detail::PgmScanner scanner(head, file);
+  const std::int64_t width = scanner.header_number("width");
+  const std::int64_t height = scanner.header_number("height");
+  if (width < 1 || height < 1 || width > std::numeric_limits<int>::max() ||
+      height > std::numeric_limits<int>::max()) {
+    detail::fail(ErrorCode::kFormat, file, "PGM size is not a grid");
+  }
+  const std::int64_t maxval = scanner.header_number("maxval");
+  if (maxval < 1 || maxval > 65535) {
+    detail::fail(ErrorCode::kFormat, file,
+                 "PGM maxval " + std::to_string(maxval) + " is outside 1..65535");
+  }
+  std::size_t pos = scanner.position();
+  if (pos >= head.size() || !detail::is_netpbm_space(head[pos])) {
+    detail::fail(ErrorCode::kFormat, file, "truncated PGM: no pixel data after the header");
+  }
+  PgmLayout l;
+  l.width = static_cast<int>(width);
+  l.height = static_cast<int>(height);
+  l.maxval = static_cast<std::uint32_t>(maxval);
+  l.data_offset = pos + 1;
+  l.bytes_per_sample = maxval < 256 ? 1 : 2;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) detail::fail(ErrorCode::kIo, file, "cannot stat: " + ec.message());
+  const std::string dims = std::to_string(width) + " x " + std::to_string(height);
+  const std::uintmax_t expected =
+      static_cast<std::uintmax_t>(width) * static_cast<std::uintmax_t>(height) * l.bytes_per_sample;
+  const std::uintmax_t available = size - l.data_offset;
+  if (available != expected) {
+    detail::fail(ErrorCode::kFormat, file,
+                 available < expected
+                     ? "truncated PGM: header says " + dims + " (" + std::to_string(expected) +
+                           " bytes of pixels) but only " + std::to_string(available) +
+                           " bytes follow"
+                     : "PGM has " + std::to_string(available - expected) +
+                           " bytes after the pixel data; the header says " + dims);
+  }
+  return l;
+}
+
+}  // namespace
+
+std::array<int, 2> pgm_size(const std::filesystem::path& file) {
+  std::ifstream in;
+  const PgmLayout l = read_pgm_layout(file, in);
+  return {l.width, l.height};
+}
+
+FitnessBlock<2> read_pgm_fitness_block(const std::filesystem::path& file, int first, int count) {
+  std::ifstream in;
+  const PgmLayout l = read_pgm_layout(file, in);
+  if (first < 0 || count < 1 || first > l.height - count) {
+    detail::fail(ErrorCode::kInternal, file,
+                 "block [" + std::to_string(first) + ", " + std::to_string(first + count) +
+                     ") is outside the " + std::to_string(l.height) + " rows");
+  }
+  check_grid_size(l.width, count, file.string());
+  FitnessBlock<2> out;
+  out.whole.nx = l.width;
+  out.whole.ny = l.height;
+  out.first = first;
+  GridGeometry b = out.whole;
+  b.ny = count;
+  b.origin.y = first * b.resolution;
+  // Field rows [first, first + count) are image rows [height - first - count, height - first):
+  // image row 0 is the top, field row 0 the south edge (image_to_fitness).
+  const std::size_t row_bytes = static_cast<std::size_t>(l.width) * l.bytes_per_sample;
+  const int top = l.height - first - count;
+  std::vector<unsigned char> raw(row_bytes * static_cast<std::size_t>(count));
+  in.seekg(static_cast<std::streamoff>(l.data_offset + static_cast<std::size_t>(top) * row_bytes));
+  in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(raw.size()));
+  if (!in || static_cast<std::size_t>(in.gcount()) != raw.size()) {
+    detail::fail(ErrorCode::kIo, file, "read failed (I/O error)");
+  }
+  FitnessMap p(b, 0.0);
+  // The same arithmetic as image_to_fitness for one channel, so the same bits.
+  const double scale = 1.0 / (static_cast<double>(l.maxval) * 1.0);
+  for (int jl = 0; jl < count; ++jl) {
+    const int image_row = l.height - 1 - (first + jl);
+    const unsigned char* data = raw.data() + static_cast<std::size_t>(image_row - top) * row_bytes;
+    for (int i = 0; i < l.width; ++i) {
+      const std::uint32_t value =
+          l.bytes_per_sample == 2 ? (std::uint32_t{data[2 * i]} << 8) | data[2 * i + 1] : data[i];
+      detail::check_sample(value, l.maxval,
+                           static_cast<std::size_t>(image_row) * static_cast<std::size_t>(l.width) +
+                               static_cast<std::size_t>(i),
+                           l.width, file);
+      p(i, jl) = static_cast<double>(value) * scale;
+    }
+  }
+  out.block = std::move(p);
+  return out;
+}
+
+}  // namespace ghpf::io

@@ -3,6 +3,7 @@
 // sidecar that places a grid in the world.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -67,6 +68,14 @@ struct FitnessBlock {
 /// read_npy_fitness / read_npy_fitness_volume, the size limit applied to the block.
 template <int D>
 FitnessBlock<D> read_npy_fitness_block(const std::filesystem::path& path, int first, int count);
+
+/// Width and height of a binary (P5) PGM from its header, the raster's length checked.
+std::array<int, 2> pgm_size(const std::filesystem::path& path);
+
+/// Field rows [first, first + count) of a binary (P5) PGM, read alone (image rows flipped: the
+/// last image row is field row 0), P = sample / maxval as load_map reads an image, resolution 1,
+/// origin 0. A text (P2) PGM is Error(kUsage): it cannot be read by rows.
+FitnessBlock<2> read_pgm_fitness_block(const std::filesystem::path& path, int first, int count);
 
 /// Writes the sidecar of a volume field: origin [x, y, z], layout a[k][j][i].
 void write_volume_sidecar(const std::filesystem::path& npy, const VolumeGeometry& geometry,

@@ -95,8 +95,9 @@ void refuse_unsupported(const PlanArgs& a) {
                     " is not supported across MPI ranks yet (docs/distributed.md); run "
                     "without mpirun for it");
   };
-  if (a.map_format != "auto" && a.map_format != "npy") refuse("--map-format " + a.map_format);
-  if (lower_extension(a.map) != ".npy") refuse("a map other than .npy (" + a.map + ")");
+  if (a.map_format != "auto") refuse("--map-format " + a.map_format);
+  const std::string ext = lower_extension(a.map);
+  if (ext != ".npy" && ext != ".pgm") refuse("a map other than .npy or .pgm (" + a.map + ")");
   if (a.resolution != 0.0) refuse("--resolution");
   if (!a.origin.empty()) refuse("--origin");
   if (!a.scen.empty()) refuse("--scen");
@@ -174,10 +175,22 @@ int run(const PlanArgs& a, MPI_Comm comm) {
   distributed::collectively(comm, [&] {
     refuse_unsupported(a);
     options = plan_options(static_cast<const SolverArgs&>(a));
-    const std::vector<std::size_t> shape = io::npy_shape(a.map);
-    const int rows = shape.size() == static_cast<std::size_t>(D) ? static_cast<int>(shape[0]) : 1;
+    // A binary PGM is a map read by rows too; its samples / maxval are P, as load_map reads it.
+    const bool pgm = lower_extension(a.map) == ".pgm";
+    int rows = 1;
+    if (pgm) {
+      rows = io::pgm_size(a.map)[1];
+    } else {
+      const std::vector<std::size_t> shape = io::npy_shape(a.map);
+      if (shape.size() == static_cast<std::size_t>(D)) rows = static_cast<int>(shape[0]);
+    }
     band = distributed::band_of(rows, rank, size);
-    block = io::read_npy_fitness_block<D>(a.map, band.local_first(), band.local_count());
+    if constexpr (D == 2) {
+      if (pgm) {
+        block = io::read_pgm_fitness_block(a.map, band.local_first(), band.local_count());
+      }
+    }
+    if (!pgm) block = io::read_npy_fitness_block<D>(a.map, band.local_first(), band.local_count());
     start = place<D>(block.whole, a.start, a.start_cell, "start", start_point);
     goal = place<D>(block.whole, a.goal, a.goal_cell, "goal", goal_point);
   });
@@ -291,8 +304,10 @@ int run(const PlanArgs& a, MPI_Comm comm) {
     j["per_rank"] = per_rank;
     std::vector<int> extents;
     for (int axis = 0; axis < D; ++axis) extents.push_back(pot.whole.extent(axis));
-    j["map"] = {
-        {"file", a.map}, {"kind", "npy"}, {"shape", extents}, {"resolution", pot.whole.resolution}};
+    j["map"] = {{"file", a.map},
+                {"kind", lower_extension(a.map) == ".pgm" ? "image" : "npy"},
+                {"shape", extents},
+                {"resolution", pot.whole.resolution}};
     j["start"] = point_json<D>(start_point, start);
     j["goal"] = point_json<D>(goal_point, goal);
     Json outputs = Json::object();

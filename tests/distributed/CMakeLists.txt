@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # The distributed plan (docs/distributed.md): the block reader, and `mpirun -np K ghpf plan`
 # against the single-process solve on 1..4 ranks.
-ghpf_add_test(distributed_tests test_npy_block.cpp LIBS ghpf::io)
+ghpf_add_test(distributed_tests test_block_read.cpp LIBS ghpf::io)
 
 if(NOT GHPF_BUILD_APPS)
   return()
@@ -15,7 +15,7 @@ if(NOT GHPF_MPIRUN OR NOT Python3_Interpreter_FOUND)
 endif()
 # OpenMPI refuses to run as root unless told; CI containers often are root.
 set(mpirun_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
-foreach(case obstacles pfmg corridor volume errors)
+foreach(case obstacles pfmg pgm corridor volume errors)
   add_test(NAME distributed_plan.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/distributed_plan.py
                    $<TARGET_FILE:ghpf> ${GHPF_MPIRUN}

@@ -35,6 +35,19 @@ def write_npy(path, rows, shape):
         f.write(struct.pack("<%dd" % len(rows), *rows))
 
 
+def write_pgm(path, rows, shape, maxval=255):
+    """Binary PGM of a flat field list (row 0 south): image row 0 is the top (field row ny-1)."""
+    ny, nx = shape
+    out = bytearray(b"P5\n# distributed test\n%d %d\n%d\n" % (nx, ny, maxval))
+    for r in range(ny):
+        j = ny - 1 - r
+        for i in range(nx):
+            v = int(round(rows[j * nx + i] * maxval))
+            out += bytes([v >> 8, v & 0xff]) if maxval > 255 else bytes([v])
+    with open(path, "wb") as f:
+        f.write(out)
+
+
 def read_npy(path):
     with open(path, "rb") as f:
         data = f.read()
@@ -214,6 +227,14 @@ def main():
         data, shape = obstacle_map()
         write_npy("obstacles.npy", data, shape)
         compare("pfmg", "obstacles.npy", "2.5,13.5", "20.5,27.5", "hypre-pfmg")
+    elif CASE == "pgm":
+        # A binary PGM read by rows (8- and 16-bit): the same P as the single-process image
+        # loader, so the same V.
+        data, shape = obstacle_map()
+        write_pgm("obstacles8.pgm", data, shape)
+        compare("pgm8", "obstacles8.pgm", "2.5,10.5", "20.5,30.5", "hypre-boomeramg")
+        write_pgm("obstacles16.pgm", data, shape, maxval=4095)
+        compare("pgm16", "obstacles16.pgm", "2.5,13.5", "20.5,27.5", "hypre-pfmg")
     elif CASE == "corridor":
         data, shape = corridor_map()
         write_npy("corridor.npy", data, shape)

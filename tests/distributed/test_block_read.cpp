@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-// The block reader of a distributed plan (read_npy_fitness_block) against the whole-file reader.
+// The block readers of a distributed plan (read_npy_fitness_block, read_pgm_fitness_block)
+// against the whole-file readers.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "ghpf/error.hpp"
+#include "ghpf/io/image.hpp"
 #include "ghpf/io/npy.hpp"
 #include "io/io_test_util.hpp"
 
@@ -76,6 +81,69 @@ TEST(NpyBlock, RefusesWhatTheWholeReaderRefuses) {
   EXPECT_THROW(read_npy_fitness_block<3>(file, 4, 2), Error);
   try {
     read_npy_fitness_block<2>(file, 0, 1);
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kFormat);
+  }
+}
+
+}  // namespace
+}  // namespace ghpf::io
+
+namespace ghpf::io {
+namespace {
+
+// A binary PGM of w x h samples (8-bit, or 16-bit big-endian when maxval > 255), a comment in
+// the header as users' files have.
+void write_pgm(const std::filesystem::path& file, int w, int h, int maxval) {
+  std::ofstream out(file, std::ios::binary);
+  out << "P5\n# made by the test\n" << w << ' ' << h << '\n' << maxval << '\n';
+  for (int k = 0; k < w * h; ++k) {
+    const int v = (k * 37) % (maxval + 1);
+    if (maxval > 255) out.put(static_cast<char>(v >> 8));
+    out.put(static_cast<char>(v & 0xff));
+  }
+}
+
+TEST(PgmBlock, EveryRowRangeEqualsTheImageLoadersRows) {
+  test::TempDir dir;
+  for (const int maxval : {255, 1000}) {
+    const auto file = dir.path() / (maxval > 255 ? "m16.pgm" : "m8.pgm");
+    const int w = 6, h = 9;
+    write_pgm(file, w, h, maxval);
+    const FitnessMap whole = image_to_fitness(read_image(file), 1.0, Vec2{});
+    EXPECT_EQ((pgm_size(file)), (std::array<int, 2>{w, h}));
+    for (int first = 0; first < h; ++first) {
+      for (int count = 1; first + count <= h; ++count) {
+        const FitnessBlock<2> b = read_pgm_fitness_block(file, first, count);
+        EXPECT_EQ(b.whole.nx, w);
+        EXPECT_EQ(b.whole.ny, h);
+        ASSERT_EQ(b.block.geometry().ny, count);
+        EXPECT_EQ(b.block.geometry().origin.y, first);
+        for (int j = 0; j < count; ++j) {
+          for (int i = 0; i < w; ++i) {
+            ASSERT_EQ((b.block[CellIndex{{i, j}}]), (whole[CellIndex{{i, first + j}}]));
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(PgmBlock, RefusesTextAndTruncatedFiles) {
+  test::TempDir dir;
+  const auto text = dir.path() / "t.pgm";
+  std::ofstream(text) << "P2\n2 2\n255\n1 2 3 4\n";
+  try {
+    read_pgm_fitness_block(text, 0, 1);
+    ADD_FAILURE() << "a P2 PGM was read by rows";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::kUsage);
+  }
+  const auto cut = dir.path() / "c.pgm";
+  std::ofstream(cut, std::ios::binary) << "P5\n4 4\n255\nabc";
+  try {
+    read_pgm_fitness_block(cut, 0, 1);
+    ADD_FAILURE() << "a truncated PGM was read";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::kFormat);
   }

@@ -201,6 +201,19 @@ def corridor_map(nx=16, ny=40):
     return p, (ny, nx)
 
 
+def empty_top_map(nx=20, ny=40):
+    """The top ten rows forbidden but one excluded cell: the last of 4 ranks has no unknowns
+    (an empty [ilower, iupper] range in hypre, a box of identity rows in PFMG)."""
+    p = []
+    for j in range(ny):
+        for i in range(nx):
+            v = 0.2 + 0.1 * ((3 * i + 5 * j) % 7)
+            if j >= 29:
+                v = 0.5 if (j, i) == (35, 5) else 0.0
+            p.append(v)
+    return p, (ny, nx)
+
+
 def volume_map(nx=8, ny=7, nz=16):
     """A volume with a slab wall at z = 8 (a band boundary of 2 and 4 ranks), one hole."""
     p = []
@@ -240,6 +253,9 @@ def main():
         write_npy("corridor.npy", data, shape)
         compare("corridor", "corridor.npy", "3.5,1.5", "12.5,38.5", "hypre-boomeramg",
                 extra=["--gamma", "2"])
+        data, shape = empty_top_map()
+        write_npy("empty_top.npy", data, shape)
+        compare("empty_band", "empty_top.npy", "1.5,1.5", "15.5,25.5", "hypre-boomeramg")
     elif CASE == "volume":
         data, shape = volume_map()
         write_npy("volume.npy", data, shape)

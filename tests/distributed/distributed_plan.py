@@ -190,14 +190,30 @@ def obstacle_map(nx=24, ny=40):
     return p, (ny, nx)
 
 
-def corridor_map(nx=16, ny=40):
-    """A one-cell corridor (i = 8) along y from row 6 to 33 between walls, across every band
-    boundary of 2, 3 and 4 ranks."""
+def corridor_map(nx=17, ny=40):
+    """A one-cell serpentine corridor: up column 2, across row 38, down column 6, across row 1,
+    up 10, down 14, so the reachable region crosses every band boundary of 2, 3 and 4 ranks four
+    times (the connectivity pass needs several rounds); the rest is a sealed-off open field of
+    excluded cells on the right (columns 16)."""
+    open_cells = set()
+    for j in range(1, 39):
+        for i in (2, 6, 10, 14):
+            open_cells.add((i, j))
+    for i in range(2, 7):
+        open_cells.add((i, 38))
+    for i in range(6, 11):
+        open_cells.add((i, 1))
+    for i in range(10, 15):
+        open_cells.add((i, 38))
     p = []
     for j in range(ny):
         for i in range(nx):
-            inside = 6 <= j <= 33
-            p.append((1.0 if i == 8 else 0.0) if inside else 0.8)
+            if (i, j) in open_cells:
+                p.append(1.0)
+            elif i == 16:
+                p.append(0.6)
+            else:
+                p.append(0.0)
     return p, (ny, nx)
 
 
@@ -251,7 +267,7 @@ def main():
     elif CASE == "corridor":
         data, shape = corridor_map()
         write_npy("corridor.npy", data, shape)
-        compare("corridor", "corridor.npy", "3.5,1.5", "12.5,38.5", "hypre-boomeramg",
+        compare("corridor", "corridor.npy", "2.5,2.5", "14.5,2.5", "hypre-boomeramg",
                 extra=["--gamma", "2"])
         data, shape = empty_top_map()
         write_npy("empty_top.npy", data, shape)

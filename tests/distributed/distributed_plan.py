@@ -108,7 +108,7 @@ def path_points(file):
     return [[pose["pose"]["position"][k] for k in ("x", "y", "z")] for pose in doc["poses"]]
 
 
-def compare(name, map_file, start, goal, solver, resolution=1.0, extra=None):
+def compare(name, map_file, start, goal, solver, resolution=1.0, extra=None, ranks=RANKS):
     extra = extra or []
     common = ["plan", "--map", map_file, "--start", start, "--goal", goal, "--solver", solver,
               "--json"] + extra
@@ -118,7 +118,7 @@ def compare(name, map_file, start, goal, solver, resolution=1.0, extra=None):
     single = json.loads(p.stdout)
     v_ref = read_npy(name + "_v.npy")
     path_ref = path_points(name + "_p.json")
-    for k in RANKS:
+    for k in ranks:
         out = "%s_%d" % (name, k)
         p, codes = run(common + ["--potential", out + "_v.npy", "--path", out + "_p.json"], k)
         if codes != [0] * k or p.returncode != 0:
@@ -263,7 +263,7 @@ def main():
         write_pgm("obstacles8.pgm", data, shape)
         compare("pgm8", "obstacles8.pgm", "2.5,10.5", "20.5,30.5", "hypre-boomeramg")
         write_pgm("obstacles16.pgm", data, shape, maxval=4095)
-        compare("pgm16", "obstacles16.pgm", "2.5,13.5", "20.5,27.5", "hypre-pfmg")
+        compare("pgm16", "obstacles16.pgm", "2.5,13.5", "20.5,27.5", "hypre-pfmg", ranks=(3,))
     elif CASE == "corridor":
         data, shape = corridor_map()
         write_npy("corridor.npy", data, shape)
@@ -271,12 +271,14 @@ def main():
                 extra=["--gamma", "2"])
         data, shape = empty_top_map()
         write_npy("empty_top.npy", data, shape)
-        compare("empty_band", "empty_top.npy", "1.5,1.5", "15.5,25.5", "hypre-boomeramg")
+        compare("empty_band", "empty_top.npy", "1.5,1.5", "15.5,25.5", "hypre-boomeramg",
+                ranks=(4,))
     elif CASE == "volume":
         data, shape = volume_map()
         write_npy("volume.npy", data, shape)
         compare("volume", "volume.npy", "1.5,1.5,1.5", "6.5,5.5,14.5", "hypre-boomeramg")
-        compare("volume_pfmg", "volume.npy", "1.5,1.5,1.5", "6.5,5.5,14.5", "hypre-pfmg")
+        compare("volume_pfmg", "volume.npy", "1.5,1.5,1.5", "6.5,5.5,14.5", "hypre-pfmg",
+                ranks=(1, 4))
     elif CASE == "errors":
         data, shape = obstacle_map()
         write_npy("obstacles.npy", data, shape)

@@ -3,7 +3,8 @@
 # against the single-process solve on 1..4 ranks.
 ghpf_add_test(distributed_tests test_block_read.cpp LIBS ghpf::io)
 
-if(NOT GHPF_BUILD_APPS)
+if(NOT GHPF_BUILD_APPS OR NOT TARGET ghpf_distributed)
+  message(STATUS "ghpf: distributed plan tests skipped: ghpf built without MPI and hypre")
   return()
 endif()
 find_program(GHPF_MPIRUN NAMES mpirun mpiexec)

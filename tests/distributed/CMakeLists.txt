@@ -16,6 +16,11 @@ if(NOT GHPF_MPIRUN OR NOT Python3_Interpreter_FOUND)
 endif()
 # OpenMPI refuses to run as root unless told; CI containers often are root.
 set(mpirun_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+# OpenMPI never frees its start-up allocations: under ASan (GHPF_SANITIZE) leak detection is off
+# for these tests only, as for the hypre solver tests (tests/core/CMakeLists.txt).
+if(GHPF_SANITIZE)
+  list(APPEND mpirun_env "ASAN_OPTIONS=detect_leaks=0")
+endif()
 foreach(case obstacles pfmg pgm corridor volume errors)
   add_test(NAME distributed_plan.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/distributed_plan.py

@@ -6,7 +6,9 @@
 
 #if GHPF_HAVE_DISTRIBUTED
 #include <chrono>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -321,12 +323,16 @@ int run(const PlanArgs& a, MPI_Comm comm) {
   } else {
     unsigned long long peak = 0;
     for (const auto b : all_rss) peak = std::max(peak, b);
-    std::cout << "ghpf: " << size << " ranks, ";
-    if (!a.path_file.empty()) std::cout << "path " << length << " m, ";
-    std::cout << r.iterations << " iterations (" << r.solver << "), residual "
-              << r.relative_residual << ", " << pot.excluded_cells << " cells excluded, solve "
-              << solve_s << " s, peak " << peak / (1024 * 1024) << " MiB a rank, total "
-              << seconds_since(began) << " s\n";
+    // The single-process summary line's style (docs/cli.md), with the ranks and their memory.
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(1) << "ghpf: " << size << " ranks, ";
+    if (!a.path_file.empty()) line << "path " << length << " m, ";
+    line << r.iterations << " iterations (" << r.solver << "), residual " << std::scientific
+         << std::setprecision(1) << r.relative_residual << ", " << pot.excluded_cells
+         << " cells excluded, solve " << std::fixed << std::setprecision(2) << solve_s
+         << " s, peak " << peak / (1024 * 1024) << " MiB a rank, total " << seconds_since(began)
+         << " s";
+    std::cout << line.str() << '\n';
   }
   return 0;
 }

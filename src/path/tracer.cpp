@@ -75,6 +75,103 @@ class Tracer {
     return std::move(out_);
   }
 
+  // One leg of a trace handed between ranks (detail::trace_leg): run's loop, with the local
+  // descent in place of the tree, until the point leaves the rows [row_first, row_end).
+  detail::LegEnd leg(int row_first, int row_end, long max_steps, const Vec<D>& goal_world,
+                     detail::TraceLeg<D>& leg, std::vector<Vec<D>>& points) {
+    using Mode = typename detail::TraceLeg<D>::Mode;
+    pos_ = leg.pos;
+    goal_ = g_.world_to_grid(goal_world);
+    best_ = leg.best;
+    arc_ = leg.arc;
+    out_.rk4_steps = 0;
+    out_.slide_steps = 0;
+    out_.fallback_steps = 0;
+    // The last point of the path: this leg's, else where the last leg left it.
+    auto last_point = [&] {
+      return out_.points.empty() ? g_.grid_to_world(pos_) : out_.points.back();
+    };
+    auto store = [&](detail::LegEnd end) {
+      leg.pos = pos_;
+      leg.best = best_;
+      leg.arc = arc_;
+      leg.rk4_steps += out_.rk4_steps;
+      leg.slide_steps += out_.slide_steps;
+      leg.fallback_steps += out_.fallback_steps;
+      points.insert(points.end(), out_.points.begin(), out_.points.end());
+      out_.points.clear();
+      return end;
+    };
+    if (!leg.left_source) {
+      const std::optional<Index<D>> c0 = g_.cell_at_grid(pos_);
+      if (!c0 || !admissible(*c0)) {
+        throw Error(ErrorCode::kInvalidProblem,
+                    std::string("path start is not in an admissible ") + kCellWord<D>);
+      }
+      out_.points.push_back(g_.grid_to_world(pos_));
+      best_ = potential_.v[*c0];
+      if (*c0 == potential_.start) leave_source();
+      leg.left_source = true;
+    }
+    for (;;) {
+      const std::optional<Index<D>> cell = g_.cell_at_grid(pos_);
+      if (!cell || (*cell)[D - 1] < row_first || (*cell)[D - 1] >= row_end) {
+        return store(detail::LegEnd::kLeftRows);
+      }
+      if (leg.mode == Mode::kStream) {
+        if (near_goal()) {
+          if (at_goal_cell() || segment_clear(pos_, goal_)) {
+            if (!(last_point() == goal_world)) out_.points.push_back(goal_world);
+            return store(detail::LegEnd::kReachedGoal);
+          }
+          leg.mode = Mode::kDescendToGoal;
+          continue;
+        }
+        if (options_.max_length_cells > 0.0 && arc_ >= options_.max_length_cells) {
+          return store(detail::LegEnd::kLookAhead);
+        }
+        if (leg.rk4_steps + out_.rk4_steps > max_steps) {
+          leg.mode = Mode::kDescendToGoal;
+          continue;
+        }
+        const std::optional<double> h = continuous_step();
+        if (h) {
+          const double v = potential_.v[*g_.cell_at_grid(pos_)];
+          if (v < best_) {
+            best_ = v;
+            leg.since_progress = 0.0;
+          } else {
+            leg.since_progress += *h;
+          }
+          if (leg.since_progress <= options_.stall_cells) continue;
+        }
+        leg.since_progress = 0.0;
+        leg.mode = Mode::kDescend;
+        continue;
+      }
+      // The local descent, one cell a pass.
+      if (*cell == potential_.goal) {
+        if (leg.mode == Mode::kDescendToGoal) {
+          if (!(last_point() == goal_world)) out_.points.push_back(goal_world);
+          return store(detail::LegEnd::kReachedGoal);
+        }
+        leg.mode = Mode::kStream;  // near_goal closes on the goal point from its cell
+        continue;
+      }
+      const Index<D> next = lowest_neighbour(*cell);
+      Vec<D> centre{};
+      for (int axis = 0; axis < D; ++axis) centre[axis] = next[axis] + 0.5;
+      arc_ += norm(centre - pos_);
+      pos_ = centre;
+      out_.points.push_back(g_.cell_center(next));
+      ++out_.fallback_steps;
+      if (leg.mode == Mode::kDescend && potential_.v[next] < best_) {
+        best_ = potential_.v[next];
+        leg.mode = Mode::kStream;
+      }
+    }
+  }
+
  private:
   bool admissible(const Index<D>& c) const {
     return g_.contains(c) && is_admissible(potential_.state[c]);
@@ -249,6 +346,52 @@ class Tracer {
     }
   }
 
+  // The admissible neighbour of c (8- / 26-connected, every cell of the move's bounding box
+  // admissible) of lowest V, strictly below V(c); the first in z, y, x order on a tie.
+  Index<D> lowest_neighbour(const Index<D>& c) const {
+    const double here = potential_.v[c];
+    double lowest = here;
+    std::optional<Index<D>> best;
+    int total = 1;
+    for (int axis = 0; axis < D; ++axis) total *= 3;
+    for (int n = 0; n < total; ++n) {
+      Index<D> off{};
+      int rest = n;
+      for (int axis = D - 1; axis >= 0; --axis) {  // z (or y) outermost
+        int stride = 1;
+        for (int a = 0; a < axis; ++a) stride *= 3;
+        off[axis] = rest / stride - 1;
+        rest %= stride;
+      }
+      Index<D> d = c;
+      bool moved = false;
+      for (int axis = 0; axis < D; ++axis) {
+        d[axis] += off[axis];
+        moved = moved || off[axis] != 0;
+      }
+      if (!moved || !admissible(d) || !(potential_.v[d] < lowest)) continue;
+      bool clear = true;  // every cell of the bounding box of c and d
+      for (int m = 1; m < total && clear; ++m) {
+        Index<D> e = c;
+        int r = m;
+        for (int axis = 0; axis < D; ++axis) {
+          if (r % 3 == 1) e[axis] = d[axis];
+          r /= 3;
+        }
+        clear = admissible(e);
+      }
+      if (!clear) continue;
+      lowest = potential_.v[d];
+      best = d;
+    }
+    if (!best) {
+      throw Error(ErrorCode::kInternal,
+                  std::string("the band descent found no lower neighbour of a ") + kCellWord<D> +
+                      " (a local minimum of V)");
+    }
+    return *best;
+  }
+
   // The trace is within the goal radius or in the goal cell: the last leg, straight where it is
   // clear, else by the descent into the goal cell (from where the straight leg stays inside
   // it). Reached only when the path ends at the goal point from the goal cell or a clear leg.
@@ -310,6 +453,24 @@ BasicTracedPath<D> trace_path(const BasicPotential<D>& potential, const Policy<D
                               const TraceOptions& options) {
   return BasicPathTracer<D>(potential, policy, options).trace(start, goal);
 }
+
+namespace detail {
+
+template <int D>
+LegEnd trace_leg(const BasicPotential<D>& potential, const Policy<D>& policy,
+                 const TraceOptions& options, int row_first, int row_end, long max_rk4_steps,
+                 const Vec<D>& goal_world, TraceLeg<D>& leg, std::vector<Vec<D>>& points) {
+  std::unique_ptr<DescentTree<D>> unused;
+  return Tracer<D>(potential, policy, options, unused)
+      .leg(row_first, row_end, max_rk4_steps, goal_world, leg, points);
+}
+
+template LegEnd trace_leg<2>(const BasicPotential<2>&, const Policy<2>&, const TraceOptions&, int,
+                             int, long, const Vec<2>&, TraceLeg<2>&, std::vector<Vec<2>>&);
+template LegEnd trace_leg<3>(const BasicPotential<3>&, const Policy<3>&, const TraceOptions&, int,
+                             int, long, const Vec<3>&, TraceLeg<3>&, std::vector<Vec<3>>&);
+
+}  // namespace detail
 
 template class BasicPathTracer<2>;
 template class BasicPathTracer<3>;

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # The distributed plan (docs/distributed.md): the block reader, and `mpirun -np K ghpf plan`
 # against the single-process solve on 1..4 ranks.
-ghpf_add_test(distributed_tests test_block_read.cpp LIBS ghpf::io)
+ghpf_add_test(distributed_tests test_block_read.cpp test_trace_leg.cpp LIBS ghpf::io ghpf::core)
 
 if(NOT GHPF_BUILD_APPS OR NOT TARGET ghpf_distributed)
   message(STATUS "ghpf: distributed plan tests skipped: ghpf built without MPI and hypre")

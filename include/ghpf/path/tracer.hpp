@@ -89,6 +89,43 @@ class BasicPathTracer {
 using PathTracer = BasicPathTracer<2>;
 using VolumePathTracer = BasicPathTracer<3>;
 
+namespace detail {
+
+/// Where a trace stands between two legs: what one MPI rank hands the next when the trace
+/// crosses into its band (src/distributed/band_trace.cpp, docs/distributed.md "The path"). Not
+/// used by BasicPathTracer.
+template <int D>
+struct TraceLeg {
+  enum class Mode : int { kStream, kDescend, kDescendToGoal };
+  Vec<D> pos{};  ///< grid coordinates of the leg's potential
+  Mode mode = Mode::kStream;
+  bool left_source = false;   ///< the exit from the start cell is done
+  double best = 1.0;          ///< lowest V reached so far
+  double since_progress = 0;  ///< arc (cells) since `best` last fell
+  double arc = 0.0;           ///< arc length traced so far, cells
+  long rk4_steps = 0;
+  long slide_steps = 0;
+  long fallback_steps = 0;
+};
+
+enum class LegEnd { kLeftRows, kReachedGoal, kLookAhead };
+
+/// Continues `leg` on `potential` (a band of rows with a halo of at least 2, or a whole grid)
+/// while its point lies in the rows [row_first, row_end) of the last axis, appending the points
+/// (world metres) to `points`. The streamline and its stall rule are BasicPathTracer's; its
+/// fallback is a local descent instead of the descent tree: cell to the admissible neighbour of
+/// lowest V (8- / 26-connected, every cell of the move's bounding box admissible; on a tie the
+/// first in z, y, x order from -1 to +1), until V is below every V seen (or the goal).
+/// `max_rk4_steps`: past it, the descent is followed to the goal. Error(kInternal) if the
+/// descent finds no lower neighbour (a local minimum of V: none in an exact solve, by the
+/// discrete maximum principle).
+template <int D>
+LegEnd trace_leg(const BasicPotential<D>& potential, const Policy<D>& policy,
+                 const TraceOptions& options, int row_first, int row_end, long max_rk4_steps,
+                 const Vec<D>& goal_world, TraceLeg<D>& leg, std::vector<Vec<D>>& points);
+
+}  // namespace detail
+
 /// One trace from `start` to `goal` (world metres): BasicPathTracer's guarantees.
 template <int D>
 BasicTracedPath<D> trace_path(const BasicPotential<D>& potential, const Policy<D>& policy,

@@ -17,7 +17,6 @@
 #include "ghpf/distributed.hpp"
 #include "ghpf/io/npy.hpp"
 #include "ghpf/io/path_io.hpp"
-#include "ghpf/path/policy.hpp"
 #include "ghpf/path/tracer.hpp"
 #include "ghpf/plan/planner.hpp"
 #include "problem_ends.hpp"
@@ -228,25 +227,15 @@ int run(const PlanArgs& a, MPI_Comm comm) {
   }
   const double write_s = seconds_since(t_write);
 
-  // The path: V and the roles gathered on rank 0, traced there by the single-process tracer
-  // (docs/distributed.md, "The path": rank 0 then holds V, 9 bytes a cell).
+  // The path: traced band by band, handed to the next rank at each band crossing; only its
+  // points come to rank 0 (docs/distributed.md, "The path"). No cell of V is gathered.
   const auto t_trace = Clock::now();
-  BasicTracedPath<D> path;
+  distributed::BandPath<D> path;
   double length = 0.0;
   if (!a.path_file.empty()) {
-    Field<double, D> v = distributed::gather_to_root<D, double>(pot.v, band, pot.whole, comm);
-    Field<CellState, D> state =
-        distributed::gather_to_root<D, CellState>(pot.state, band, pot.whole, comm);
+    path = distributed::trace_band_path<D>(pot, start_point, goal_point, options.trace, comm);
     distributed::collectively(comm, [&] {
       if (rank != 0) return;
-      BasicPotential<D> whole;
-      whole.v = std::move(v);
-      whole.state = std::move(state);
-      whole.start = start;
-      whole.goal = goal;
-      const Policy<D> policy(whole);
-      BasicPathTracer<D> tracer(whole, policy, options.trace);
-      path = tracer.trace(start_point, goal_point);
       if (!path.reached_goal()) {
         throw Error(ErrorCode::kInternal, "start: the traced path stopped before the goal (" +
                                               std::to_string(path.points.size()) + " points)");
@@ -278,6 +267,8 @@ int run(const PlanArgs& a, MPI_Comm comm) {
       j["reached_goal"] = path.reached_goal();
       j["rk4_steps"] = path.rk4_steps;
       j["fallback_steps"] = path.fallback_steps;
+      j["handoffs"] = path.handoffs;
+      j["gathered_cells"] = 0;  // cells of V or roles gathered on one rank: none (the path alone)
     }
     j["solver"] = r.solver;
     j["iterations"] = r.iterations;

@@ -12,9 +12,11 @@
 #include <filesystem>
 #include <new>
 #include <string>
+#include <vector>
 
 #include "ghpf/error.hpp"
 #include "ghpf/grid/grid.hpp"
+#include "ghpf/path/tracer.hpp"
 #include "ghpf/potential/potential.hpp"
 
 namespace ghpf::distributed {
@@ -86,9 +88,34 @@ template <int D>
 void write_potential_npy(const std::filesystem::path& path, const BandPotential<D>& potential,
                          MPI_Comm comm);
 
+/// The path traced across the bands (trace_band_path).
+template <int D>
+struct BandPath {
+  std::vector<Vec<D>> points;  ///< world metres, first the start; on rank 0 only (empty elsewhere)
+  TraceStatus status = TraceStatus::kLookAhead;
+  long rk4_steps = 0;
+  long slide_steps = 0;
+  long fallback_steps = 0;  ///< cell-to-cell steps of the band-local descent
+  int handoffs = 0;         ///< band crossings: one MPI_Bcast of the trace's state each
+
+  bool reached_goal() const { return status == TraceStatus::kReachedGoal; }
+};
+
+/// Traces the path from `start` to `goal` (world metres) with no rank holding more than its band
+/// + halo (docs/distributed.md, "The path"): the owner of the point's row traces on its band
+/// (detail::trace_leg: BasicPathTracer's streamline and stall rule; on a stall a band-local
+/// descent in place of the descent tree) until the point leaves its rows, then broadcasts the
+/// trace's state and the next owner. Only the points are gathered, on rank 0. Collective over
+/// `comm`; an error of the owner (kInvalidProblem for a start not admissible, kInternal for a
+/// trace that cannot go on) is thrown on every rank. Borrows potential.v and .state for the
+/// trace and gives them back.
+template <int D>
+BandPath<D> trace_band_path(BandPotential<D>& potential, const Vec<D>& start, const Vec<D>& goal,
+                            const TraceOptions& options, MPI_Comm comm);
+
 /// The owned rows of a band field gathered on rank 0 as the whole grid's field (an empty field on
-/// the other ranks). Rank 0 then holds the whole field: used for the path only
-/// (docs/distributed.md, "The path").
+/// the other ranks). Rank 0 then holds the whole field, 9 bytes a cell for V and the roles: the
+/// path does not use it (trace_band_path); kept for tools and tests on small grids.
 template <int D, class T>
 Field<T, D> gather_to_root(const Field<T, D>& local, const Band& band, const Geometry<D>& whole,
                            MPI_Comm comm);

@@ -21,7 +21,7 @@ set(mpirun_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_M
 if(GHPF_SANITIZE)
   list(APPEND mpirun_env "ASAN_OPTIONS=detect_leaks=0")
 endif()
-foreach(case obstacles pfmg pgm corridor volume errors)
+foreach(case obstacles pfmg pgm corridor volume memory errors)
   add_test(NAME distributed_plan.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/distributed_plan.py
                    $<TARGET_FILE:ghpf> ${GHPF_MPIRUN}

@@ -108,6 +108,36 @@ def path_points(file):
     return [[pose["pose"]["position"][k] for k in ("x", "y", "z")] for pose in doc["poses"]]
 
 
+def owner_of(summary, row):
+    """The rank whose band holds the row coordinate `row` (cells)."""
+    for r in summary["per_rank"]:
+        if r["first_row"] <= math.floor(row) < r["first_row"] + r["rows"]:
+            return r["rank"]
+    fail("row %g is in no band" % row)
+
+
+def memory_check():
+    """Rank 0 holds its band only: on 2 ranks of a 1024^2 map its peak memory is within half
+    the old whole-grid gather (9 bytes a cell: V and the roles, 9 MiB) of rank 1's."""
+    n = 1024
+    write_npy("uniform.npy", [1.0] * (n * n), (n, n))
+    p, codes = run(["plan", "--map", "uniform.npy", "--start", "10.5,10.5", "--goal",
+                    "1000.5,1000.5", "--solver", "hypre-boomeramg", "--json", "--path",
+                    "uniform_p.json"], 2)
+    if codes != [0, 0] or p.returncode != 0:
+        fail("memory: exit codes %s: %s" % (codes, p.stderr))
+    summary = json.loads(p.stdout)
+    if not summary["reached_goal"] or summary["handoffs"] < 1:
+        fail("memory: the path did not cross the bands to the goal")
+    rss = [r["peak_rss_bytes"] for r in summary["per_rank"]]
+    gather = 9 * n * n
+    if rss[0] - rss[1] > gather / 2:
+        fail("memory: rank 0 peaks at %d bytes, rank 1 at %d: rank 0 holds more than its band"
+             % tuple(rss))
+    print("memory: rank 0 peak %.1f MiB, rank 1 %.1f MiB (the whole-grid gather was %.1f MiB)"
+          % (rss[0] / 2**20, rss[1] / 2**20, gather / 2**20))
+
+
 def compare(name, map_file, start, goal, solver, resolution=1.0, extra=None, ranks=RANKS):
     extra = extra or []
     common = ["plan", "--map", map_file, "--start", start, "--goal", goal, "--solver", solver,
@@ -136,6 +166,15 @@ def compare(name, map_file, start, goal, solver, resolution=1.0, extra=None, ran
                 fail("%s on %d ranks: %s %s != %s" % (name, k, key, summary[key], single[key]))
         if not summary["converged"]:
             fail("%s on %d ranks did not converge" % (name, k))
+        # The path is traced band by band: nothing of V is gathered, and the trace is handed
+        # on at least once per band boundary between the start's band and the goal's, less the
+        # last (the goal point is closed on from within a cell of it, maybe from the band before).
+        if summary["gathered_cells"] != 0:
+            fail("%s on %d ranks: %s cells gathered" % (name, k, summary["gathered_cells"]))
+        owners = [owner_of(summary, float(e.split(",")[-1]) / resolution) for e in (start, goal)]
+        if summary["handoffs"] < abs(owners[1] - owners[0]) - 1:
+            fail("%s on %d ranks: %d handoffs, start and goal bands %s"
+                 % (name, k, summary["handoffs"], owners))
         v = read_npy(out + "_v.npy")
         if len(v) != len(v_ref):
             fail("%s on %d ranks: V has %d values, want %d" % (name, k, len(v), len(v_ref)))
@@ -279,6 +318,8 @@ def main():
         compare("volume", "volume.npy", "1.5,1.5,1.5", "6.5,5.5,14.5", "hypre-boomeramg")
         compare("volume_pfmg", "volume.npy", "1.5,1.5,1.5", "6.5,5.5,14.5", "hypre-pfmg",
                 ranks=(1, 4))
+    elif CASE == "memory":
+        memory_check()
     elif CASE == "errors":
         data, shape = obstacle_map()
         write_npy("obstacles.npy", data, shape)

@@ -113,13 +113,6 @@ template <int D>
 BandPath<D> trace_band_path(BandPotential<D>& potential, const Vec<D>& start, const Vec<D>& goal,
                             const TraceOptions& options, MPI_Comm comm);
 
-/// The owned rows of a band field gathered on rank 0 as the whole grid's field (an empty field on
-/// the other ranks). Rank 0 then holds the whole field, 9 bytes a cell for V and the roles: the
-/// path does not use it (trace_band_path); kept for tools and tests on small grids.
-template <int D, class T>
-Field<T, D> gather_to_root(const Field<T, D>& local, const Band& band, const Geometry<D>& whole,
-                           MPI_Comm comm);
-
 /// Runs after a step that may have thrown on some ranks only: every rank learns whether any rank
 /// failed, and if so throws the ghpf::Error of the lowest such rank (its code and message), so
 /// all exit alike and none waits in a later collective. `local` is this rank's error or null.

@@ -7,7 +7,7 @@ add_library(ghpf_distributed
   band_potential.cpp    # assembly on band + halo, the checks, the solve, V
   ij_solve.cpp          # hypre-boomeramg on IJ/ParCSR over the communicator
   struct_solve.cpp      # hypre-pfmg on Struct over the communicator
-  parallel_output.cpp   # V as one .npy written by all ranks; the gather of a band field
+  parallel_output.cpp   # V as one .npy written by all ranks
   band_trace.cpp        # the path, traced on each band and handed across band boundaries
 )
 add_library(ghpf::distributed ALIAS ghpf_distributed)

@@ -86,7 +86,8 @@ BandPath<D> trace_band_path(BandPotential<D>& potential, const Vec<D>& start, co
   std::vector<Band> bands;
   for (int r = 0; r < size; ++r) bands.push_back(band_of(rows, r, size));
   auto owner_of = [&](double row_coordinate) {
-    const double row = std::floor(row_coordinate);
+    // As Geometry::cell_at_grid: the grid's upper edge belongs to its last row.
+    const double row = std::min(std::floor(row_coordinate), rows - 1.0);
     for (int r = 0; r < size; ++r) {
       if (row >= bands[r].first && row < bands[r].first + bands[r].count) return r;
     }

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// V written as one .npy by all ranks (MPI-IO, each rank its rows at its offset), and the gather
-// of a band field on rank 0.
+// V written as one .npy by all ranks (MPI-IO, each rank its rows at its offset).
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -106,54 +104,9 @@ void write_potential_npy(const std::filesystem::path& path, const BandPotential<
   });
 }
 
-template <int D, class T>
-Field<T, D> gather_to_root(const Field<T, D>& local, const Band& band, const Geometry<D>& whole,
-                           MPI_Comm comm) {
-  int rank = 0;
-  int size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  const std::size_t row = detail::row_cells(whole);
-  auto move_bytes = [&](unsigned char* data, std::size_t n, int peer, bool send) {
-    for (std::size_t done = 0; done < n; done += kChunkBytes) {
-      const int count = static_cast<int>(std::min(kChunkBytes, n - done));
-      if (send) {
-        MPI_Send(data + done, count, MPI_BYTE, peer, 3, comm);
-      } else {
-        MPI_Recv(data + done, count, MPI_BYTE, peer, 3, comm, MPI_STATUS_IGNORE);
-      }
-    }
-  };
-  const T* owned = local.storage().data() + static_cast<std::size_t>(band.halo_below) * row;
-  const std::size_t own_bytes = static_cast<std::size_t>(band.count) * row * sizeof(T);
-  if (rank != 0) {
-    move_bytes(const_cast<unsigned char*>(reinterpret_cast<const unsigned char*>(owned)), own_bytes,
-               0, true);
-    return Field<T, D>{};
-  }
-  Field<T, D> out(whole);
-  auto* dst = reinterpret_cast<unsigned char*>(out.storage().data());
-  std::memcpy(dst + static_cast<std::size_t>(band.first) * row * sizeof(T), owned, own_bytes);
-  for (int peer = 1; peer < size; ++peer) {
-    const Band b = band_of(whole.extent(D - 1), peer, size,
-                           band.halo_below > 0 ? band.halo_below : band.halo_above);
-    move_bytes(dst + static_cast<std::size_t>(b.first) * row * sizeof(T),
-               static_cast<std::size_t>(b.count) * row * sizeof(T), peer, false);
-  }
-  return out;
-}
-
 template void write_potential_npy<2>(const std::filesystem::path&, const BandPotential<2>&,
                                      MPI_Comm);
 template void write_potential_npy<3>(const std::filesystem::path&, const BandPotential<3>&,
                                      MPI_Comm);
-template Field<double, 2> gather_to_root<2, double>(const Field<double, 2>&, const Band&,
-                                                    const Geometry<2>&, MPI_Comm);
-template Field<double, 3> gather_to_root<3, double>(const Field<double, 3>&, const Band&,
-                                                    const Geometry<3>&, MPI_Comm);
-template Field<CellState, 2> gather_to_root<2, CellState>(const Field<CellState, 2>&, const Band&,
-                                                          const Geometry<2>&, MPI_Comm);
-template Field<CellState, 3> gather_to_root<3, CellState>(const Field<CellState, 3>&, const Band&,
-                                                          const Geometry<3>&, MPI_Comm);
 
 }  // namespace ghpf::distributed

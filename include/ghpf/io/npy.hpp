@@ -3,6 +3,7 @@
 // sidecar that places a grid in the world.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -48,6 +49,33 @@ FitnessVolume read_npy_fitness_volume(const std::filesystem::path& path);
 
 /// The number of dimensions of an .npy array, from its header alone.
 std::size_t npy_dimensions(const std::filesystem::path& path);
+
+/// The shape of a .npy file from its header (the data's size checked against it).
+std::vector<std::size_t> npy_shape(const std::filesystem::path& path);
+
+/// A band of a fitness map (rows, y) or volume (slabs, z) read from a 2-D (ny, nx) or 3-D
+/// (nz, ny, nx) .npy: the whole grid's geometry (with the sidecar's placement) and the block of
+/// `count` rows from row `first`, a grid of its own whose origin is shifted to its first row.
+template <int D>
+struct FitnessBlock {
+  Geometry<D> whole;
+  int first = 0;
+  Fitness<D> block;
+};
+
+/// Reads rows [first, first + count) only (a seek past the header, then count rows' bytes), so
+/// no process need hold the whole map (ghpf/distributed.hpp). The same errors as
+/// read_npy_fitness / read_npy_fitness_volume, the size limit applied to the block.
+template <int D>
+FitnessBlock<D> read_npy_fitness_block(const std::filesystem::path& path, int first, int count);
+
+/// Width and height of a binary (P5) PGM from its header, the raster's length checked.
+std::array<int, 2> pgm_size(const std::filesystem::path& path);
+
+/// Field rows [first, first + count) of a binary (P5) PGM, read alone (image rows flipped: the
+/// last image row is field row 0), P = sample / maxval as load_map reads an image, resolution 1,
+/// origin 0. A text (P2) PGM is Error(kUsage): it cannot be read by rows.
+FitnessBlock<2> read_pgm_fitness_block(const std::filesystem::path& path, int first, int count);
 
 /// Writes the sidecar of a volume field: origin [x, y, z], layout a[k][j][i].
 void write_volume_sidecar(const std::filesystem::path& npy, const VolumeGeometry& geometry,

@@ -129,21 +129,7 @@ Fitness<D> conductivity(const Fitness<D>& p, double gamma, double floor) {
 
 template <int D>
 FaceConductances face_conductances(const Fitness<D>& p) {
-  const Geometry<D>& g = p.geometry();
-  const std::size_t n = g.cell_count();
-  const std::vector<double>& s = p.storage();
-  FaceConductances f;
-  for (int axis = 0; axis < D; ++axis) {
-    std::vector<double>& faces = f.along(axis);
-    faces.assign(n, 0.0);
-    const std::size_t stride = g.stride(axis);
-    for (std::size_t c = 0; c < n; ++c) {
-      if (g.cell_of_index(c)[axis] + 1 < g.extent(axis)) {
-        faces[c] = detail::harmonic_mean(s[c], s[c + stride]);
-      }
-    }
-  }
-  return f;
+  return detail::faces_from(p, [](double a, double b) { return detail::harmonic_mean(a, b); });
 }
 
 // The checks every start-goal problem takes before any work: not the same cell, both inside the

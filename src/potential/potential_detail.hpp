@@ -31,6 +31,28 @@ inline double harmonic_mean(double a, double b) {
   return (a > 0.0 && b > 0.0) ? 2.0 * a * b / (a + b) : 0.0;
 }
 
+/// The faces of p along every axis, each from its two cells: faces[c] along `axis` is
+/// face_of_pair(p[c], p[c + stride]), and 0 on the last slice (closed). face_conductances and
+/// fitted_risk_faces build their faces with it.
+template <int D, class FaceOfPair>
+FaceConductances faces_from(const Fitness<D>& p, FaceOfPair face_of_pair) {
+  const Geometry<D>& g = p.geometry();
+  const std::size_t n = g.cell_count();
+  const std::vector<double>& s = p.storage();
+  FaceConductances f;
+  for (int axis = 0; axis < D; ++axis) {
+    std::vector<double>& faces = f.along(axis);
+    faces.assign(n, 0.0);
+    const std::size_t stride = g.stride(axis);
+    for (std::size_t c = 0; c < n; ++c) {
+      if (g.cell_of_index(c)[axis] + 1 < g.extent(axis)) {
+        faces[c] = face_of_pair(s[c], s[c + stride]);
+      }
+    }
+  }
+  return f;
+}
+
 /// face_conductances again on the faces of the cells in `changed` (their own and their lower
 /// neighbours' faces), after sigma changed there: the same bits as a full face_conductances.
 template <int D>

@@ -187,6 +187,20 @@ double log_diag_of(const Axes& ax, std::size_t c, double r, double eps) {
   return eps * std::log(s);
 }
 
+// visit(d) for each face neighbour d of c across a face of sigma > 0, axis by axis, the lower
+// side first.
+template <class Visit>
+void for_each_open_neighbour(const Axes& ax, std::size_t c, Visit&& visit) {
+  for (int axis = 0; axis < ax.faces; ++axis) {
+    const std::size_t st = ax.stride[axis];
+    for (int side = 0; side < 2; ++side) {
+      const double sigma = side == 0 ? face_below(ax, axis, c) : ax.face[axis][c];
+      if (!(sigma > 0.0)) continue;
+      visit(side == 0 ? c - st : c + st);
+    }
+  }
+}
+
 // Gauss-Seidel updates of the cells left without a lower neighbour, and of the neighbours an
 // update leaves without one, until none is left: a partly converged iterate need not obey the
 // maximum principle (the sweeps are not monotone from the first pass), but every single update
@@ -211,17 +225,11 @@ std::size_t repair_minima(const Axes& ax, std::vector<double>& v,
     if (has_lower_neighbour(ax, c, v)) continue;
     v[c] = lse_update(ax, c, v, log_diag_of(ax, c, r, eps), eps);
     ++updates;
-    for (int axis = 0; axis < ax.faces; ++axis) {
-      const std::size_t st = ax.stride[axis];
-      for (int side = 0; side < 2; ++side) {
-        const double sigma = side == 0 ? face_below(ax, axis, c) : ax.face[axis][c];
-        if (!(sigma > 0.0)) continue;
-        const std::size_t d = side == 0 ? c - st : c + st;
-        if (is_goal[d] || queued[d] || has_lower_neighbour(ax, d, v)) continue;
-        queue.push_back(d);
-        queued[d] = 1;
-      }
-    }
+    for_each_open_neighbour(ax, c, [&](std::size_t d) {
+      if (is_goal[d] || queued[d] || has_lower_neighbour(ax, d, v)) return;
+      queue.push_back(d);
+      queued[d] = 1;
+    });
     if (!queued[c] && !has_lower_neighbour(ax, c, v)) {  // rounding: try it again later
       queue.push_back(c);
       queued[c] = 1;
@@ -265,20 +273,14 @@ std::size_t lift_minima(const Axes& ax, std::vector<double>& v,
       ++lifted;
     }
     const double above = k + 1e-9 * (1.0 + std::abs(k));
-    for (int axis = 0; axis < ax.faces; ++axis) {
-      const std::size_t st = ax.stride[axis];
-      for (int side = 0; side < 2; ++side) {
-        const double sigma = side == 0 ? face_below(ax, axis, c) : ax.face[axis][c];
-        if (!(sigma > 0.0)) continue;
-        const std::size_t d = side == 0 ? c - st : c + st;
-        if (done[d] || !std::isfinite(v[d])) continue;
-        const double kd = std::max(v[d], above);
-        if (kd < key[d]) {
-          key[d] = kd;
-          heap.push({kd, d});
-        }
+    for_each_open_neighbour(ax, c, [&](std::size_t d) {
+      if (done[d] || !std::isfinite(v[d])) return;
+      const double kd = std::max(v[d], above);
+      if (kd < key[d]) {
+        key[d] = kd;
+        heap.push({kd, d});
       }
-    }
+    });
   }
   return lifted;
 }
@@ -431,23 +433,10 @@ double fitted_diagonal_conductance(double cost_cells, double epsilon_cells) {
 
 template <int D>
 FaceConductances fitted_risk_faces(const Fitness<D>& p, double epsilon_cells) {
-  const Geometry<D>& g = p.geometry();
-  const std::size_t n = g.cell_count();
-  const std::vector<double>& s = p.storage();
-  FaceConductances f;
-  for (int axis = 0; axis < D; ++axis) {
-    std::vector<double>& faces = f.along(axis);
-    faces.assign(n, 0.0);
-    const std::size_t stride = g.stride(axis);
-    for (std::size_t c = 0; c < n; ++c) {
-      if (g.cell_of_index(c)[axis] + 1 >= g.extent(axis)) continue;  // the last slice: closed
-      const double a = s[c];
-      const double b = s[c + stride];
-      if (!(a > 0.0) || !(b > 0.0)) continue;  // no face into P = 0
-      faces[c] = fitted_risk_conductance(0.5 * (1.0 / a + 1.0 / b), epsilon_cells);
-    }
-  }
-  return f;
+  return detail::faces_from(p, [epsilon_cells](double a, double b) {
+    if (!(a > 0.0) || !(b > 0.0)) return 0.0;  // no face into P = 0
+    return fitted_risk_conductance(0.5 * (1.0 / a + 1.0 / b), epsilon_cells);
+  });
 }
 
 NinePointFaces fitted_nine_point_faces(const FitnessMap& p, double epsilon_cells) {

@@ -124,14 +124,18 @@ void expect_every_cell_reaches_goal(const FitnessMap& p, CellIndex goal, const c
   EXPECT_GT(traced, g.cell_count() / 3) << what;
 }
 
-TEST(ScreenedPotential, NoLocalMinimumOnRandomMaps) {
+// Maps with obstacles, seeds 1-6, goal (2, 2): no local minimum, v finite everywhere and every
+// P = 0 cell forbidden; with `roles`, also cells cut off from the goal excluded, as in the
+// harmonic solve, and counted.
+void expect_no_local_minimum_on_random_maps(const PotentialOptions& options, bool roles = false) {
   for (std::uint32_t seed = 1; seed <= 6; ++seed) {
     FitnessMap p = testing::obstacle_map(48, 36, seed, 0.3);
     p(2, 2) = 1.0;
-    const Potential pot = solve_screened_potential(p, {2, 2}, risk_options());
-    EXPECT_EQ(local_minima(p, pot), 0u) << "seed " << seed;
-    EXPECT_GT(pot.unknowns, 0u);
-    // Cells cut off from the goal are excluded, as in the harmonic solve, and the rest finite.
+    const Potential pot = solve_screened_potential(p, {2, 2}, options);
+    EXPECT_EQ(local_minima(p, pot), 0u) << "seed " << seed << " eps " << options.epsilon_cells;
+    if (roles) {
+      EXPECT_GT(pot.unknowns, 0u);
+    }
     std::size_t excluded = 0;
     for (std::size_t c = 0; c < p.size(); ++c) {
       const CellState s = pot.state.storage()[c];
@@ -141,8 +145,217 @@ TEST(ScreenedPotential, NoLocalMinimumOnRandomMaps) {
         EXPECT_EQ(s, CellState::kForbidden);
       }
     }
-    EXPECT_EQ(excluded, pot.excluded_cells);
+    if (roles) {
+      EXPECT_EQ(excluded, pot.excluded_cells);
+    }
   }
+}
+
+// Steep noise with walls: P = 0 on about a fifth of the n^2 cells, else down to 0.02; (1, 1)
+// free for the goal.
+FitnessMap steep_noise_map(int n, std::uint32_t seed) {
+  FitnessMap p = testing::uniform_map(n, n);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (double& v : p.storage()) {
+    const double r = u(rng);
+    v = r < 0.2 ? 0.0 : 0.02 + 0.98 * u(rng) * u(rng);
+  }
+  p(1, 1) = 1.0;
+  return p;
+}
+
+StencilSystem stencil_of(const FaceConductances& f, int nx, int ny) {
+  StencilSystem sys;
+  sys.nx = nx;
+  sys.ny = ny;
+  sys.east = f.east;
+  sys.north = f.north;
+  return sys;
+}
+
+// expect_every_cell_reaches_goal on a random obstacle map, a winding comb and white noise.
+void expect_every_cell_reaches_goal_on_three_maps(const PotentialOptions& options) {
+  FitnessMap random = testing::obstacle_map(30, 22, 7, 0.25);
+  random(27, 19) = 1.0;
+  expect_every_cell_reaches_goal(random, {27, 19}, "random", options);
+  expect_every_cell_reaches_goal(comb_map(31, 17, 0.6), {29, 8}, "comb", options);
+  expect_every_cell_reaches_goal(testing::white_noise_map(26, 20, 3), {13, 10}, "noise", options);
+}
+
+// On uniform P over the unit square of n^2 cells, goal (n / 8, n / 8): the relative error of
+// v over the straight distance, the worst of three far cells and that of the one along the
+// axis.
+struct DistanceErrors {
+  double worst = 0.0;
+  double along = 0.0;
+};
+
+DistanceErrors uniform_distance_errors(int n, const PotentialOptions& options) {
+  const FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
+  const GridGeometry& g = p.geometry();
+  const CellIndex goal{n / 8, n / 8};
+  const Potential pot = solve_screened_potential(p, goal, options);
+  const CellIndex along{7 * n / 8, n / 8};
+  DistanceErrors e;
+  e.along = std::abs(pot.v[along] / norm(g.cell_center(along) - g.cell_center(goal)) - 1.0);
+  for (const CellIndex c : {CellIndex{7 * n / 8, 7 * n / 8}, along, CellIndex{n / 2, 7 * n / 8}}) {
+    const double d = norm(g.cell_center(c) - g.cell_center(goal));
+    e.worst = std::max(e.worst, std::abs(pot.v[c] / d - 1.0));
+  }
+  return e;
+}
+
+// The two-speed half plane at kSnellCells^2: P = 1 below y = 0.5, P = 0.4 above; start (0.15,
+// 0.1), goal (0.85, 0.9). The least-risk path is two segments meeting the interface at the x
+// that minimises the risk (Snell's law sin a1 / P1 = sin a2 / P2): its risk and that x, with the
+// planned path's risk and crossing. Fails (fatally) if the plan does not reach the goal.
+constexpr int kSnellCells = 128;
+
+struct SnellCrossing {
+  double risk = 0.0;
+  double optimum = 0.0;
+  double best_x = 0.0;
+  double crossing = 0.0;
+};
+
+void snell_half_plane(const PotentialOptions& potential, SnellCrossing* out) {
+  const int n = kSnellCells;
+  FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
+  for (int j = n / 2; j < n; ++j) {
+    for (int i = 0; i < n; ++i) p(i, j) = 0.4;
+  }
+  const Vec2 start{0.15, 0.1};
+  const Vec2 goal{0.85, 0.9};
+  PlanOptions options;
+  options.potential = potential;
+  const PlanResult r = plan(p, start, goal, options);
+  ASSERT_TRUE(r.path.reached_goal());
+  const auto risk_via = [&](double x) {
+    return std::hypot(x - start.x, 0.5 - start.y) / 1.0 +
+           std::hypot(goal.x - x, goal.y - 0.5) / 0.4;
+  };
+  double best_x = start.x;
+  for (double x = start.x; x <= goal.x; x += 1e-5) {
+    if (risk_via(x) < risk_via(best_x)) best_x = x;
+  }
+  double crossing = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k + 1 < r.path.points.size(); ++k) {
+    const Vec2 a = r.path.points[k];
+    const Vec2 b = r.path.points[k + 1];
+    if (a.y < 0.5 && b.y >= 0.5) {
+      crossing = a.x + (b.x - a.x) * (0.5 - a.y) / (b.y - a.y);
+      break;
+    }
+  }
+  out->risk = r.metrics.risk;
+  out->optimum = risk_via(best_x);
+  out->best_x = best_x;
+  out->crossing = crossing;
+}
+
+// Plans corner to corner on the 96^2 graded maps with holes, seeds 1-4: each path reaches the
+// goal, never into P = 0, with a risk below `bound` x the exact least-risk reference.
+void expect_graded_risk_within(const PotentialOptions& potential, double bound) {
+  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
+    const int n = 96;
+    const FitnessMap p = graded_with_holes(n, seed);
+    const GridGeometry& g = p.geometry();
+    const CellIndex s{n / 16, n / 16};
+    const CellIndex t{n - 1 - n / 16, n - 1 - n / 16};
+    PlanOptions options;
+    options.potential = potential;
+    const PlanResult r = plan(p, g.cell_center(s), g.cell_center(t), options);
+    ASSERT_TRUE(r.path.reached_goal());
+    const baselines::GridPath ref = baselines::least_risk(p, s, t);
+    EXPECT_LT(r.metrics.risk, bound * ref.cost) << "seed " << seed;
+    EXPECT_GT(r.metrics.min_fitness, 0.0);
+  }
+}
+
+// The winding comb of P = 0.02 (99 x 40), goal (1, 1), far end (97, 38): v finite at the far
+// end, no local minimum, and the path traced from there reaches the goal, never into P = 0,
+// with a risk within 5 % of the least-risk reference. out: v(far) in cells, and over that
+// reference's cost.
+struct CombTrap {
+  double v_far_cells = 0.0;
+  double v_over_ref = 0.0;
+};
+
+void underflow_comb(const PotentialOptions& options, CombTrap* out) {
+  const FitnessMap p = comb_map(99, 40, 0.02);
+  const CellIndex goal{1, 1};
+  const CellIndex far{97, 38};
+  const Potential pot = solve_screened_potential(p, goal, options);
+  ASSERT_TRUE(std::isfinite(pot.v[far]));
+  const baselines::GridPath ref = baselines::least_risk(p, far, goal);
+  out->v_far_cells = pot.v[far] / p.geometry().resolution;
+  out->v_over_ref = pot.v[far] / ref.cost;
+  EXPECT_EQ(local_minima(p, pot), 0u);
+  const PolicyField policy(pot);
+  const TracedPath path =
+      trace_path(pot, policy, p.geometry().cell_center(far), p.geometry().cell_center(goal));
+  ASSERT_TRUE(path.reached_goal());
+  const PathMetrics m = evaluate_path(p, path.points);
+  EXPECT_GT(m.min_fitness, 0.0);
+  EXPECT_LT(m.risk, 1.05 * ref.cost);
+}
+
+// The obstacle volume of the 3D tests: 14 x 12 x 10, goal (12, 10, 8), (1, 1, 1) free.
+const VoxelIndex kVolumeGoal{12, 10, 8};
+
+FitnessVolume risk_volume() {
+  FitnessVolume p = testing::obstacle_volume(14, 12, 10, 3, 0.25);
+  p[kVolumeGoal] = 1.0;
+  p[VoxelIndex{1, 1, 1}] = 1.0;
+  return p;
+}
+
+// Admissible voxels other than the sink without an admissible 6-neighbour of strictly lower v.
+std::size_t volume_local_minima(const VolumePotential& pot) {
+  const VolumeGeometry& g = pot.v.geometry();
+  std::size_t bad = 0;
+  for (int k = 0; k < g.nz; ++k) {
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const CellState s = pot.state(i, j, k);
+        if (!is_admissible(s) || s == CellState::kSink) continue;
+        bool lower = false;
+        const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        for (const auto& o : d) {
+          const VoxelIndex nb{i + o[0], j + o[1], k + o[2]};
+          if (g.contains(nb) && is_admissible(pot.state[nb]) && pot.v[nb] < pot.v(i, j, k))
+            lower = true;
+        }
+        if (!lower) ++bad;
+      }
+    }
+  }
+  return bad;
+}
+
+// Traces from every second admissible voxel (each axis) to kVolumeGoal on the one field: each
+// path must reach it (fatal otherwise); out gets their metrics.
+void trace_sampled_voxels(const FitnessVolume& p, const VolumePotential& pot,
+                          std::vector<PathMetrics>* out) {
+  const VolumeGeometry& g = p.geometry();
+  const VolumePolicy policy(pot);
+  for (int k = 0; k < g.nz; k += 2) {
+    for (int j = 0; j < g.ny; j += 2) {
+      for (int i = 0; i < g.nx; i += 2) {
+        if (!is_admissible(pot.state(i, j, k)) || VoxelIndex{i, j, k} == kVolumeGoal) continue;
+        const VolumePath path =
+            trace_path(pot, policy, g.cell_center({i, j, k}), g.cell_center(kVolumeGoal));
+        ASSERT_TRUE(path.reached_goal());
+        out->push_back(evaluate_path(p, path.points));
+      }
+    }
+  }
+}
+
+TEST(ScreenedPotential, NoLocalMinimumOnRandomMaps) {
+  // Cells cut off from the goal are excluded, as in the harmonic solve, and the rest finite.
+  expect_no_local_minimum_on_random_maps(risk_options(), /*roles=*/true);
 }
 
 TEST(ScreenedPotential, KernelKeepsTheMaximumPrincipleAfterAnyNumberOfSweeps) {
@@ -152,20 +365,8 @@ TEST(ScreenedPotential, KernelKeepsTheMaximumPrincipleAfterAnyNumberOfSweeps) {
   std::size_t repairs = 0;
   for (std::uint32_t seed = 1; seed <= 4; ++seed) {
     const int n = 64;
-    FitnessMap p = testing::uniform_map(n, n);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (double& v : p.storage()) {
-      const double r = u(rng);
-      v = r < 0.2 ? 0.0 : 0.02 + 0.98 * u(rng) * u(rng);
-    }
-    p(1, 1) = 1.0;
-    const FaceConductances f = face_conductances(conductivity(p, 2.0, 0.0));
-    StencilSystem sys;
-    sys.nx = n;
-    sys.ny = n;
-    sys.east = f.east;
-    sys.north = f.north;
+    const FitnessMap p = steep_noise_map(n, seed);
+    const StencilSystem sys = stencil_of(face_conductances(conductivity(p, 2.0, 0.0)), n, n);
     const std::size_t goals[1] = {p.geometry().index(1, 1)};
     for (const int sweeps : {0, 1, 4, 16}) {
       ScreenedOptions o;
@@ -179,11 +380,7 @@ TEST(ScreenedPotential, KernelKeepsTheMaximumPrincipleAfterAnyNumberOfSweeps) {
 }
 
 TEST(ScreenedPotential, EveryAdmissibleCellReachesTheGoalOnRandomCombAndNoiseMaps) {
-  FitnessMap random = testing::obstacle_map(30, 22, 7, 0.25);
-  random(27, 19) = 1.0;
-  expect_every_cell_reaches_goal(random, {27, 19}, "random");
-  expect_every_cell_reaches_goal(comb_map(31, 17, 0.6), {29, 8}, "comb");
-  expect_every_cell_reaches_goal(testing::white_noise_map(26, 20, 3), {13, 10}, "noise");
+  expect_every_cell_reaches_goal_on_three_maps(risk_options());
 }
 
 TEST(ScreenedPotential, UniformDistanceConvergesToEuclidean) {
@@ -193,16 +390,7 @@ TEST(ScreenedPotential, UniformDistanceConvergesToEuclidean) {
   // = 0.3 % here.
   double previous = std::numeric_limits<double>::infinity();
   for (const int n : {32, 64, 128}) {
-    const FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
-    const GridGeometry& g = p.geometry();
-    const CellIndex goal{n / 8, n / 8};
-    const Potential pot = solve_screened_potential(p, goal, risk_options());
-    double worst = 0.0;
-    for (const CellIndex c : {CellIndex{7 * n / 8, 7 * n / 8}, CellIndex{7 * n / 8, n / 8},
-                              CellIndex{n / 2, 7 * n / 8}}) {
-      const double d = norm(g.cell_center(c) - g.cell_center(goal));
-      worst = std::max(worst, std::abs(pot.v[c] / d - 1.0));
-    }
+    const double worst = uniform_distance_errors(n, risk_options()).worst;
     EXPECT_LT(worst, previous) << "n " << n;
     previous = worst;
   }
@@ -210,82 +398,28 @@ TEST(ScreenedPotential, UniformDistanceConvergesToEuclidean) {
 }
 
 TEST(ScreenedPotential, TwoSpeedHalfPlaneRefractsAsSnell) {
-  // P = 1 below y = 0.5, P = 0.4 above; start (0.15, 0.1), goal (0.85, 0.9). The least-risk path
-  // is two segments meeting the interface at the x that minimises the risk (Snell's law
-  // sin a1 / P1 = sin a2 / P2). Tolerance: the path's risk within 1.5 % of that optimum and the
+  // snell_half_plane's map. Tolerance: the path's risk within 1.5 % of the optimum and the
   // crossing within 4 cells (eps = 3.5 cells smooths the field across the interface by about
   // eps, and the cell-wise P moves the interface by up to half a cell).
-  const int n = 128;
-  FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
-  for (int j = n / 2; j < n; ++j) {
-    for (int i = 0; i < n; ++i) p(i, j) = 0.4;
-  }
-  const Vec2 start{0.15, 0.1};
-  const Vec2 goal{0.85, 0.9};
-  PlanOptions options;
-  options.potential = risk_options();
-  const PlanResult r = plan(p, start, goal, options);
-  ASSERT_TRUE(r.path.reached_goal());
-  const auto risk_via = [&](double x) {
-    return std::hypot(x - start.x, 0.5 - start.y) / 1.0 +
-           std::hypot(goal.x - x, goal.y - 0.5) / 0.4;
-  };
-  double best_x = start.x;
-  for (double x = start.x; x <= goal.x; x += 1e-5) {
-    if (risk_via(x) < risk_via(best_x)) best_x = x;
-  }
-  const double optimum = risk_via(best_x);
-  EXPECT_LT(r.metrics.risk, 1.015 * optimum);
-  EXPECT_GT(r.metrics.risk, 0.99 * optimum);
-  double crossing = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t k = 0; k + 1 < r.path.points.size(); ++k) {
-    const Vec2 a = r.path.points[k];
-    const Vec2 b = r.path.points[k + 1];
-    if (a.y < 0.5 && b.y >= 0.5) {
-      crossing = a.x + (b.x - a.x) * (0.5 - a.y) / (b.y - a.y);
-      break;
-    }
-  }
-  EXPECT_NEAR(crossing, best_x, 4.0 / n);
+  SnellCrossing s;
+  ASSERT_NO_FATAL_FAILURE(snell_half_plane(risk_options(), &s));
+  EXPECT_LT(s.risk, 1.015 * s.optimum);
+  EXPECT_GT(s.risk, 0.99 * s.optimum);
+  EXPECT_NEAR(s.crossing, s.best_x, 4.0 / kSnellCells);
 }
 
 TEST(ScreenedPotential, RiskWithinTwoPercentOfTheExactReferenceOnGradedMaps) {
   // The bound: 1.02 on these 96^2 graded maps with holes (measured 1.00-1.01; the issue's
   // median target).
-  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
-    const int n = 96;
-    const FitnessMap p = graded_with_holes(n, seed);
-    const GridGeometry& g = p.geometry();
-    const CellIndex s{n / 16, n / 16};
-    const CellIndex t{n - 1 - n / 16, n - 1 - n / 16};
-    PlanOptions options;
-    options.potential = risk_options();
-    const PlanResult r = plan(p, g.cell_center(s), g.cell_center(t), options);
-    ASSERT_TRUE(r.path.reached_goal());
-    const baselines::GridPath ref = baselines::least_risk(p, s, t);
-    EXPECT_LT(r.metrics.risk, 1.02 * ref.cost) << "seed " << seed;
-    EXPECT_GT(r.metrics.min_fitness, 0.0);
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_graded_risk_within(risk_options(), 1.02));
 }
 
 TEST(ScreenedPotential, UnderflowTrapStaysFiniteAndMonotone) {
   // A winding comb of P = 0.02: the least risk to the far end is about 20000 cells' worth, so
   // u = exp(-v / eps) there is about exp(-5700), far below the smallest double.
-  const FitnessMap p = comb_map(99, 40, 0.02);
-  const CellIndex goal{1, 1};
-  const CellIndex far{97, 38};
-  const Potential pot = solve_screened_potential(p, goal, risk_options());
-  ASSERT_TRUE(std::isfinite(pot.v[far]));
-  EXPECT_GT(pot.v[far] / p.geometry().resolution, 3.5 * 745.0);  // u(far) < 1e-323
-  EXPECT_EQ(local_minima(p, pot), 0u);
-  const PolicyField policy(pot);
-  const TracedPath path =
-      trace_path(pot, policy, p.geometry().cell_center(far), p.geometry().cell_center(goal));
-  ASSERT_TRUE(path.reached_goal());
-  const PathMetrics m = evaluate_path(p, path.points);
-  EXPECT_GT(m.min_fitness, 0.0);
-  const baselines::GridPath ref = baselines::least_risk(p, far, goal);
-  EXPECT_LT(m.risk, 1.05 * ref.cost);
+  CombTrap t;
+  ASSERT_NO_FATAL_FAILURE(underflow_comb(risk_options(), &t));
+  EXPECT_GT(t.v_far_cells, 3.5 * 745.0);  // u(far) < 1e-323
 }
 
 TEST(ScreenedPotential, RefusesOptionsThatMakeNoSense) {
@@ -325,55 +459,25 @@ TEST(ScreenedPotential, HarmonicSolveDispatchesAndPlanStartsTakesManyStarts) {
 }
 
 TEST(ScreenedPotential, VolumeHasNoLocalMinimumAndPlansThroughObstacles) {
-  FitnessVolume p = testing::obstacle_volume(14, 12, 10, 3, 0.25);
-  const VoxelIndex goal{12, 10, 8};
-  p[goal] = 1.0;
-  p[VoxelIndex{1, 1, 1}] = 1.0;
-  const VolumePotential pot = solve_screened_potential(p, goal, risk_options());
+  const FitnessVolume p = risk_volume();
+  const VolumePotential pot = solve_screened_potential(p, kVolumeGoal, risk_options());
   const VolumeGeometry& g = p.geometry();
-  std::size_t bad = 0;
-  for (int k = 0; k < g.nz; ++k) {
-    for (int j = 0; j < g.ny; ++j) {
-      for (int i = 0; i < g.nx; ++i) {
-        const CellState s = pot.state(i, j, k);
-        if (!is_admissible(s) || s == CellState::kSink) continue;
-        bool lower = false;
-        const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-        for (const auto& o : d) {
-          const VoxelIndex nb{i + o[0], j + o[1], k + o[2]};
-          if (g.contains(nb) && is_admissible(pot.state[nb]) && pot.v[nb] < pot.v(i, j, k))
-            lower = true;
-        }
-        if (!lower) ++bad;
-      }
-    }
-  }
-  EXPECT_EQ(bad, 0u);
+  EXPECT_EQ(volume_local_minima(pot), 0u);
   // Every sampled admissible voxel reaches the goal on the one field, never through P = 0.
-  const VolumePolicy policy(pot);
-  std::size_t planned = 0;
-  for (int k = 0; k < g.nz; k += 2) {
-    for (int j = 0; j < g.ny; j += 2) {
-      for (int i = 0; i < g.nx; i += 2) {
-        if (!is_admissible(pot.state(i, j, k)) || VoxelIndex{i, j, k} == goal) continue;
-        const VolumePath path =
-            trace_path(pot, policy, g.cell_center({i, j, k}), g.cell_center(goal));
-        ASSERT_TRUE(path.reached_goal());
-        const PathMetrics m = evaluate_path(p, path.points);
-        EXPECT_TRUE(std::isfinite(m.risk));
-        EXPECT_GT(m.min_fitness, 0.0);
-        ++planned;
-      }
-    }
+  std::vector<PathMetrics> sampled;
+  ASSERT_NO_FATAL_FAILURE(trace_sampled_voxels(p, pot, &sampled));
+  for (const PathMetrics& m : sampled) {
+    EXPECT_TRUE(std::isfinite(m.risk));
+    EXPECT_GT(m.min_fitness, 0.0);
   }
   // And through the volume planner, the objective given as an option.
   PlanOptions options;
   options.potential = risk_options();
-  const VolumePlanResult r = plan(p, g.cell_center({1, 1, 1}), g.cell_center(goal), options);
+  const VolumePlanResult r = plan(p, g.cell_center({1, 1, 1}), g.cell_center(kVolumeGoal), options);
   EXPECT_TRUE(r.path.reached_goal());
   EXPECT_EQ(r.potential.report.solver, "screened-lse");
   EXPECT_GT(r.metrics.min_fitness, 0.0);
-  EXPECT_GT(planned, 10u);
+  EXPECT_GT(sampled.size(), 10u);
 }
 
 // ---- RiskFaces::kFitted: the exponentially fitted faces -----------------------------------
@@ -434,40 +538,16 @@ TEST(ScreenedPotentialFitted, RowCostIsExactForAnyEpsilonWhereTheMeanFacesUnderC
 }
 
 TEST(ScreenedPotentialFitted, NoLocalMinimumOnRandomMapsAtSmallEpsilon) {
-  for (const double eps : {0.5, 1.0, 3.5}) {
-    for (std::uint32_t seed = 1; seed <= 6; ++seed) {
-      FitnessMap p = testing::obstacle_map(48, 36, seed, 0.3);
-      p(2, 2) = 1.0;
-      const Potential pot = solve_screened_potential(p, {2, 2}, fitted_options(eps));
-      EXPECT_EQ(local_minima(p, pot), 0u) << "seed " << seed << " eps " << eps;
-      for (std::size_t c = 0; c < p.size(); ++c) {
-        EXPECT_TRUE(std::isfinite(pot.v.storage()[c]));
-        if (p.storage()[c] == 0.0) {
-          EXPECT_EQ(pot.state.storage()[c], CellState::kForbidden);
-        }
-      }
-    }
-  }
+  for (const double eps : {0.5, 1.0, 3.5})
+    expect_no_local_minimum_on_random_maps(fitted_options(eps));
 }
 
 TEST(ScreenedPotentialFitted, KernelKeepsTheMaximumPrincipleAfterAnyNumberOfSweeps) {
   // Steep noise with walls, P down to 0.02 (faces of cost up to 50 cells, e^{-50} at eps = 1).
   for (std::uint32_t seed = 1; seed <= 4; ++seed) {
     const int n = 64;
-    FitnessMap p = testing::uniform_map(n, n);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (double& v : p.storage()) {
-      const double r = u(rng);
-      v = r < 0.2 ? 0.0 : 0.02 + 0.98 * u(rng) * u(rng);
-    }
-    p(1, 1) = 1.0;
-    const FaceConductances f = fitted_risk_faces(p, 1.0);
-    StencilSystem sys;
-    sys.nx = n;
-    sys.ny = n;
-    sys.east = f.east;
-    sys.north = f.north;
+    const FitnessMap p = steep_noise_map(n, seed);
+    const StencilSystem sys = stencil_of(fitted_risk_faces(p, 1.0), n, n);
     const std::size_t goals[1] = {p.geometry().index(1, 1)};
     for (const int sweeps : {0, 1, 4, 16}) {
       ScreenedOptions o;
@@ -480,14 +560,8 @@ TEST(ScreenedPotentialFitted, KernelKeepsTheMaximumPrincipleAfterAnyNumberOfSwee
 }
 
 TEST(ScreenedPotentialFitted, EveryAdmissibleCellReachesTheGoalOnRandomCombAndNoiseMaps) {
-  FitnessMap random = testing::obstacle_map(30, 22, 7, 0.25);
-  random(27, 19) = 1.0;
-  for (const double eps : {0.5, 1.0}) {
-    expect_every_cell_reaches_goal(random, {27, 19}, "random", fitted_options(eps));
-    expect_every_cell_reaches_goal(comb_map(31, 17, 0.6), {29, 8}, "comb", fitted_options(eps));
-    expect_every_cell_reaches_goal(testing::white_noise_map(26, 20, 3), {13, 10}, "noise",
-                                   fitted_options(eps));
-  }
+  for (const double eps : {0.5, 1.0})
+    expect_every_cell_reaches_goal_on_three_maps(fitted_options(eps));
 }
 
 TEST(ScreenedPotentialFitted, UniformDistanceConvergesToEuclidean) {
@@ -500,23 +574,11 @@ TEST(ScreenedPotentialFitted, UniformDistanceConvergesToEuclidean) {
     double previous = std::numeric_limits<double>::infinity();
     double previous_along = previous;
     for (const int n : {32, 64, 128}) {
-      const FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
-      const GridGeometry& g = p.geometry();
-      const CellIndex goal{n / 8, n / 8};
-      const Potential pot = solve_screened_potential(p, goal, fitted_options(eps));
-      const CellIndex along{7 * n / 8, n / 8};
-      const double err_along =
-          std::abs(pot.v[along] / norm(g.cell_center(along) - g.cell_center(goal)) - 1.0);
-      double worst = 0.0;
-      for (const CellIndex c :
-           {CellIndex{7 * n / 8, 7 * n / 8}, along, CellIndex{n / 2, 7 * n / 8}}) {
-        const double d = norm(g.cell_center(c) - g.cell_center(goal));
-        worst = std::max(worst, std::abs(pot.v[c] / d - 1.0));
-      }
-      EXPECT_LT(worst, previous) << "eps " << eps << " n " << n;
-      EXPECT_LT(err_along, previous_along) << "eps " << eps << " n " << n;
-      previous = worst;
-      previous_along = err_along;
+      const DistanceErrors e = uniform_distance_errors(n, fitted_options(eps));
+      EXPECT_LT(e.worst, previous) << "eps " << eps << " n " << n;
+      EXPECT_LT(e.along, previous_along) << "eps " << eps << " n " << n;
+      previous = e.worst;
+      previous_along = e.along;
     }
     EXPECT_LT(previous, eps == 1.0 ? 0.035 : 0.015) << "eps " << eps;
     EXPECT_LT(previous_along, 0.005) << "eps " << eps;
@@ -528,125 +590,44 @@ TEST(ScreenedPotentialFitted, TwoSpeedHalfPlaneRefractsAsSnell) {
   // but the crossing does not sharpen: the 5-point stencil's grid bias at eps = h pulls the
   // path's directions towards the axes and diagonals, and the path crosses 7 cells east of
   // Snell's point (0.768 against 0.712; the risk is flat there). Bound: 9 cells.
-  const int n = 128;
-  FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
-  for (int j = n / 2; j < n; ++j) {
-    for (int i = 0; i < n; ++i) p(i, j) = 0.4;
-  }
-  const Vec2 start{0.15, 0.1};
-  const Vec2 goal{0.85, 0.9};
-  PlanOptions options;
-  options.potential = fitted_options();
-  const PlanResult r = plan(p, start, goal, options);
-  ASSERT_TRUE(r.path.reached_goal());
-  const auto risk_via = [&](double x) {
-    return std::hypot(x - start.x, 0.5 - start.y) / 1.0 +
-           std::hypot(goal.x - x, goal.y - 0.5) / 0.4;
-  };
-  double best_x = start.x;
-  for (double x = start.x; x <= goal.x; x += 1e-5) {
-    if (risk_via(x) < risk_via(best_x)) best_x = x;
-  }
-  const double optimum = risk_via(best_x);
-  EXPECT_LT(r.metrics.risk, 1.015 * optimum);
-  EXPECT_GT(r.metrics.risk, 0.99 * optimum);
-  double crossing = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t k = 0; k + 1 < r.path.points.size(); ++k) {
-    const Vec2 a = r.path.points[k];
-    const Vec2 b = r.path.points[k + 1];
-    if (a.y < 0.5 && b.y >= 0.5) {
-      crossing = a.x + (b.x - a.x) * (0.5 - a.y) / (b.y - a.y);
-      break;
-    }
-  }
-  EXPECT_NEAR(crossing, best_x, 9.0 / n);
+  SnellCrossing s;
+  ASSERT_NO_FATAL_FAILURE(snell_half_plane(fitted_options(), &s));
+  EXPECT_LT(s.risk, 1.015 * s.optimum);
+  EXPECT_GT(s.risk, 0.99 * s.optimum);
+  EXPECT_NEAR(s.crossing, s.best_x, 9.0 / kSnellCells);
 }
 
 TEST(ScreenedPotentialFitted, RiskWithinTwoPercentOfTheExactReferenceOnGradedMaps) {
-  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
-    const int n = 96;
-    const FitnessMap p = graded_with_holes(n, seed);
-    const GridGeometry& g = p.geometry();
-    const CellIndex s{n / 16, n / 16};
-    const CellIndex t{n - 1 - n / 16, n - 1 - n / 16};
-    PlanOptions options;
-    options.potential = fitted_options();
-    const PlanResult r = plan(p, g.cell_center(s), g.cell_center(t), options);
-    ASSERT_TRUE(r.path.reached_goal());
-    const baselines::GridPath ref = baselines::least_risk(p, s, t);
-    EXPECT_LT(r.metrics.risk, 1.02 * ref.cost) << "seed " << seed;
-    EXPECT_GT(r.metrics.min_fitness, 0.0);
-  }
+  ASSERT_NO_FATAL_FAILURE(expect_graded_risk_within(fitted_options(), 1.02));
 }
 
 TEST(ScreenedPotentialFitted, UnderflowTrapStaysFiniteAndMonotone) {
   // The comb of P = 0.02 at eps = 1: every face costs 50 cells (conductance e^{-50}), and v at
   // the far end reads out the least risk of the way, about 49000 cells' worth (measured 1.034 x
   // the 16-connected optimum), so u = e^{-v / eps} there is about e^{-51000}.
-  const FitnessMap p = comb_map(99, 40, 0.02);
-  const CellIndex goal{1, 1};
-  const CellIndex far{97, 38};
-  const Potential pot = solve_screened_potential(p, goal, fitted_options());
-  ASSERT_TRUE(std::isfinite(pot.v[far]));
-  const baselines::GridPath ref = baselines::least_risk(p, far, goal);
-  EXPECT_GT(pot.v[far] / p.geometry().resolution, 745.0 * 50);  // u(far) < (1e-323)^50
-  EXPECT_NEAR(pot.v[far] / ref.cost, 1.0, 0.05);
-  EXPECT_EQ(local_minima(p, pot), 0u);
-  const PolicyField policy(pot);
-  const TracedPath path =
-      trace_path(pot, policy, p.geometry().cell_center(far), p.geometry().cell_center(goal));
-  ASSERT_TRUE(path.reached_goal());
-  const PathMetrics m = evaluate_path(p, path.points);
-  EXPECT_GT(m.min_fitness, 0.0);
-  EXPECT_LT(m.risk, 1.05 * ref.cost);
+  CombTrap t;
+  ASSERT_NO_FATAL_FAILURE(underflow_comb(fitted_options(), &t));
+  EXPECT_GT(t.v_far_cells, 745.0 * 50);  // u(far) < (1e-323)^50
+  EXPECT_NEAR(t.v_over_ref, 1.0, 0.05);
 }
 
 TEST(ScreenedPotentialFitted, VolumeHasNoLocalMinimumAndPlansThroughObstacles) {
   // The same code in 3D: the fitted faces along the three axes (7-point stencil).
-  FitnessVolume p = testing::obstacle_volume(14, 12, 10, 3, 0.25);
-  const VoxelIndex goal{12, 10, 8};
-  p[goal] = 1.0;
-  p[VoxelIndex{1, 1, 1}] = 1.0;
-  const VolumePotential pot = solve_screened_potential(p, goal, fitted_options());
-  const VolumeGeometry& g = p.geometry();
-  const VolumePotential mean = solve_screened_potential(p, goal, risk_options(1.0));
+  const FitnessVolume p = risk_volume();
+  const VolumePotential pot = solve_screened_potential(p, kVolumeGoal, fitted_options());
+  const VolumePotential mean = solve_screened_potential(p, kVolumeGoal, risk_options(1.0));
   bool differs = false;
-  std::size_t bad = 0;
-  for (int k = 0; k < g.nz; ++k) {
-    for (int j = 0; j < g.ny; ++j) {
-      for (int i = 0; i < g.nx; ++i) {
-        const CellState s = pot.state(i, j, k);
-        if (!is_admissible(s) || s == CellState::kSink) continue;
-        if (pot.v(i, j, k) != mean.v(i, j, k)) differs = true;
-        bool lower = false;
-        const int d[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-        for (const auto& o : d) {
-          const VoxelIndex nb{i + o[0], j + o[1], k + o[2]};
-          if (g.contains(nb) && is_admissible(pot.state[nb]) && pot.v[nb] < pot.v(i, j, k))
-            lower = true;
-        }
-        if (!lower) ++bad;
-      }
-    }
+  for (std::size_t c = 0; c < p.size(); ++c) {
+    const CellState s = pot.state.storage()[c];
+    if (is_admissible(s) && s != CellState::kSink && pot.v.storage()[c] != mean.v.storage()[c])
+      differs = true;
   }
-  EXPECT_EQ(bad, 0u);
+  EXPECT_EQ(volume_local_minima(pot), 0u);
   EXPECT_TRUE(differs);  // the option reaches the volume's solve
-  const VolumePolicy policy(pot);
-  std::size_t planned = 0;
-  for (int k = 0; k < g.nz; k += 2) {
-    for (int j = 0; j < g.ny; j += 2) {
-      for (int i = 0; i < g.nx; i += 2) {
-        if (!is_admissible(pot.state(i, j, k)) || VoxelIndex{i, j, k} == goal) continue;
-        const VolumePath path =
-            trace_path(pot, policy, g.cell_center({i, j, k}), g.cell_center(goal));
-        ASSERT_TRUE(path.reached_goal());
-        const PathMetrics m = evaluate_path(p, path.points);
-        EXPECT_GT(m.min_fitness, 0.0);
-        ++planned;
-      }
-    }
-  }
-  EXPECT_GT(planned, 10u);
+  std::vector<PathMetrics> sampled;
+  ASSERT_NO_FATAL_FAILURE(trace_sampled_voxels(p, pot, &sampled));
+  for (const PathMetrics& m : sampled) EXPECT_GT(m.min_fitness, 0.0);
+  EXPECT_GT(sampled.size(), 10u);
 }
 
 // ---- RiskFaces::kFitted9: the fitted faces on the 9-point stencil (maps) --------------------
@@ -710,37 +691,13 @@ TEST(ScreenedPotentialFitted9, RemovesMostOfTheGridBiasAtSmallEpsilon) {
 TEST(ScreenedPotentialFitted9, NoLocalMinimumOnRandomAndNoiseMaps) {
   // The guarantee is about face neighbours; a 9-point update is only above its lowest
   // neighbour, which may be a diagonal one, so these maps need the lift (counted).
-  for (const double eps : {0.5, 1.0}) {
-    for (std::uint32_t seed = 1; seed <= 6; ++seed) {
-      FitnessMap p = testing::obstacle_map(48, 36, seed, 0.3);
-      p(2, 2) = 1.0;
-      const Potential pot = solve_screened_potential(p, {2, 2}, fitted9_options(eps));
-      EXPECT_EQ(local_minima(p, pot), 0u) << "seed " << seed << " eps " << eps;
-      for (std::size_t c = 0; c < p.size(); ++c) {
-        EXPECT_TRUE(std::isfinite(pot.v.storage()[c]));
-        if (p.storage()[c] == 0.0) {
-          EXPECT_EQ(pot.state.storage()[c], CellState::kForbidden);
-        }
-      }
-    }
-  }
+  for (const double eps : {0.5, 1.0}) expect_no_local_minimum_on_random_maps(fitted9_options(eps));
   std::size_t repairs = 0;
   for (std::uint32_t seed = 1; seed <= 4; ++seed) {
     const int n = 64;
-    FitnessMap p = testing::uniform_map(n, n);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (double& v : p.storage()) {
-      const double r = u(rng);
-      v = r < 0.2 ? 0.0 : 0.02 + 0.98 * u(rng) * u(rng);
-    }
-    p(1, 1) = 1.0;
+    const FitnessMap p = steep_noise_map(n, seed);
     const NinePointFaces f = fitted_nine_point_faces(p, 0.5);
-    StencilSystem sys;
-    sys.nx = n;
-    sys.ny = n;
-    sys.east = f.axis.east;
-    sys.north = f.axis.north;
+    const StencilSystem sys = stencil_of(f.axis, n, n);
     const std::size_t goals[1] = {p.geometry().index(1, 1)};
     for (const int sweeps : {0, 1, 4, 16}) {
       ScreenedOptions o;
@@ -757,14 +714,8 @@ TEST(ScreenedPotentialFitted9, NoLocalMinimumOnRandomAndNoiseMaps) {
 }
 
 TEST(ScreenedPotentialFitted9, EveryAdmissibleCellReachesTheGoalOnRandomCombAndNoiseMaps) {
-  FitnessMap random = testing::obstacle_map(30, 22, 7, 0.25);
-  random(27, 19) = 1.0;
-  for (const double eps : {0.5, 1.0}) {
-    expect_every_cell_reaches_goal(random, {27, 19}, "random", fitted9_options(eps));
-    expect_every_cell_reaches_goal(comb_map(31, 17, 0.6), {29, 8}, "comb", fitted9_options(eps));
-    expect_every_cell_reaches_goal(testing::white_noise_map(26, 20, 3), {13, 10}, "noise",
-                                   fitted9_options(eps));
-  }
+  for (const double eps : {0.5, 1.0})
+    expect_every_cell_reaches_goal_on_three_maps(fitted9_options(eps));
 }
 
 TEST(ScreenedPotentialFitted9, OneCellCorridorIsCostedAsARow) {
@@ -783,69 +734,14 @@ TEST(ScreenedPotentialFitted9, SnellRiskAndGradedMapsAndUnderflow) {
   // At eps = 0.5 cells. Snell: measured risk 1.0008 x the optimum and the crossing 0.8 cell
   // from Snell's point (the 5-point fitted faces at eps = 1: 7 cells); bound 4 cells. Graded
   // maps: 0.992-0.999 of the 16-connected optimum (the path is any-angle); bound 1.02.
-  {
-    const int n = 128;
-    FitnessMap p = testing::uniform_map(n, n, 1.0, 1.0 / n);
-    for (int j = n / 2; j < n; ++j) {
-      for (int i = 0; i < n; ++i) p(i, j) = 0.4;
-    }
-    const Vec2 start{0.15, 0.1};
-    const Vec2 goal{0.85, 0.9};
-    PlanOptions options;
-    options.potential = fitted9_options();
-    const PlanResult r = plan(p, start, goal, options);
-    ASSERT_TRUE(r.path.reached_goal());
-    const auto risk_via = [&](double x) {
-      return std::hypot(x - start.x, 0.5 - start.y) / 1.0 +
-             std::hypot(goal.x - x, goal.y - 0.5) / 0.4;
-    };
-    double best_x = start.x;
-    for (double x = start.x; x <= goal.x; x += 1e-5) {
-      if (risk_via(x) < risk_via(best_x)) best_x = x;
-    }
-    double crossing = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t k = 0; k + 1 < r.path.points.size(); ++k) {
-      const Vec2 a = r.path.points[k];
-      const Vec2 b = r.path.points[k + 1];
-      if (a.y < 0.5 && b.y >= 0.5) {
-        crossing = a.x + (b.x - a.x) * (0.5 - a.y) / (b.y - a.y);
-        break;
-      }
-    }
-    EXPECT_LT(r.metrics.risk, 1.015 * risk_via(best_x));
-    EXPECT_NEAR(crossing, best_x, 4.0 / n);
-  }
-  for (std::uint32_t seed = 1; seed <= 4; ++seed) {
-    const int n = 96;
-    const FitnessMap p = graded_with_holes(n, seed);
-    const GridGeometry& g = p.geometry();
-    const CellIndex s{n / 16, n / 16};
-    const CellIndex t{n - 1 - n / 16, n - 1 - n / 16};
-    PlanOptions options;
-    options.potential = fitted9_options();
-    const PlanResult r = plan(p, g.cell_center(s), g.cell_center(t), options);
-    ASSERT_TRUE(r.path.reached_goal());
-    const baselines::GridPath ref = baselines::least_risk(p, s, t);
-    EXPECT_LT(r.metrics.risk, 1.02 * ref.cost) << "seed " << seed;
-    EXPECT_GT(r.metrics.min_fitness, 0.0);
-  }
-  {
-    const FitnessMap p = comb_map(99, 40, 0.02);
-    const CellIndex goal{1, 1};
-    const CellIndex far{97, 38};
-    const Potential pot = solve_screened_potential(p, goal, fitted9_options());
-    ASSERT_TRUE(std::isfinite(pot.v[far]));
-    const baselines::GridPath ref = baselines::least_risk(p, far, goal);
-    EXPECT_NEAR(pot.v[far] / ref.cost, 1.0, 0.05);
-    EXPECT_EQ(local_minima(p, pot), 0u);
-    const PolicyField policy(pot);
-    const TracedPath path =
-        trace_path(pot, policy, p.geometry().cell_center(far), p.geometry().cell_center(goal));
-    ASSERT_TRUE(path.reached_goal());
-    const PathMetrics m = evaluate_path(p, path.points);
-    EXPECT_GT(m.min_fitness, 0.0);
-    EXPECT_LT(m.risk, 1.05 * ref.cost);
-  }
+  SnellCrossing s;
+  ASSERT_NO_FATAL_FAILURE(snell_half_plane(fitted9_options(), &s));
+  EXPECT_LT(s.risk, 1.015 * s.optimum);
+  EXPECT_NEAR(s.crossing, s.best_x, 4.0 / kSnellCells);
+  ASSERT_NO_FATAL_FAILURE(expect_graded_risk_within(fitted9_options(), 1.02));
+  CombTrap t;
+  ASSERT_NO_FATAL_FAILURE(underflow_comb(fitted9_options(), &t));
+  EXPECT_NEAR(t.v_over_ref, 1.0, 0.05);
 }
 
 TEST(ScreenedPotentialFitted9, VolumesRefuseIt) {

@@ -39,9 +39,9 @@ inline constexpr std::uint64_t kMaxInflateRatio = 1032;
 /// libraries weigh more there), 152 for 128^3 with 14 % of it blocked, 139 (12.4 GB) for the
 /// whole 89.1M-voxel Warframe map A1; the float x of the mixed-precision finest level (issue 20)
 /// adds 4 bytes: 160 for the open 128^3 box, 2026-12-17. 170 is the largest figure plus 6 % for
-/// allocator slack and the variation between volumes. The outputs come after the solve has freed its arrays and
-/// need less (`--policy U.npy`: P, V, states and the 24-byte vectors, 41 bytes per voxel). It is
-/// sized for `mg`; the other solvers were not measured.
+/// allocator slack and the variation between volumes. The outputs come after the solve has freed
+/// its arrays and need less (`--policy U.npy`: P, V, states and the 24-byte vectors, 41 bytes per
+/// voxel). It is sized for `mg`; the other solvers were not measured.
 inline constexpr std::uint64_t kVolumePlanBytesPerVoxel = 170;
 
 /// Largest number of voxels ghpf accepts for a volume plan on this machine.

@@ -16,6 +16,7 @@
 #include "cli_values.hpp"
 #include "file_guard.hpp"
 #include "ghpf/baselines/dstar_lite.hpp"
+#include "ghpf/elapsed.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/io/atomic_file.hpp"
 #include "ghpf/metrics/path_distance.hpp"
@@ -39,9 +40,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using ghpf::detail::seconds_since;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;

@@ -15,6 +15,7 @@
 
 #include "cli_values.hpp"
 #include "ghpf/distributed.hpp"
+#include "ghpf/elapsed.hpp"
 #include "ghpf/io/npy.hpp"
 #include "ghpf/io/path_io.hpp"
 #include "ghpf/path/tracer.hpp"
@@ -56,9 +57,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Json = nlohmann::ordered_json;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using ghpf::detail::seconds_since;
 
 // MPI for the length of the run. Finalised last, after hypre's objects are gone (the plan's
 // scope closes first); hypre's own finalisation at exit does not call MPI.

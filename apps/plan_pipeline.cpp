@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "drift_plan.hpp"
+#include "ghpf/elapsed.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/potential/hpf_setting.hpp"
 #include "plan_outputs.hpp"
@@ -20,9 +21,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using ghpf::detail::seconds_since;
 
 bool has_start(const PlanArgs& a) {
   return !a.start.empty() || !a.start_cell.empty() || !a.scen.empty();

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <functional>
 
-#include "elapsed.hpp"
 #include "ghpf/baselines/astar.hpp"
 #include "ghpf/baselines/fast_marching.hpp"
 #include "ghpf/baselines/least_risk.hpp"
+#include "ghpf/elapsed.hpp"
 #include "ghpf/grid/validate.hpp"
 #include "ghpf/path/policy.hpp"
 #include "ghpf/path/tracer.hpp"

@@ -94,7 +94,7 @@ BandPath<D> trace_band_path(BandPotential<D>& potential, const Vec<D>& start, co
     return -1;
   };
 
-  detail::TraceLeg<D> leg;
+  ghpf::detail::TraceLeg<D> leg;
   leg.pos = whole.world_to_grid(start);
   int owner = owner_of(leg.pos[D - 1]);
   if (owner < 0) throw Error(ErrorCode::kInvalidProblem, "path start is outside the grid");
@@ -119,17 +119,17 @@ BandPath<D> trace_band_path(BandPotential<D>& potential, const Vec<D>& start, co
         }
         leg.pos[D - 1] -= shift;
         points.clear();
-        const detail::LegEnd e =
-            detail::trace_leg<D>(local, policy, options, band.first - shift,
-                                 band.first - shift + band.count, max_steps, goal, leg, points);
+        const ghpf::detail::LegEnd e = ghpf::detail::trace_leg<D>(
+            local, policy, options, band.first - shift, band.first - shift + band.count, max_steps,
+            goal, leg, points);
         leg.pos[D - 1] += shift;
         for (const Vec<D>& p : points) {
           mine.push_back(static_cast<double>(legs));
           for (int axis = 0; axis < D; ++axis) mine.push_back(p[axis]);
         }
-        if (e == detail::LegEnd::kReachedGoal) {
+        if (e == ghpf::detail::LegEnd::kReachedGoal) {
           end = 1;
-        } else if (e == detail::LegEnd::kLookAhead) {
+        } else if (e == ghpf::detail::LegEnd::kLookAhead) {
           end = 2;
         } else {
           next = owner_of(leg.pos[D - 1]);
@@ -161,7 +161,7 @@ BandPath<D> trace_band_path(BandPotential<D>& potential, const Vec<D>& start, co
       for (int axis = 0; axis < D; ++axis) msg[kPos + axis] = leg.pos[axis];
     }
     MPI_Bcast(msg, kSlots, MPI_DOUBLE, owner, comm);
-    leg.mode = static_cast<typename detail::TraceLeg<D>::Mode>(static_cast<int>(msg[kMode]));
+    leg.mode = static_cast<typename ghpf::detail::TraceLeg<D>::Mode>(static_cast<int>(msg[kMode]));
     leg.left_source = msg[kLeftSource] != 0;
     leg.best = msg[kBest];
     leg.since_progress = msg[kSinceProgress];

@@ -13,6 +13,7 @@
 
 #include "distributed/band_detail.hpp"
 #include "solver/hypre/hypre_runtime.hpp"
+#include "solver/hypre/hypre_solvers.hpp"
 
 namespace ghpf::distributed::detail {
 
@@ -39,9 +40,6 @@ struct IjObjects {
     HYPRE_ClearAllErrors();
   }
 };
-
-// The same iteration limit as the single-process backend (hypre_solvers.hpp).
-constexpr int kDefaultMaxIterations = 1000;
 
 }  // namespace
 
@@ -167,8 +165,9 @@ SolveReport solve_boomeramg(MPI_Comm comm, const Band& band, const StencilSystem
   check_hypre(HYPRE_ParCSRPCGCreate(comm, &h.pcg), "ParCSRPCGCreate");
   HYPRE_ParCSRPCGSetTol(h.pcg, params.rel_tol);
   HYPRE_ParCSRPCGSetAbsoluteTol(h.pcg, params.abs_tol);
-  HYPRE_ParCSRPCGSetMaxIter(
-      h.pcg, params.max_iterations > 0 ? params.max_iterations : kDefaultMaxIterations);
+  HYPRE_ParCSRPCGSetMaxIter(h.pcg, params.max_iterations > 0
+                                       ? params.max_iterations
+                                       : ghpf::detail::kHypreDefaultMaxIterations);
   HYPRE_ParCSRPCGSetTwoNorm(h.pcg, 1);
   HYPRE_PCGSetRecomputeResidual(h.pcg, 1);
   HYPRE_ParCSRPCGSetPrecond(h.pcg, HYPRE_BoomerAMGSolve, HYPRE_BoomerAMGSetup, h.amg);

@@ -11,6 +11,7 @@
 
 #include "distributed/band_detail.hpp"
 #include "solver/hypre/hypre_runtime.hpp"
+#include "solver/hypre/hypre_solvers.hpp"
 
 namespace ghpf::distributed::detail {
 
@@ -22,7 +23,6 @@ using ghpf::detail::check_hypre_solve;
 constexpr int kMaxEntries = 7;
 constexpr std::array<std::array<HYPRE_Int, 3>, kMaxEntries> kOffsets{
     {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
-constexpr int kDefaultMaxIterations = 1000;
 
 struct StructObjects {
   HYPRE_StructGrid grid = nullptr;
@@ -146,8 +146,9 @@ SolveReport solve_pfmg(MPI_Comm comm, const Band& band, const StencilSystem& a,
   check_hypre(HYPRE_StructPCGCreate(comm, &h.pcg), "StructPCGCreate");
   HYPRE_StructPCGSetTol(h.pcg, params.rel_tol);
   HYPRE_StructPCGSetAbsoluteTol(h.pcg, params.abs_tol);
-  HYPRE_StructPCGSetMaxIter(
-      h.pcg, params.max_iterations > 0 ? params.max_iterations : kDefaultMaxIterations);
+  HYPRE_StructPCGSetMaxIter(h.pcg, params.max_iterations > 0
+                                       ? params.max_iterations
+                                       : ghpf::detail::kHypreDefaultMaxIterations);
   HYPRE_StructPCGSetTwoNorm(h.pcg, 1);
   HYPRE_PCGSetRecomputeResidual(reinterpret_cast<HYPRE_Solver>(h.pcg), 1);
   HYPRE_StructPCGSetPrecond(h.pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, h.pfmg);

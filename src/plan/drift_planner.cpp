@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "elapsed.hpp"
+#include "ghpf/elapsed.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/metrics/metrics.hpp"
 #include "ghpf/path/policy.hpp"

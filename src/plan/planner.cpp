@@ -8,7 +8,7 @@
 #include <optional>
 #include <sstream>
 
-#include "elapsed.hpp"
+#include "ghpf/elapsed.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/potential/setting_potential.hpp"
 #include "path/descent.hpp"

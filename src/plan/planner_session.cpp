@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "elapsed.hpp"
+#include "ghpf/elapsed.hpp"
 #include "ghpf/error.hpp"
 #include "ghpf/grid/validate.hpp"
 #include "ghpf/potential/screened_potential.hpp"

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Wall time since a steady-clock instant, in seconds: how every report in ghpf times its steps.
+// Wall time since a steady-clock instant, in seconds: how every report in ghpf (the library and
+// the CLI) times its steps.
 #pragma once
 
 #include <chrono>

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "distributed/band_detail.hpp"
+#include "solver/hypre/hypre_objects.hpp"
 #include "solver/hypre/hypre_runtime.hpp"
 #include "solver/hypre/hypre_solvers.hpp"
 
@@ -21,25 +22,7 @@ namespace {
 
 using ghpf::detail::check_hypre;
 using ghpf::detail::check_hypre_solve;
-
-struct IjObjects {
-  HYPRE_IJMatrix matrix = nullptr;
-  HYPRE_IJVector b = nullptr;
-  HYPRE_IJVector x = nullptr;
-  HYPRE_Solver pcg = nullptr;
-  HYPRE_Solver amg = nullptr;
-  IjObjects() = default;
-  IjObjects(const IjObjects&) = delete;
-  IjObjects& operator=(const IjObjects&) = delete;
-  ~IjObjects() {
-    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
-    if (amg) HYPRE_BoomerAMGDestroy(amg);
-    if (x) HYPRE_IJVectorDestroy(x);
-    if (b) HYPRE_IJVectorDestroy(b);
-    if (matrix) HYPRE_IJMatrixDestroy(matrix);
-    HYPRE_ClearAllErrors();
-  }
-};
+using ghpf::detail::IjObjects;
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "distributed/band_detail.hpp"
+#include "solver/hypre/hypre_objects.hpp"
 #include "solver/hypre/hypre_runtime.hpp"
 #include "solver/hypre/hypre_solvers.hpp"
 
@@ -19,33 +20,9 @@ namespace {
 
 using ghpf::detail::check_hypre;
 using ghpf::detail::check_hypre_solve;
-
-constexpr int kMaxEntries = 7;
-constexpr std::array<std::array<HYPRE_Int, 3>, kMaxEntries> kOffsets{
-    {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
-
-struct StructObjects {
-  HYPRE_StructGrid grid = nullptr;
-  HYPRE_StructStencil stencil = nullptr;
-  HYPRE_StructMatrix matrix = nullptr;
-  HYPRE_StructVector b = nullptr;
-  HYPRE_StructVector x = nullptr;
-  HYPRE_StructSolver pcg = nullptr;
-  HYPRE_StructSolver pfmg = nullptr;
-  StructObjects() = default;
-  StructObjects(const StructObjects&) = delete;
-  StructObjects& operator=(const StructObjects&) = delete;
-  ~StructObjects() {
-    if (pcg) HYPRE_StructPCGDestroy(pcg);
-    if (pfmg) HYPRE_StructPFMGDestroy(pfmg);
-    if (x) HYPRE_StructVectorDestroy(x);
-    if (b) HYPRE_StructVectorDestroy(b);
-    if (matrix) HYPRE_StructMatrixDestroy(matrix);
-    if (stencil) HYPRE_StructStencilDestroy(stencil);
-    if (grid) HYPRE_StructGridDestroy(grid);
-    HYPRE_ClearAllErrors();
-  }
-};
+using ghpf::detail::kStructOffsets;
+using ghpf::detail::kStructStencilEntries;
+using ghpf::detail::StructObjects;
 
 }  // namespace
 
@@ -67,7 +44,7 @@ SolveReport solve_pfmg(MPI_Comm comm, const Band& band, const StencilSystem& a,
   check_hypre(HYPRE_StructGridAssemble(h.grid), "StructGridAssemble");
   check_hypre(HYPRE_StructStencilCreate(dim, entries, &h.stencil), "StructStencilCreate");
   for (int e = 0; e < entries; ++e) {
-    HYPRE_Int offset[3] = {kOffsets[e][0], kOffsets[e][1], kOffsets[e][2]};
+    HYPRE_Int offset[3] = {kStructOffsets[e][0], kStructOffsets[e][1], kStructOffsets[e][2]};
     check_hypre(HYPRE_StructStencilSetElement(h.stencil, e, offset), "StructStencilSetElement");
   }
   check_hypre(HYPRE_StructMatrixCreate(comm, h.grid, h.stencil, &h.matrix), "StructMatrixCreate");
@@ -77,7 +54,7 @@ SolveReport solve_pfmg(MPI_Comm comm, const Band& band, const StencilSystem& a,
   check_hypre(HYPRE_StructVectorInitialize(h.b), "StructVectorInitialize");
   check_hypre(HYPRE_StructVectorInitialize(h.x), "StructVectorInitialize");
 
-  HYPRE_Int entry_index[kMaxEntries] = {0, 1, 2, 3, 4, 5, 6};
+  HYPRE_Int entry_index[kStructStencilEntries] = {0, 1, 2, 3, 4, 5, 6};
   const auto e_count = static_cast<std::size_t>(entries);
   const std::size_t n = static_cast<std::size_t>(a.nx);
   const std::size_t s = a.layer();

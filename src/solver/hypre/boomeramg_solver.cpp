@@ -12,31 +12,13 @@
 
 #include "ghpf/error.hpp"
 #include "solver/hypre/hypre_monitor.hpp"
+#include "solver/hypre/hypre_objects.hpp"
 #include "solver/hypre/hypre_runtime.hpp"
 #include "solver/hypre/hypre_solvers.hpp"
 
 namespace ghpf::detail {
 
 namespace {
-
-struct IjObjects {
-  HYPRE_IJMatrix matrix = nullptr;
-  HYPRE_IJVector b = nullptr;
-  HYPRE_IJVector x = nullptr;
-  HYPRE_Solver pcg = nullptr;
-  HYPRE_Solver amg = nullptr;
-  IjObjects() = default;
-  IjObjects(const IjObjects&) = delete;
-  IjObjects& operator=(const IjObjects&) = delete;
-  ~IjObjects() {
-    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
-    if (amg) HYPRE_BoomerAMGDestroy(amg);
-    if (x) HYPRE_IJVectorDestroy(x);
-    if (b) HYPRE_IJVectorDestroy(b);
-    if (matrix) HYPRE_IJMatrixDestroy(matrix);
-    HYPRE_ClearAllErrors();
-  }
-};
 
 struct MonitoredAmg {
   HYPRE_Solver amg;

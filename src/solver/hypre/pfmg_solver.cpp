@@ -10,42 +10,13 @@
 #include <vector>
 
 #include "solver/hypre/hypre_monitor.hpp"
+#include "solver/hypre/hypre_objects.hpp"
 #include "solver/hypre/hypre_runtime.hpp"
 #include "solver/hypre/hypre_solvers.hpp"
 
 namespace ghpf::detail {
 
 namespace {
-
-// Stencil entries in the order the values are passed: centre, west, east, south, north, and in
-// 3D down, up. The grid is 2D when nz == 1, so PFMG never sees a trivial third direction.
-constexpr int kMaxEntries = 7;
-constexpr std::array<std::array<HYPRE_Int, 3>, kMaxEntries> kOffsets{
-    {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
-
-// The hypre objects of one solve, destroyed in reverse order of creation.
-struct StructObjects {
-  HYPRE_StructGrid grid = nullptr;
-  HYPRE_StructStencil stencil = nullptr;
-  HYPRE_StructMatrix matrix = nullptr;
-  HYPRE_StructVector b = nullptr;
-  HYPRE_StructVector x = nullptr;
-  HYPRE_StructSolver pcg = nullptr;
-  HYPRE_StructSolver pfmg = nullptr;
-  StructObjects() = default;
-  StructObjects(const StructObjects&) = delete;
-  StructObjects& operator=(const StructObjects&) = delete;
-  ~StructObjects() {
-    if (pcg) HYPRE_StructPCGDestroy(pcg);
-    if (pfmg) HYPRE_StructPFMGDestroy(pfmg);
-    if (x) HYPRE_StructVectorDestroy(x);
-    if (b) HYPRE_StructVectorDestroy(b);
-    if (matrix) HYPRE_StructMatrixDestroy(matrix);
-    if (stencil) HYPRE_StructStencilDestroy(stencil);
-    if (grid) HYPRE_StructGridDestroy(grid);
-    HYPRE_ClearAllErrors();
-  }
-};
 
 // The data the preconditioner wrapper needs; hypre passes it back as the "solver" handle.
 struct MonitoredPfmg {
@@ -93,7 +64,7 @@ void assemble(StructObjects& h, MPI_Comm comm, const StencilSystem& a, std::span
   check_hypre(HYPRE_StructGridAssemble(h.grid), "StructGridAssemble");
   check_hypre(HYPRE_StructStencilCreate(dim, entries, &h.stencil), "StructStencilCreate");
   for (int e = 0; e < entries; ++e) {
-    HYPRE_Int offset[3] = {kOffsets[e][0], kOffsets[e][1], kOffsets[e][2]};
+    HYPRE_Int offset[3] = {kStructOffsets[e][0], kStructOffsets[e][1], kStructOffsets[e][2]};
     check_hypre(HYPRE_StructStencilSetElement(h.stencil, e, offset), "StructStencilSetElement");
   }
   check_hypre(HYPRE_StructMatrixCreate(comm, h.grid, h.stencil, &h.matrix), "StructMatrixCreate");
@@ -104,7 +75,7 @@ void assemble(StructObjects& h, MPI_Comm comm, const StencilSystem& a, std::span
   check_hypre(HYPRE_StructVectorInitialize(h.x), "StructVectorInitialize");
 
   // One grid row at a time, so the staging buffers stay small.
-  HYPRE_Int entry_index[kMaxEntries] = {0, 1, 2, 3, 4, 5, 6};
+  HYPRE_Int entry_index[kStructStencilEntries] = {0, 1, 2, 3, 4, 5, 6};
   const auto e_count = static_cast<std::size_t>(entries);
   std::vector<double> values(e_count * static_cast<std::size_t>(a.nx));
   std::vector<double> b_row(a.nx), x_row(a.nx);

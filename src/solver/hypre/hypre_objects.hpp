@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: Apache-2.0
+// Internal header: the hypre objects of one solve, owned and destroyed in reverse order of
+// creation, and the 7-point Struct stencil's layout. Shared by the single-process backends
+// (src/solver/hypre) and the solves across MPI ranks (src/distributed).
+#pragma once
+
+#include <HYPRE.h>
+#include <HYPRE_IJ_mv.h>
+#include <HYPRE_parcsr_ls.h>
+#include <HYPRE_struct_ls.h>
+
+#include <array>
+
+namespace ghpf::detail {
+
+/// Struct stencil entries in the order the values are passed: centre, west, east, south, north,
+/// and in 3D down, up. The grid is 2D when nz == 1, so PFMG never sees a trivial third direction.
+inline constexpr int kStructStencilEntries = 7;
+inline constexpr std::array<std::array<HYPRE_Int, 3>, kStructStencilEntries> kStructOffsets{
+    {{0, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {0, -1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}}};
+
+/// hypre-pfmg's objects: a Struct grid, stencil, matrix, vectors, PCG and PFMG.
+struct StructObjects {
+  HYPRE_StructGrid grid = nullptr;
+  HYPRE_StructStencil stencil = nullptr;
+  HYPRE_StructMatrix matrix = nullptr;
+  HYPRE_StructVector b = nullptr;
+  HYPRE_StructVector x = nullptr;
+  HYPRE_StructSolver pcg = nullptr;
+  HYPRE_StructSolver pfmg = nullptr;
+  StructObjects() = default;
+  StructObjects(const StructObjects&) = delete;
+  StructObjects& operator=(const StructObjects&) = delete;
+  ~StructObjects() {
+    if (pcg) HYPRE_StructPCGDestroy(pcg);
+    if (pfmg) HYPRE_StructPFMGDestroy(pfmg);
+    if (x) HYPRE_StructVectorDestroy(x);
+    if (b) HYPRE_StructVectorDestroy(b);
+    if (matrix) HYPRE_StructMatrixDestroy(matrix);
+    if (stencil) HYPRE_StructStencilDestroy(stencil);
+    if (grid) HYPRE_StructGridDestroy(grid);
+    HYPRE_ClearAllErrors();
+  }
+};
+
+/// hypre-boomeramg's objects: an IJ matrix and vectors, PCG and BoomerAMG.
+struct IjObjects {
+  HYPRE_IJMatrix matrix = nullptr;
+  HYPRE_IJVector b = nullptr;
+  HYPRE_IJVector x = nullptr;
+  HYPRE_Solver pcg = nullptr;
+  HYPRE_Solver amg = nullptr;
+  IjObjects() = default;
+  IjObjects(const IjObjects&) = delete;
+  IjObjects& operator=(const IjObjects&) = delete;
+  ~IjObjects() {
+    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+    if (amg) HYPRE_BoomerAMGDestroy(amg);
+    if (x) HYPRE_IJVectorDestroy(x);
+    if (b) HYPRE_IJVectorDestroy(b);
+    if (matrix) HYPRE_IJMatrixDestroy(matrix);
+    HYPRE_ClearAllErrors();
+  }
+};
+
+}  // namespace ghpf::detail

@@ -15,16 +15,6 @@ namespace ghpf::distributed {
 
 namespace {
 
-template <int D>
-std::string size_text(const Geometry<D>& g) {
-  std::string text;
-  for (int axis = 0; axis < D; ++axis) {
-    if (axis > 0) text.append(" x ");
-    text.append(std::to_string(g.extent(axis)));
-  }
-  return text;
-}
-
 // The local index of a cell of the whole grid in band + halo, or -1 outside it; `owned_only`:
 // -1 also in the halo.
 template <int D>
@@ -76,7 +66,7 @@ void check_endpoint(const Fitness<D>& sigma, const Geometry<D>& whole, const Ban
   const std::string name = std::string(what) + " " + kCellWord<D> + " " + index_text(c);
   if (!whole.contains(c)) {
     throw Error(ErrorCode::kInvalidProblem,
-                name + " is outside the " + size_text(whole) + " " + kGridWord<D>);
+                name + " is outside the " + ghpf::detail::size_text(whole) + " " + kGridWord<D>);
   }
   const long long k = local_index(sigma.geometry(), band, c, true);
   if (k >= 0 && !(sigma.storage()[static_cast<std::size_t>(k)] > 0.0)) {

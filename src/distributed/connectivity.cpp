@@ -7,37 +7,9 @@
 #include <vector>
 
 #include "distributed/band_detail.hpp"
+#include "potential/potential_detail.hpp"
 
 namespace ghpf::distributed::detail {
-
-namespace {
-
-// Grows `seen` from the cells in `queue` through faces > 0 on the local grid. Every local path
-// is a path of the whole grid (a face inside band + halo has its true conductance), so only true
-// reachability is ever marked.
-template <int D>
-void grow(const Geometry<D>& g, const FaceConductances& f, std::deque<std::size_t>& queue,
-          std::vector<std::uint8_t>& seen) {
-  while (!queue.empty()) {
-    const std::size_t c = queue.front();
-    queue.pop_front();
-    const Index<D> cell = g.cell_of_index(c);
-    for (int axis = 0; axis < D; ++axis) {
-      const std::vector<double>& faces = f.along(axis);
-      const std::size_t s = g.stride(axis);
-      if (faces[c] > 0.0 && !seen[c + s]) {
-        seen[c + s] = 1;
-        queue.push_back(c + s);
-      }
-      if (cell[axis] > 0 && faces[c - s] > 0.0 && !seen[c - s]) {
-        seen[c - s] = 1;
-        queue.push_back(c - s);
-      }
-    }
-  }
-}
-
-}  // namespace
 
 template <int D>
 std::vector<std::uint8_t> reachable_across(MPI_Comm comm, const Band& band, const Geometry<D>& g,
@@ -59,7 +31,7 @@ std::vector<std::uint8_t> reachable_across(MPI_Comm comm, const Band& band, cons
   // grid's reachability: the flags are closed under every face, across bands too. A path that
   // crosses band boundaries k times needs about k rounds.
   for (;;) {
-    grow(g, faces, queue, seen);
+    ghpf::detail::grow_reachable(g, faces, queue, seen);
     std::copy(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(below_end),
               before_below.begin());
     std::copy(seen.begin() + static_cast<std::ptrdiff_t>(above_begin), seen.end(),

@@ -16,8 +16,6 @@ namespace ghpf {
 
 namespace detail {
 
-namespace {
-
 template <int D>
 std::string size_text(const Geometry<D>& g) {
   std::string text;
@@ -28,7 +26,7 @@ std::string size_text(const Geometry<D>& g) {
   return text;
 }
 
-}  // namespace
+namespace {}  // namespace
 
 void check_conductivity_options(double gamma, double floor) {
   if (!(gamma >= 1.0 && gamma <= kMaxGamma)) {
@@ -53,11 +51,8 @@ void check_endpoint(const Fitness<D>& sigma, Index<D> c, const char* what) {
 }
 
 template <int D>
-std::vector<std::uint8_t> reachable(const Geometry<D>& g, const FaceConductances& f,
-                                    Index<D> from) {
-  std::vector<std::uint8_t> seen(g.cell_count(), 0);
-  std::deque<std::size_t> queue{g.index(from)};
-  seen[g.index(from)] = 1;
+void grow_reachable(const Geometry<D>& g, const FaceConductances& f, std::deque<std::size_t>& queue,
+                    std::vector<std::uint8_t>& seen) {
   while (!queue.empty()) {
     const std::size_t c = queue.front();
     queue.pop_front();
@@ -76,6 +71,15 @@ std::vector<std::uint8_t> reachable(const Geometry<D>& g, const FaceConductances
       }
     }
   }
+}
+
+template <int D>
+std::vector<std::uint8_t> reachable(const Geometry<D>& g, const FaceConductances& f,
+                                    Index<D> from) {
+  std::vector<std::uint8_t> seen(g.cell_count(), 0);
+  std::deque<std::size_t> queue{g.index(from)};
+  seen[g.index(from)] = 1;
+  grow_reachable(g, f, queue, seen);
   return seen;
 }
 
@@ -402,6 +406,9 @@ double dirichlet_energy(const Fitness<D>& p, const BasicPotential<D>& potential,
   template void detail::check_endpoint<D>(const Fitness<D>&, Index<D>, const char*);               \
   template std::vector<std::uint8_t> detail::reachable<D>(const Geometry<D>&,                      \
                                                           const FaceConductances&, Index<D>);      \
+  template void detail::grow_reachable<D>(const Geometry<D>&, const FaceConductances&,             \
+                                          std::deque<std::size_t>&, std::vector<std::uint8_t>&);   \
+  template std::string detail::size_text<D>(const Geometry<D>&);                                   \
   template void detail::assign_cell_states<D>(const Fitness<D>&, const std::vector<std::uint8_t>&, \
                                               BasicPotential<D>&);
 GHPF_INSTANTIATE_POTENTIAL(2)

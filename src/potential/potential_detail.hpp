@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <span>
 #include <string>
 #include <vector>
@@ -88,6 +90,17 @@ void check_endpoint(const Fitness<D>& sigma, Index<D> c, const char* what);
 /// else 0.
 template <int D>
 std::vector<std::uint8_t> reachable(const Geometry<D>& g, const FaceConductances& f, Index<D> from);
+
+/// reachable's search, resumable: marks in `seen` every cell reachable from the cells in `queue`
+/// (already marked) through faces of positive conductance, emptying the queue. The distributed
+/// pass (src/distributed/connectivity.cpp) resumes it as the halo brings new cells.
+template <int D>
+void grow_reachable(const Geometry<D>& g, const FaceConductances& f, std::deque<std::size_t>& queue,
+                    std::vector<std::uint8_t>& seen);
+
+/// "nx x ny" (x nz): a grid's size as the error messages give it.
+template <int D>
+std::string size_text(const Geometry<D>& g);
 
 /// Sets out.state from `connected` (reachable's mark): connected cells active, other cells with
 /// sigma > 0 excluded, the rest forbidden; counts each role into out.

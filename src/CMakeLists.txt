@@ -89,6 +89,7 @@ if(GHPF_HAVE_HYPRE)
   target_sources(ghpf_core PRIVATE
     solver/hypre/hypre_runtime.cpp
     solver/hypre/hypre_monitor.cpp
+    solver/hypre/hypre_objects.cpp
     solver/hypre/pfmg_solver.cpp
     solver/hypre/boomeramg_solver.cpp)
   target_link_libraries(ghpf_core PRIVATE ghpf_hypre_deps)

@@ -132,19 +132,9 @@ SolveReport solve_boomeramg(MPI_Comm comm, const Band& band, const StencilSystem
     }
     check_hypre(HYPRE_IJVectorAssemble(*vector), "IJVectorAssemble");
   }
-  HYPRE_ParCSRMatrix par_a = nullptr;
-  HYPRE_ParVector par_b = nullptr;
-  HYPRE_ParVector par_x = nullptr;
-  HYPRE_IJMatrixGetObject(h.matrix, reinterpret_cast<void**>(&par_a));
-  HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void**>(&par_b));
-  HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void**>(&par_x));
+  const auto [par_a, par_b, par_x] = h.parcsr();
 
-  // The single-process settings (boomeramg_solver.cpp): one V-cycle of hypre 2.26's default
-  // BoomerAMG per application, strength threshold 0.25; PCG on the 2-norm, ||r|| / ||b||.
-  check_hypre(HYPRE_BoomerAMGCreate(&h.amg), "BoomerAMGCreate");
-  HYPRE_BoomerAMGSetMaxIter(h.amg, 1);
-  HYPRE_BoomerAMGSetTol(h.amg, 0.0);
-  HYPRE_BoomerAMGSetStrongThreshold(h.amg, 0.25);
+  h.create_amg();  // the preconditioner of hypre_objects.hpp
   check_hypre(HYPRE_ParCSRPCGCreate(comm, &h.pcg), "ParCSRPCGCreate");
   HYPRE_ParCSRPCGSetTol(h.pcg, params.rel_tol);
   HYPRE_ParCSRPCGSetAbsoluteTol(h.pcg, params.abs_tol);

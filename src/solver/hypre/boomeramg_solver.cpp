@@ -140,20 +140,9 @@ SolveReport HypreBoomerAmgCgSolver::solve(const StencilSystem& a, std::span<cons
   const std::vector<HYPRE_Int> row = number_unknowns(a, rows);
   IjObjects h;
   assemble(h, comm, a, b, x, row, rows);
-  HYPRE_ParCSRMatrix par_a = nullptr;
-  HYPRE_ParVector par_b = nullptr;
-  HYPRE_ParVector par_x = nullptr;
-  HYPRE_IJMatrixGetObject(h.matrix, reinterpret_cast<void**>(&par_a));
-  HYPRE_IJVectorGetObject(h.b, reinterpret_cast<void**>(&par_b));
-  HYPRE_IJVectorGetObject(h.x, reinterpret_cast<void**>(&par_x));
+  const auto [par_a, par_b, par_x] = h.parcsr();
 
-  // BoomerAMG with hypre 2.26's defaults (HMIS coarsening, extended+i interpolation with at most
-  // 4 entries per row, strength threshold 0.25, l1-Gauss-Seidel forward down / backward up, so
-  // the V-cycle is symmetric), one V-cycle from a zero guess per preconditioner application.
-  check_hypre(HYPRE_BoomerAMGCreate(&h.amg), "BoomerAMGCreate");
-  HYPRE_BoomerAMGSetMaxIter(h.amg, 1);
-  HYPRE_BoomerAMGSetTol(h.amg, 0.0);
-  HYPRE_BoomerAMGSetStrongThreshold(h.amg, 0.25);
+  h.create_amg();  // the preconditioner of hypre_objects.hpp
 
   PcgMonitor run_monitor(control, start.b_norm);
   MonitoredAmg wrapped{h.amg, &run_monitor};

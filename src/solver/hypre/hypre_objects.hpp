@@ -11,6 +11,8 @@
 
 #include <array>
 
+#include "solver/hypre/hypre_runtime.hpp"
+
 namespace ghpf::detail {
 
 /// Struct stencil entries in the order the values are passed: centre, west, east, south, north,
@@ -41,6 +43,16 @@ struct StructObjects {
     if (grid) HYPRE_StructGridDestroy(grid);
     HYPRE_ClearAllErrors();
   }
+  /// Creates the grid of the box [lower, upper] (this process's part), the first `entries` of
+  /// kStructOffsets as its stencil, and the matrix and both vectors on them, initialised.
+  void create(MPI_Comm comm, int dim, int entries, HYPRE_Int lower[3], HYPRE_Int upper[3]);
+};
+
+/// The ParCSR objects of an assembled IJ system, as hypre's solvers take them.
+struct ParCsrSystem {
+  HYPRE_ParCSRMatrix a = nullptr;
+  HYPRE_ParVector b = nullptr;
+  HYPRE_ParVector x = nullptr;
 };
 
 /// hypre-boomeramg's objects: an IJ matrix and vectors, PCG and BoomerAMG.
@@ -61,6 +73,13 @@ struct IjObjects {
     if (matrix) HYPRE_IJMatrixDestroy(matrix);
     HYPRE_ClearAllErrors();
   }
+  /// The assembled matrix and vectors as ParCSR objects (owned by this).
+  ParCsrSystem parcsr() const;
+  /// `amg` as the preconditioner ghpf uses: hypre 2.26's default BoomerAMG (HMIS coarsening,
+  /// extended+i interpolation with at most 4 entries per row, l1-Gauss-Seidel forward down /
+  /// backward up, so the V-cycle is symmetric), strength threshold 0.25, one V-cycle from a
+  /// zero guess per application.
+  void create_amg();
 };
 
 }  // namespace ghpf::detail

@@ -59,20 +59,7 @@ void assemble(StructObjects& h, MPI_Comm comm, const StencilSystem& a, std::span
   const int entries = 2 * dim + 1;
   HYPRE_Int lower[3] = {0, 0, 0};
   HYPRE_Int upper[3] = {a.nx - 1, a.ny - 1, a.nz - 1};
-  check_hypre(HYPRE_StructGridCreate(comm, dim, &h.grid), "StructGridCreate");
-  check_hypre(HYPRE_StructGridSetExtents(h.grid, lower, upper), "StructGridSetExtents");
-  check_hypre(HYPRE_StructGridAssemble(h.grid), "StructGridAssemble");
-  check_hypre(HYPRE_StructStencilCreate(dim, entries, &h.stencil), "StructStencilCreate");
-  for (int e = 0; e < entries; ++e) {
-    HYPRE_Int offset[3] = {kStructOffsets[e][0], kStructOffsets[e][1], kStructOffsets[e][2]};
-    check_hypre(HYPRE_StructStencilSetElement(h.stencil, e, offset), "StructStencilSetElement");
-  }
-  check_hypre(HYPRE_StructMatrixCreate(comm, h.grid, h.stencil, &h.matrix), "StructMatrixCreate");
-  check_hypre(HYPRE_StructMatrixInitialize(h.matrix), "StructMatrixInitialize");
-  check_hypre(HYPRE_StructVectorCreate(comm, h.grid, &h.b), "StructVectorCreate");
-  check_hypre(HYPRE_StructVectorCreate(comm, h.grid, &h.x), "StructVectorCreate");
-  check_hypre(HYPRE_StructVectorInitialize(h.b), "StructVectorInitialize");
-  check_hypre(HYPRE_StructVectorInitialize(h.x), "StructVectorInitialize");
+  h.create(comm, dim, entries, lower, upper);
 
   // One grid row at a time, so the staging buffers stay small.
   HYPRE_Int entry_index[kStructStencilEntries] = {0, 1, 2, 3, 4, 5, 6};

@@ -4,7 +4,6 @@
 // side, as in the single-process backend (src/solver/hypre/pfmg_solver.cpp).
 #include <HYPRE_struct_ls.h>
 
-#include <algorithm>
 #include <array>
 #include <chrono>
 #include <vector>
@@ -20,8 +19,6 @@ namespace {
 
 using ghpf::detail::check_hypre;
 using ghpf::detail::check_hypre_solve;
-using ghpf::detail::kStructOffsets;
-using ghpf::detail::kStructStencilEntries;
 using ghpf::detail::StructObjects;
 
 }  // namespace
@@ -41,11 +38,7 @@ SolveReport solve_pfmg(MPI_Comm comm, const Band& band, const StencilSystem& a,
   StructObjects h;
   h.create(comm, dim, entries, lower, upper);
 
-  HYPRE_Int entry_index[kStructStencilEntries] = {0, 1, 2, 3, 4, 5, 6};
-  const auto e_count = static_cast<std::size_t>(entries);
-  const std::size_t n = static_cast<std::size_t>(a.nx);
-  const std::size_t s = a.layer();
-  std::vector<double> values(e_count * n), b_row(n), x_row(n);
+  std::vector<double> values, b_row, x_row;  // one row's staging buffers
   // Each owned grid row of cells (fixed j, k), in local coordinates.
   auto for_each_owned_row = [&](auto&& f) {
     const int k_lo = dim == 3 ? band.halo_below : 0;
@@ -63,39 +56,9 @@ SolveReport solve_pfmg(MPI_Comm comm, const Band& band, const StencilSystem& a,
     }
   };
   for_each_owned_row([&](int j, int k, HYPRE_Int* lo, HYPRE_Int* hi) {
-    const std::size_t base = (static_cast<std::size_t>(k) * a.ny + j) * n;
-    for (int i = 0; i < a.nx; ++i) {
-      const std::size_t c = base + static_cast<std::size_t>(i);
-      double* v = &values[e_count * static_cast<std::size_t>(i)];
-      std::fill(v, v + entries, 0.0);
-      if (!a.unknown[c]) {
-        v[0] = 1.0;
-        b_row[i] = x_row[i] = 0.0;
-        continue;
-      }
-      v[0] = a.diagonal(c);
-      v[1] = i > 0 ? -a.east[c - 1] : 0.0;
-      v[2] = -a.east[c];
-      v[3] = j > 0 ? -a.north[c - n] : 0.0;
-      v[4] = -a.north[c];
-      if (dim == 3) {
-        v[5] = k > 0 ? -a.up[c - s] : 0.0;
-        v[6] = -a.up[c];
-      }
-      b_row[i] = b[c];
-      x_row[i] = x[c];
-    }
-    check_hypre(
-        HYPRE_StructMatrixSetBoxValues(h.matrix, lo, hi, entries, entry_index, values.data()),
-        "StructMatrixSetBoxValues");
-    check_hypre(HYPRE_StructVectorSetBoxValues(h.b, lo, hi, b_row.data()),
-                "StructVectorSetBoxValues");
-    check_hypre(HYPRE_StructVectorSetBoxValues(h.x, lo, hi, x_row.data()),
-                "StructVectorSetBoxValues");
+    h.set_row(a, j, k, lo, hi, entries, dim == 3, b, x, values, b_row, x_row);
   });
-  check_hypre(HYPRE_StructMatrixAssemble(h.matrix), "StructMatrixAssemble");
-  check_hypre(HYPRE_StructVectorAssemble(h.b), "StructVectorAssemble");
-  check_hypre(HYPRE_StructVectorAssemble(h.x), "StructVectorAssemble");
+  h.assemble();
 
   // The single-process PFMG settings, on record there.
   check_hypre(HYPRE_StructPFMGCreate(comm, &h.pfmg), "StructPFMGCreate");
@@ -121,6 +84,7 @@ SolveReport solve_pfmg(MPI_Comm comm, const Band& band, const StencilSystem& a,
   check_hypre_solve(HYPRE_StructPCGSolve(h.pcg, h.matrix, h.b, h.x), "StructPCGSolve");
   HYPRE_Int iterations = 0;
   HYPRE_StructPCGGetNumIterations(h.pcg, &iterations);
+  const std::size_t n = static_cast<std::size_t>(a.nx);
   for_each_owned_row([&](int j, int k, HYPRE_Int* lo, HYPRE_Int* hi) {
     check_hypre(HYPRE_StructVectorGetBoxValues(h.x, lo, hi, x_row.data()),
                 "StructVectorGetBoxValues");

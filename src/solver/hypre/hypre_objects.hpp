@@ -10,7 +10,10 @@
 #include <HYPRE_struct_ls.h>
 
 #include <array>
+#include <span>
+#include <vector>
 
+#include "ghpf/solver/stencil.hpp"
 #include "solver/hypre/hypre_runtime.hpp"
 
 namespace ghpf::detail {
@@ -46,6 +49,15 @@ struct StructObjects {
   /// Creates the grid of the box [lower, upper] (this process's part), the first `entries` of
   /// kStructOffsets as its stencil, and the matrix and both vectors on them, initialised.
   void create(MPI_Comm comm, int dim, int entries, HYPRE_Int lower[3], HYPRE_Int upper[3]);
+  /// Sets grid row (j, k) of `a` (its cells' stencil values, b and x) on the box [lo, hi] of
+  /// this grid; a cell that is not an unknown gets a decoupled identity row (its faces are 0).
+  /// `with_up`: the 7-point stencil's vertical entries. `values`, `b_row`, `x_row` are staging
+  /// buffers of a row, reused from row to row.
+  void set_row(const StencilSystem& a, int j, int k, HYPRE_Int lo[3], HYPRE_Int hi[3], int entries,
+               bool with_up, std::span<const double> b, std::span<const double> x,
+               std::vector<double>& values, std::vector<double>& b_row, std::vector<double>& x_row);
+  /// Assembles the matrix and both vectors once every row is set.
+  void assemble();
 };
 
 /// The ParCSR objects of an assembled IJ system, as hypre's solvers take them.

@@ -3,7 +3,6 @@
 #include <HYPRE_struct_ls.h>
 #include <_hypre_struct_mv.h>  // hypre_StructInnerProd, for the progress residual
 
-#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -62,47 +61,11 @@ void assemble(StructObjects& h, MPI_Comm comm, const StencilSystem& a, std::span
   h.create(comm, dim, entries, lower, upper);
 
   // One grid row at a time, so the staging buffers stay small.
-  HYPRE_Int entry_index[kStructStencilEntries] = {0, 1, 2, 3, 4, 5, 6};
-  const auto e_count = static_cast<std::size_t>(entries);
-  std::vector<double> values(e_count * static_cast<std::size_t>(a.nx));
-  std::vector<double> b_row(a.nx), x_row(a.nx);
-  const std::size_t n = static_cast<std::size_t>(a.nx);
-  const std::size_t s = a.layer();
-  const bool up = a.has_up();
+  std::vector<double> values, b_row, x_row;
   for_each_row(a, [&](int j, int k, HYPRE_Int* lo, HYPRE_Int* hi) {
-    const std::size_t base = (static_cast<std::size_t>(k) * a.ny + j) * n;
-    for (int i = 0; i < a.nx; ++i) {
-      const std::size_t c = base + static_cast<std::size_t>(i);
-      double* v = &values[e_count * static_cast<std::size_t>(i)];
-      std::fill(v, v + entries, 0.0);
-      if (!a.unknown[c]) {  // identity row, decoupled: every face of c is 0
-        v[0] = 1.0;
-        b_row[i] = x_row[i] = 0.0;
-        continue;
-      }
-      v[0] = a.diagonal(c);
-      v[1] = i > 0 ? -a.east[c - 1] : 0.0;
-      v[2] = -a.east[c];
-      v[3] = j > 0 ? -a.north[c - n] : 0.0;
-      v[4] = -a.north[c];
-      if (dim == 3 && up) {
-        v[5] = k > 0 ? -a.up[c - s] : 0.0;
-        v[6] = -a.up[c];
-      }
-      b_row[i] = b[c];
-      x_row[i] = x[c];
-    }
-    check_hypre(
-        HYPRE_StructMatrixSetBoxValues(h.matrix, lo, hi, entries, entry_index, values.data()),
-        "StructMatrixSetBoxValues");
-    check_hypre(HYPRE_StructVectorSetBoxValues(h.b, lo, hi, b_row.data()),
-                "StructVectorSetBoxValues");
-    check_hypre(HYPRE_StructVectorSetBoxValues(h.x, lo, hi, x_row.data()),
-                "StructVectorSetBoxValues");
+    h.set_row(a, j, k, lo, hi, entries, dim == 3 && a.has_up(), b, x, values, b_row, x_row);
   });
-  check_hypre(HYPRE_StructMatrixAssemble(h.matrix), "StructMatrixAssemble");
-  check_hypre(HYPRE_StructVectorAssemble(h.b), "StructVectorAssemble");
-  check_hypre(HYPRE_StructVectorAssemble(h.x), "StructVectorAssemble");
+  h.assemble();
 }
 
 void copy_solution(const StructObjects& h, const StencilSystem& a, std::span<double> x) {

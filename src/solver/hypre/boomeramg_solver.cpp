@@ -40,8 +40,8 @@ HYPRE_Int monitored_amg_setup(HYPRE_Solver self, HYPRE_ParCSRMatrix a, HYPRE_Par
 }
 
 // Row numbers of the unknowns in cell order; -1 elsewhere.
-std::vector<HYPRE_Int> number_unknowns(const StencilSystem& a, HYPRE_Int& count) {
-  std::vector<HYPRE_Int> row(a.size(), -1);
+std::vector<HYPRE_BigInt> number_unknowns(const StencilSystem& a, HYPRE_Int& count) {
+  std::vector<HYPRE_BigInt> row(a.size(), -1);
   count = 0;
   for (std::size_t c = 0; c < a.size(); ++c) {
     if (a.unknown[c]) {
@@ -55,77 +55,6 @@ std::vector<HYPRE_Int> number_unknowns(const StencilSystem& a, HYPRE_Int& count)
   return row;
 }
 
-void assemble(IjObjects& h, MPI_Comm comm, const StencilSystem& a, std::span<const double> b,
-              std::span<const double> x, const std::vector<HYPRE_Int>& row, HYPRE_Int rows) {
-  check_hypre(HYPRE_IJMatrixCreate(comm, 0, rows - 1, 0, rows - 1, &h.matrix), "IJMatrixCreate");
-  check_hypre(HYPRE_IJMatrixSetObjectType(h.matrix, HYPRE_PARCSR), "IJMatrixSetObjectType");
-  {
-    std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(rows), a.has_up() ? 7 : 5);
-    check_hypre(HYPRE_IJMatrixSetRowSizes(h.matrix, sizes.data()), "IJMatrixSetRowSizes");
-  }
-  check_hypre(HYPRE_IJMatrixInitialize(h.matrix), "IJMatrixInitialize");
-
-  // One grid row of cells at a time: up to 5 (7 in 3D) entries per matrix row.
-  const std::size_t n = static_cast<std::size_t>(a.nx);
-  const std::size_t s = a.layer();
-  const bool up = a.has_up();
-  std::vector<HYPRE_Int> ncols, rows_here, cols;
-  std::vector<double> values;
-  for (int row_jk = 0; row_jk < a.ny * a.nz; ++row_jk) {
-    const int j = row_jk % a.ny;
-    const int k = row_jk / a.ny;
-    ncols.clear();
-    rows_here.clear();
-    cols.clear();
-    values.clear();
-    for (int i = 0; i < a.nx; ++i) {
-      const std::size_t c = static_cast<std::size_t>(row_jk) * n + static_cast<std::size_t>(i);
-      if (row[c] < 0) continue;
-      HYPRE_Int count = 1;
-      cols.push_back(row[c]);
-      values.push_back(a.diagonal(c));
-      auto couple = [&](std::size_t other, double g) {
-        if (g != 0.0 && row[other] >= 0) {
-          cols.push_back(row[other]);
-          values.push_back(-g);
-          ++count;
-        }
-      };
-      if (i > 0) couple(c - 1, a.east[c - 1]);
-      if (i + 1 < a.nx) couple(c + 1, a.east[c]);
-      if (j > 0) couple(c - n, a.north[c - n]);
-      if (j + 1 < a.ny) couple(c + n, a.north[c]);
-      if (up && k > 0) couple(c - s, a.up[c - s]);
-      if (up && k + 1 < a.nz) couple(c + s, a.up[c]);
-      rows_here.push_back(row[c]);
-      ncols.push_back(count);
-    }
-    if (rows_here.empty()) continue;
-    check_hypre(HYPRE_IJMatrixSetValues(h.matrix, static_cast<HYPRE_Int>(rows_here.size()),
-                                        ncols.data(), rows_here.data(), cols.data(), values.data()),
-                "IJMatrixSetValues");
-  }
-  check_hypre(HYPRE_IJMatrixAssemble(h.matrix), "IJMatrixAssemble");
-
-  std::vector<HYPRE_Int> indices(static_cast<std::size_t>(rows));
-  std::vector<double> b_values(static_cast<std::size_t>(rows)), x_values(indices.size());
-  for (std::size_t c = 0; c < a.size(); ++c) {
-    if (row[c] < 0) continue;
-    const auto k = static_cast<std::size_t>(row[c]);
-    indices[k] = row[c];
-    b_values[k] = b[c];
-    x_values[k] = x[c];
-  }
-  for (auto [vector, values_in] : {std::pair{&h.b, &b_values}, std::pair{&h.x, &x_values}}) {
-    check_hypre(HYPRE_IJVectorCreate(comm, 0, rows - 1, vector), "IJVectorCreate");
-    check_hypre(HYPRE_IJVectorSetObjectType(*vector, HYPRE_PARCSR), "IJVectorSetObjectType");
-    check_hypre(HYPRE_IJVectorInitialize(*vector), "IJVectorInitialize");
-    check_hypre(HYPRE_IJVectorSetValues(*vector, rows, indices.data(), values_in->data()),
-                "IJVectorSetValues");
-    check_hypre(HYPRE_IJVectorAssemble(*vector), "IJVectorAssemble");
-  }
-}
-
 }  // namespace
 
 SolveReport HypreBoomerAmgCgSolver::solve(const StencilSystem& a, std::span<const double> b,
@@ -137,9 +66,9 @@ SolveReport HypreBoomerAmgCgSolver::solve(const StencilSystem& a, std::span<cons
   MPI_Comm comm = hypre_communicator();  // MPI start-up is not setup of this solve
   const auto t0 = std::chrono::steady_clock::now();
   HYPRE_Int rows = 0;
-  const std::vector<HYPRE_Int> row = number_unknowns(a, rows);
+  const std::vector<HYPRE_BigInt> row = number_unknowns(a, rows);
   IjObjects h;
-  assemble(h, comm, a, b, x, row, rows);
+  h.assemble(comm, a, b, x, row, 0, a.size(), 0, rows - 1);
   const auto [par_a, par_b, par_x] = h.parcsr();
 
   h.create_amg();  // the preconditioner of hypre_objects.hpp
@@ -162,16 +91,7 @@ SolveReport HypreBoomerAmgCgSolver::solve(const StencilSystem& a, std::span<cons
   run_monitor.rethrow_if_stopped();
   HYPRE_Int iterations = 0;
   HYPRE_ParCSRPCGGetNumIterations(h.pcg, &iterations);
-  {
-    std::vector<HYPRE_Int> indices(static_cast<std::size_t>(rows));
-    std::vector<double> values(indices.size());
-    for (HYPRE_Int k = 0; k < rows; ++k) indices[static_cast<std::size_t>(k)] = k;
-    check_hypre(HYPRE_IJVectorGetValues(h.x, rows, indices.data(), values.data()),
-                "IJVectorGetValues");
-    for (std::size_t c = 0; c < a.size(); ++c) {
-      if (row[c] >= 0) x[c] = values[static_cast<std::size_t>(row[c])];
-    }
-  }
+  h.copy_solution(row, 0, a.size(), x);
   const auto t2 = std::chrono::steady_clock::now();
 
   start.report.iterations = iterations;

@@ -2,6 +2,7 @@
 #include "solver/hypre/hypre_objects.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace ghpf::detail {
 
@@ -68,6 +69,103 @@ void StructObjects::assemble() {
   check_hypre(HYPRE_StructMatrixAssemble(matrix), "StructMatrixAssemble");
   check_hypre(HYPRE_StructVectorAssemble(b), "StructVectorAssemble");
   check_hypre(HYPRE_StructVectorAssemble(x), "StructVectorAssemble");
+}
+
+void IjObjects::assemble(MPI_Comm comm, const StencilSystem& a, std::span<const double> b,
+                         std::span<const double> x, std::span<const HYPRE_BigInt> id,
+                         std::size_t cell_begin, std::size_t cell_end, HYPRE_BigInt lower,
+                         HYPRE_BigInt upper) {
+  const auto own = static_cast<std::size_t>(upper - lower + 1);
+  check_hypre(HYPRE_IJMatrixCreate(comm, lower, upper, lower, upper, &matrix), "IJMatrixCreate");
+  check_hypre(HYPRE_IJMatrixSetObjectType(matrix, HYPRE_PARCSR), "IJMatrixSetObjectType");
+  {
+    std::vector<HYPRE_Int> sizes(own, a.has_up() ? 7 : 5);
+    check_hypre(HYPRE_IJMatrixSetRowSizes(matrix, sizes.data()), "IJMatrixSetRowSizes");
+  }
+  check_hypre(HYPRE_IJMatrixInitialize(matrix), "IJMatrixInitialize");
+
+  // One grid row of cells at a time: up to 5 (7 in 3D) entries per matrix row.
+  const std::size_t n = static_cast<std::size_t>(a.nx);
+  const std::size_t s = a.layer();
+  const bool up = a.has_up();
+  std::vector<HYPRE_Int> ncols;
+  std::vector<HYPRE_BigInt> rows_here, cols;
+  std::vector<double> values;
+  for (std::size_t r0 = cell_begin; r0 < cell_end; r0 += n) {
+    const std::size_t j = (r0 / n) % static_cast<std::size_t>(a.ny);
+    const std::size_t k = r0 / s;
+    ncols.clear();
+    rows_here.clear();
+    cols.clear();
+    values.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t c = r0 + i;
+      if (id[c] < 0) continue;
+      HYPRE_Int count = 1;
+      cols.push_back(id[c]);
+      values.push_back(a.diagonal(c));
+      auto couple = [&](std::size_t other, double g) {
+        if (g != 0.0 && id[other] >= 0) {
+          cols.push_back(id[other]);
+          values.push_back(-g);
+          ++count;
+        }
+      };
+      if (i > 0) couple(c - 1, a.east[c - 1]);
+      if (i + 1 < n) couple(c + 1, a.east[c]);
+      if (j > 0) couple(c - n, a.north[c - n]);
+      if (j + 1 < static_cast<std::size_t>(a.ny)) couple(c + n, a.north[c]);
+      if (up && k > 0) couple(c - s, a.up[c - s]);
+      if (up && k + 1 < static_cast<std::size_t>(a.nz)) couple(c + s, a.up[c]);
+      rows_here.push_back(id[c]);
+      ncols.push_back(count);
+    }
+    if (rows_here.empty()) continue;
+    check_hypre(HYPRE_IJMatrixSetValues(matrix, static_cast<HYPRE_Int>(rows_here.size()),
+                                        ncols.data(), rows_here.data(), cols.data(), values.data()),
+                "IJMatrixSetValues");
+  }
+  check_hypre(HYPRE_IJMatrixAssemble(matrix), "IJMatrixAssemble");
+
+  // The unknowns of the range come in cell order, which is their rows' order.
+  std::vector<HYPRE_BigInt> indices;
+  std::vector<double> b_values, x_values;
+  indices.reserve(own);
+  for (std::size_t c = cell_begin; c < cell_end; ++c) {
+    if (id[c] < 0) continue;
+    indices.push_back(id[c]);
+    b_values.push_back(b[c]);
+    x_values.push_back(x[c]);
+  }
+  for (auto [vector, values_in] :
+       {std::pair{&this->b, &b_values}, std::pair{&this->x, &x_values}}) {
+    check_hypre(HYPRE_IJVectorCreate(comm, lower, upper, vector), "IJVectorCreate");
+    check_hypre(HYPRE_IJVectorSetObjectType(*vector, HYPRE_PARCSR), "IJVectorSetObjectType");
+    check_hypre(HYPRE_IJVectorInitialize(*vector), "IJVectorInitialize");
+    if (!indices.empty()) {
+      check_hypre(HYPRE_IJVectorSetValues(*vector, static_cast<HYPRE_Int>(indices.size()),
+                                          indices.data(), values_in->data()),
+                  "IJVectorSetValues");
+    }
+    check_hypre(HYPRE_IJVectorAssemble(*vector), "IJVectorAssemble");
+  }
+}
+
+void IjObjects::copy_solution(std::span<const HYPRE_BigInt> id, std::size_t cell_begin,
+                              std::size_t cell_end, std::span<double> x_out) const {
+  std::vector<HYPRE_BigInt> indices;
+  for (std::size_t c = cell_begin; c < cell_end; ++c) {
+    if (id[c] >= 0) indices.push_back(id[c]);
+  }
+  if (indices.empty()) return;
+  std::vector<double> values(indices.size());
+  check_hypre(HYPRE_IJVectorGetValues(x, static_cast<HYPRE_Int>(indices.size()), indices.data(),
+                                      values.data()),
+              "IJVectorGetValues");
+  std::size_t k = 0;
+  for (std::size_t c = cell_begin; c < cell_end; ++c) {
+    if (id[c] >= 0) x_out[c] = values[k++];
+  }
 }
 
 ParCsrSystem IjObjects::parcsr() const {

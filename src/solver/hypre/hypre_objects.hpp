@@ -10,6 +10,7 @@
 #include <HYPRE_struct_ls.h>
 
 #include <array>
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -85,6 +86,17 @@ struct IjObjects {
     if (matrix) HYPRE_IJMatrixDestroy(matrix);
     HYPRE_ClearAllErrors();
   }
+  /// Creates and assembles this process's rows [lower, upper] of the matrix and of b and x: the
+  /// unknowns among the cells [cell_begin, cell_end) (whole grid rows of `a`), where id[c] is
+  /// cell c's global row (-1: not an unknown; neighbours outside the range may be another
+  /// process's rows). Entries of a row in the order diagonal, west, east, south, north, down, up.
+  void assemble(MPI_Comm comm, const StencilSystem& a, std::span<const double> b,
+                std::span<const double> x, std::span<const HYPRE_BigInt> id, std::size_t cell_begin,
+                std::size_t cell_end, HYPRE_BigInt lower, HYPRE_BigInt upper);
+  /// Copies the solution into x[c] for the unknowns among the cells [cell_begin, cell_end), as
+  /// `assemble` numbered them; other cells keep their x.
+  void copy_solution(std::span<const HYPRE_BigInt> id, std::size_t cell_begin, std::size_t cell_end,
+                     std::span<double> x) const;
   /// The assembled matrix and vectors as ParCSR objects (owned by this).
   ParCsrSystem parcsr() const;
   /// `amg` as the preconditioner ghpf uses: hypre 2.26's default BoomerAMG (HMIS coarsening,

@@ -21,7 +21,14 @@ set(mpirun_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_M
 if(GHPF_SANITIZE)
   list(APPEND mpirun_env "ASAN_OPTIONS=detect_leaks=0")
 endif()
-foreach(case obstacles pfmg pgm corridor volume memory errors)
+set(cases obstacles pfmg pgm corridor volume errors)
+# The memory case compares the ranks' peak RSS: under ASan each process's shadow memory and
+# quarantine add megabytes that differ from rank to rank (measured 8 MB apart on 1024^2), so it
+# runs in the uninstrumented trees only.
+if(NOT GHPF_SANITIZE)
+  list(APPEND cases memory)
+endif()
+foreach(case IN LISTS cases)
   add_test(NAME distributed_plan.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/distributed_plan.py
                    $<TARGET_FILE:ghpf> ${GHPF_MPIRUN}

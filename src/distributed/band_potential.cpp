@@ -8,6 +8,7 @@
 
 #include "distributed/band_detail.hpp"
 #include "ghpf/distributed.hpp"
+#include "ghpf/grid/validate.hpp"
 #include "potential/potential_detail.hpp"
 #include "solver/hypre/hypre_runtime.hpp"
 
@@ -45,11 +46,8 @@ void validate_owned(const Fitness<D>& p, const Band& band) {
   for (std::size_t n = static_cast<std::size_t>(band.halo_below) * row;
        n < static_cast<std::size_t>(band.halo_below + band.count) * row; ++n) {
     const double v = values[n];
-    if (v >= 0.0 && v <= 1.0) continue;  // false for NaN
-    const char* problem = std::isnan(v)   ? "is NaN"
-                          : std::isinf(v) ? "is infinite"
-                          : v < 0.0       ? "is negative"
-                                          : "is greater than 1";
+    const char* problem = fitness_value_problem(v);
+    if (problem == nullptr) continue;
     Index<D> c = g.cell_of_index(n);
     c[D - 1] += band.local_first();
     std::ostringstream msg;

@@ -60,16 +60,7 @@ SolveReport solve_pfmg(MPI_Comm comm, const Band& band, const StencilSystem& a,
   });
   h.assemble();
 
-  // The single-process PFMG settings, on record there.
-  check_hypre(HYPRE_StructPFMGCreate(comm, &h.pfmg), "StructPFMGCreate");
-  HYPRE_StructPFMGSetMaxIter(h.pfmg, 1);
-  HYPRE_StructPFMGSetTol(h.pfmg, 0.0);
-  HYPRE_StructPFMGSetZeroGuess(h.pfmg);
-  HYPRE_StructPFMGSetRAPType(h.pfmg, 0);
-  HYPRE_StructPFMGSetRelaxType(h.pfmg, 1);
-  HYPRE_StructPFMGSetNumPreRelax(h.pfmg, 1);
-  HYPRE_StructPFMGSetNumPostRelax(h.pfmg, 1);
-  HYPRE_StructPFMGSetSkipRelax(h.pfmg, 1);
+  h.create_pfmg(comm);  // the preconditioner of hypre_objects.hpp
   check_hypre(HYPRE_StructPCGCreate(comm, &h.pcg), "StructPCGCreate");
   HYPRE_StructPCGSetTol(h.pcg, params.rel_tol);
   HYPRE_StructPCGSetAbsoluteTol(h.pcg, params.abs_tol);

@@ -30,16 +30,21 @@ void validate_fitness(const Fitness<D>& p, std::string_view source) {
   const std::vector<double>& values = p.storage();
   for (std::size_t n = 0; n < values.size(); ++n) {
     const double v = values[n];
-    if (v >= 0.0 && v <= 1.0) continue;  // false for NaN
-    const char* problem = std::isnan(v)   ? "is NaN"
-                          : std::isinf(v) ? "is infinite"
-                          : v < 0.0       ? "is negative"
-                                          : "is greater than 1";
+    const char* problem = fitness_value_problem(v);
+    if (problem == nullptr) continue;
     std::ostringstream msg;
     msg << source << ": P at " << kCellWord<D> << " " << index_text(g.cell_of_index(n)) << " "
         << problem << " (" << v << "); P must lie in [0, 1]";
     throw Error(ErrorCode::kInvalidMap, msg.str());
   }
+}
+
+const char* fitness_value_problem(double p) {
+  if (p >= 0.0 && p <= 1.0) return nullptr;  // false for NaN
+  return std::isnan(p)   ? "is NaN"
+         : std::isinf(p) ? "is infinite"
+         : p < 0.0       ? "is negative"
+                         : "is greater than 1";
 }
 
 template void validate_fitness<2>(const Fitness<2>&, std::string_view);

@@ -168,6 +168,18 @@ void IjObjects::copy_solution(std::span<const HYPRE_BigInt> id, std::size_t cell
   }
 }
 
+void StructObjects::create_pfmg(MPI_Comm comm) {
+  check_hypre(HYPRE_StructPFMGCreate(comm, &pfmg), "StructPFMGCreate");
+  HYPRE_StructPFMGSetMaxIter(pfmg, 1);
+  HYPRE_StructPFMGSetTol(pfmg, 0.0);
+  HYPRE_StructPFMGSetZeroGuess(pfmg);
+  HYPRE_StructPFMGSetRAPType(pfmg, 0);
+  HYPRE_StructPFMGSetRelaxType(pfmg, 1);
+  HYPRE_StructPFMGSetNumPreRelax(pfmg, 1);
+  HYPRE_StructPFMGSetNumPostRelax(pfmg, 1);
+  HYPRE_StructPFMGSetSkipRelax(pfmg, 1);
+}
+
 ParCsrSystem IjObjects::parcsr() const {
   ParCsrSystem s;
   HYPRE_IJMatrixGetObject(matrix, reinterpret_cast<void**>(&s.a));

@@ -59,6 +59,13 @@ struct StructObjects {
                std::vector<double>& values, std::vector<double>& b_row, std::vector<double>& x_row);
   /// Assembles the matrix and both vectors once every row is set.
   void assemble();
+  /// `pfmg` as the preconditioner ghpf uses: one PFMG V-cycle from a zero guess per application,
+  /// otherwise hypre's PFMG defaults, set here so they are on record: Galerkin coarse operators,
+  /// one pre- and one post-sweep of weighted Jacobi (symmetric, as CG needs), relaxation skipped
+  /// where the coarsening allows. Symmetric red-black Gauss-Seidel (relax type 2) was faster on
+  /// white noise but gave NaN on maps with exact zeros (tests/core/test_solvers.cpp,
+  /// obstacles_zero).
+  void create_pfmg(MPI_Comm comm);
 };
 
 /// The ParCSR objects of an assembled IJ system, as hypre's solvers take them.

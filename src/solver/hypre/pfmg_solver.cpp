@@ -94,20 +94,7 @@ SolveReport HyprePfmgCgSolver::solve(const StencilSystem& a, std::span<const dou
   StructObjects h;
   assemble(h, comm, a, b, x);
 
-  // One PFMG V-cycle from a zero guess per application, otherwise hypre's PFMG defaults, set
-  // here so they are on record: Galerkin coarse operators, one pre- and one post-sweep of
-  // weighted Jacobi (symmetric, as CG needs), relaxation skipped where the coarsening allows.
-  // Symmetric red-black Gauss-Seidel (relax type 2) was faster on white noise but gave NaN on
-  // maps with exact zeros (tests/core/test_solvers.cpp, obstacles_zero).
-  check_hypre(HYPRE_StructPFMGCreate(comm, &h.pfmg), "StructPFMGCreate");
-  HYPRE_StructPFMGSetMaxIter(h.pfmg, 1);
-  HYPRE_StructPFMGSetTol(h.pfmg, 0.0);
-  HYPRE_StructPFMGSetZeroGuess(h.pfmg);
-  HYPRE_StructPFMGSetRAPType(h.pfmg, 0);
-  HYPRE_StructPFMGSetRelaxType(h.pfmg, 1);
-  HYPRE_StructPFMGSetNumPreRelax(h.pfmg, 1);
-  HYPRE_StructPFMGSetNumPostRelax(h.pfmg, 1);
-  HYPRE_StructPFMGSetSkipRelax(h.pfmg, 1);
+  h.create_pfmg(comm);  // the preconditioner of hypre_objects.hpp
 
   PcgMonitor run_monitor(control, start.b_norm);
   MonitoredPfmg wrapped{h.pfmg, &run_monitor};

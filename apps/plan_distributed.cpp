@@ -20,6 +20,7 @@
 #include "ghpf/io/path_io.hpp"
 #include "ghpf/path/tracer.hpp"
 #include "ghpf/plan/planner.hpp"
+#include "plan_outputs.hpp"
 #include "problem_ends.hpp"
 #endif
 
@@ -117,30 +118,19 @@ void refuse_unsupported(const PlanArgs& a) {
   if (!a.path_file.empty()) check_output_file(a.path_file, "--path", {".json", ".csv"});
 }
 
+// The single-process placement (problem_ends.hpp) on the whole grid's geometry, which every
+// rank knows from the map's header; here both ends are required.
 template <int D>
-Index<D> place(const Geometry<D>& g, const std::string& point, const std::string& cell,
-               const char* name, Vec<D>& world) {
+BasicEndpoint<D> place(const Geometry<D>& g, const std::string& point, const std::string& cell,
+                       const char* name) {
   const EndSpec<D> spec = parse_end<D>(point, cell, name);
   if (!spec.point && !spec.cell) {
     throw Error(ErrorCode::kUsage, std::string("plan: give --") + name +
                                        (D == 2 ? " X,Y or --" : " X,Y,Z or --") + name +
                                        (D == 2 ? "-cell I,J" : "-cell I,J,K"));
   }
-  if (spec.cell) {
-    if (!g.contains(*spec.cell)) {
-      std::string size;
-      for (int axis = 0; axis < D; ++axis) {
-        size += (axis > 0 ? " x " : "") + std::to_string(g.extent(axis));
-      }
-      throw Error(ErrorCode::kInvalidProblem,
-                  std::string(name) + " " + kCellWord<D> + " " + index_text(*spec.cell) +
-                      " is outside the " + kGridWord<D> + " (" + size + " " + kCellWord<D> + "s)");
-    }
-    world = g.cell_center(*spec.cell);
-    return *spec.cell;
-  }
-  world = *spec.point;
-  return locate(g, *spec.point, name);
+  if (spec.cell) return at_cell<D>(g, *spec.cell, name);
+  return {*spec.point, locate(g, *spec.point, name)};
 }
 
 template <int D>
@@ -151,11 +141,6 @@ Json point_json(const Vec<D>& p, const Index<D>& c) {
   for (int axis = 0; axis < D; ++axis) cell.push_back(c[axis]);
   j["cell"] = cell;
   return j;
-}
-
-template <int D>
-std::string potential_meaning() {
-  return "potential V (dimensionless, V(start)=1, V(goal)=0)";
 }
 
 template <int D>
@@ -191,8 +176,12 @@ int run(const PlanArgs& a, MPI_Comm comm) {
       }
     }
     if (!pgm) block = io::read_npy_fitness_block<D>(a.map, band.local_first(), band.local_count());
-    start = place<D>(block.whole, a.start, a.start_cell, "start", start_point);
-    goal = place<D>(block.whole, a.goal, a.goal_cell, "goal", goal_point);
+    const BasicEndpoint<D> s = place<D>(block.whole, a.start, a.start_cell, "start");
+    const BasicEndpoint<D> t = place<D>(block.whole, a.goal, a.goal_cell, "goal");
+    start_point = s.point;
+    start = s.cell;
+    goal_point = t.point;
+    goal = t.cell;
   });
   const double load_s = seconds_since(began);
 
@@ -218,9 +207,9 @@ int run(const PlanArgs& a, MPI_Comm comm) {
         return s;
       }();
       if constexpr (D == 2) {
-        io::write_grid_sidecar(a.potential_file, pot.whole, shape, potential_meaning<D>(), "1");
+        io::write_grid_sidecar(a.potential_file, pot.whole, shape, potential_meaning<D>(a), "1");
       } else {
-        io::write_volume_sidecar(a.potential_file, pot.whole, shape, potential_meaning<D>(), "1");
+        io::write_volume_sidecar(a.potential_file, pot.whole, shape, potential_meaning<D>(a), "1");
       }
     });
   }
